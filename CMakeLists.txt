@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(wavefront_nori LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every dependency is a Debian package (tools/setup installs them).
+find_package(embree 3 REQUIRED)
+find_package(hwy REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PNG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# Warnings for our own code only.
+add_library(project_warnings INTERFACE)
+target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
+
+# Where the shared Nori data lives (tests skip when it is absent).
+set(NORI_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared/nori" CACHE PATH "Nori scenes and references")
+set(PROJECT_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
+
+add_subdirectory(core)
+add_subdirectory(scene)
+add_subdirectory(kernels)
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,39 @@
+#pragma once
+// A discrete distribution over N entries (pick an emitter, pick a triangle by area), as Nori's
+// DiscretePDF: build with Append, then Normalize; Sample returns an index and can rescale the
+// sample so that it is reused for the next decision ("sample reuse").
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace wf {
+
+/// Piecewise-constant discrete pdf with a cumulative table (cdf[0] = 0, cdf[N] = 1 after
+/// Normalize).
+class DiscretePdf {
+ public:
+  DiscretePdf() { cdf_.push_back(0.0f); }
+  void Reserve(size_t n) { cdf_.reserve(n + 1); }
+  /// Adds an entry with a non-negative weight (not yet normalised).
+  void Append(float weight) { cdf_.push_back(cdf_.back() + weight); }
+  size_t Size() const { return cdf_.size() - 1; }
+  /// Sum of the weights before normalisation.
+  float Sum() const { return sum_; }
+  /// Divides by the sum; returns the sum. A zero sum leaves the table unusable (IsValid false).
+  float Normalize();
+  bool IsValid() const { return sum_ > 0; }
+  /// Probability of entry i.
+  float Pmf(size_t i) const { return cdf_[i + 1] - cdf_[i]; }
+  /// Index whose cdf interval contains u in [0,1); entries of zero weight are never chosen.
+  size_t Sample(float u) const;
+  /// As Sample, and rewrites u to a fresh uniform value in [0,1) for reuse.
+  size_t SampleReuse(float& u) const;
+  const std::vector<float>& Cdf() const { return cdf_; }
+
+ private:
+  std::vector<float> cdf_;
+  float sum_ = 0;
+};
+
+}  // namespace wf

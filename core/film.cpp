@@ -1,0 +1,234 @@
+#include "core/film.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/error.h"
+#include "core/filter.h"
+
+namespace wf {
+namespace {
+
+// Batches are processed in chunks of at most this many samples so that indices (a sample is
+// listed in up to two bands) fit in 32 bits. Each pixel still sees the samples in batch order.
+constexpr size_t kMaxChunk = size_t{1} << 30;
+// Below this size a batch is splatted on the calling thread: the result is the same bitwise
+// (that is the point of the band design) and tiny batches (scalar Splat) skip the task overhead.
+constexpr size_t kSerialBelow = 256;
+// A larger radius would make a band taller than any sensible image and each splat huge.
+constexpr float kMaxRadius = 64.0f;
+
+constexpr int32_t kSkipped = -1;   // out of reach of every stored pixel: no contribution
+constexpr int32_t kRejected = -2;  // invalid sample: counted
+
+// True for a usable radiance component: not NaN, not negative, not infinite.
+inline bool ValidComponent(float v) { return v >= 0.0f && v <= FLT_MAX; }
+
+}  // namespace
+
+Film::Film(int width, int height, const FilterDesc& filter, FilmPrecision precision)
+    : Film(width, height, CropWindow{0, 0, width, height}, filter, precision) {}
+
+Film::Film(int fullWidth, int fullHeight, const CropWindow& crop, const FilterDesc& filter,
+           FilmPrecision precision)
+    : fullWidth_(fullWidth), fullHeight_(fullHeight), crop_(crop), filter_(filter), precision_(precision) {
+  if (fullWidth <= 0 || fullHeight <= 0)
+    throw Error(fmt::format("film size must be positive (got {}x{})", fullWidth, fullHeight));
+  if (crop.x0 < 0 || crop.y0 < 0 || crop.x1 > fullWidth || crop.y1 > fullHeight || crop.x0 >= crop.x1 ||
+      crop.y0 >= crop.y1)
+    throw Error(fmt::format("crop window [{},{})x[{},{}) is empty or outside the {}x{} image", crop.x0,
+                            crop.x1, crop.y0, crop.y1, fullWidth, fullHeight));
+  ValidateFilter(filter);
+  radius_ = FilterRadius(filter);
+  if (radius_ > kMaxRadius)
+    throw Error(fmt::format("filter radius {} is larger than the supported {}", radius_, kMaxRadius));
+  bandHeight_ = std::max(16, 2 * static_cast<int>(std::ceil(radius_)) + 2);
+  bandCount_ = (Height() + bandHeight_ - 1) / bandHeight_;
+  const size_t values = 4 * static_cast<size_t>(Width()) * Height();
+  if (precision_ == FilmPrecision::kDouble) sumsDouble_.assign(values, 0.0);
+  else sumsFloat_.assign(values, 0.0f);
+}
+
+Film::Footprint Film::FootprintOf(float px, float py) const {
+  // Far-away samples first, so that the conversions below stay within int range.
+  if (px < crop_.x0 + 0.5f - radius_ || px > crop_.x1 - 0.5f + radius_ ||
+      py < crop_.y0 + 0.5f - radius_ || py > crop_.y1 - 0.5f + radius_)
+    return {0, -1, 0, -1};
+  // Centre c = idx + 0.5 is within the radius iff ceil(p - 0.5 - r) <= idx <= floor(p - 0.5 + r).
+  return {std::max(static_cast<int>(std::ceil(px - 0.5f - radius_)), crop_.x0),
+          std::min(static_cast<int>(std::floor(px - 0.5f + radius_)), crop_.x1 - 1),
+          std::max(static_cast<int>(std::ceil(py - 0.5f - radius_)), crop_.y0),
+          std::min(static_cast<int>(std::floor(py - 0.5f + radius_)), crop_.y1 - 1)};
+}
+
+size_t Film::BucketByBand(const Batch& batch, size_t n) {
+  // Classify every sample (independent per sample, so parallel and still deterministic).
+  firstBand_.resize(n);
+  lastBand_.resize(n);
+  auto classify = [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const float px = batch.x[i], py = batch.y[i];
+      if (!std::isfinite(px) || !std::isfinite(py) || !ValidComponent(batch.r[i]) ||
+          !ValidComponent(batch.g[i]) || !ValidComponent(batch.b[i])) {
+        firstBand_[i] = kRejected;
+        continue;
+      }
+      const Footprint fp = FootprintOf(px, py);
+      if (fp.x0 > fp.x1 || fp.y0 > fp.y1) {
+        firstBand_[i] = kSkipped;
+        continue;
+      }
+      firstBand_[i] = (fp.y0 - crop_.y0) / bandHeight_;
+      lastBand_[i] = (fp.y1 - crop_.y0) / bandHeight_;
+    }
+  };
+  if (n < kSerialBelow) {
+    classify(0, n);
+  } else {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096),
+                      [&](const tbb::blocked_range<size_t>& range) { classify(range.begin(), range.end()); });
+  }
+
+  // Stable counting sort of the sample indices into every band they reach.
+  bandStart_.assign(bandCount_ + 1, 0);
+  size_t rejected = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (firstBand_[i] == kRejected) ++rejected;
+    for (int32_t band = firstBand_[i]; band >= 0 && band <= lastBand_[i]; ++band) ++bandStart_[band + 1];
+  }
+  for (int band = 0; band < bandCount_; ++band) bandStart_[band + 1] += bandStart_[band];
+  order_.resize(bandStart_[bandCount_]);
+  std::vector<uint32_t> next(bandStart_.begin(), bandStart_.end() - 1);
+  for (size_t i = 0; i < n; ++i)
+    for (int32_t band = firstBand_[i]; band >= 0 && band <= lastBand_[i]; ++band)
+      order_[next[band]++] = static_cast<uint32_t>(i);
+  return rejected;
+}
+
+template <typename T>
+void Film::SplatBand(T* sums, const Batch& batch, int band) const {
+  const uint32_t begin = bandStart_[band], end = bandStart_[band + 1];
+  if (begin == end) return;
+  // The rows this band owns, in full-image coordinates.
+  const int bandY0 = crop_.y0 + band * bandHeight_;
+  const int bandY1 = std::min(bandY0 + bandHeight_, crop_.y1) - 1;
+  // Separable weights: one row and one column of 1D filter values per sample. A footprint spans
+  // at most 2r + 1 pixels, plus one at each end where float rounding moves a ceil/floor.
+  const size_t maxFootprint = static_cast<size_t>(2 * std::ceil(radius_) + 4);
+  std::vector<float> wx(maxFootprint), wy(maxFootprint);
+  const int width = Width();
+  for (uint32_t k = begin; k < end; ++k) {
+    const uint32_t i = order_[k];
+    const float px = batch.x[i], py = batch.y[i];
+    Footprint fp = FootprintOf(px, py);
+    fp.y0 = std::max(fp.y0, bandY0);
+    fp.y1 = std::min(fp.y1, bandY1);
+    for (int ix = fp.x0; ix <= fp.x1; ++ix) wx[ix - fp.x0] = EvalFilter(filter_, (ix + 0.5f) - px);
+    for (int iy = fp.y0; iy <= fp.y1; ++iy) wy[iy - fp.y0] = EvalFilter(filter_, (iy + 0.5f) - py);
+
+    const T r = batch.r[i], g = batch.g[i], b = batch.b[i];
+    for (int iy = fp.y0; iy <= fp.y1; ++iy) {
+      T* cell = sums + 4 * (static_cast<size_t>(iy - crop_.y0) * width + (fp.x0 - crop_.x0));
+      const T weightY = wy[iy - fp.y0];
+      for (int ix = fp.x0; ix <= fp.x1; ++ix, cell += 4) {
+        // In double mode the product of two floats is exact.
+        const T w = static_cast<T>(wx[ix - fp.x0]) * weightY;
+        cell[0] += w * r;
+        cell[1] += w * g;
+        cell[2] += w * b;
+        cell[3] += w;
+      }
+    }
+  }
+}
+
+template <typename T>
+void Film::SplatAllBands(T* sums, const Batch& batch) {
+  auto run = [&](int band) { SplatBand(sums, batch, band); };
+  if (schedule_ == BandSchedule::kParallel && order_.size() >= kSerialBelow) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, bandCount_, 1), [&](const tbb::blocked_range<int>& range) {
+      for (int band = range.begin(); band < range.end(); ++band) run(band);
+    });
+  } else if (schedule_ == BandSchedule::kSerialReverse) {
+    for (int band = bandCount_ - 1; band >= 0; --band) run(band);
+  } else {
+    for (int band = 0; band < bandCount_; ++band) run(band);
+  }
+}
+
+size_t Film::SplatBatch(const float* x, const float* y, const float* r, const float* g, const float* b,
+                        size_t n) {
+  size_t rejected = 0;
+  for (size_t start = 0; start < n; start += kMaxChunk) {
+    const size_t count = std::min(kMaxChunk, n - start);
+    const Batch batch{x + start, y + start, r + start, g + start, b + start};
+    rejected += BucketByBand(batch, count);
+    if (precision_ == FilmPrecision::kDouble) SplatAllBands(sumsDouble_.data(), batch);
+    else SplatAllBands(sumsFloat_.data(), batch);
+  }
+  rejected_ += rejected;
+  return rejected;
+}
+
+bool Film::Splat(float x, float y, Color3 radiance) {
+  return SplatBatch(&x, &y, &radiance.r, &radiance.g, &radiance.b, 1) == 0;
+}
+
+template <typename T>
+PixelSums Film::SumsAtT(const T* sums, size_t pixel) const {
+  const T* p = sums + 4 * pixel;
+  return {static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2]),
+          static_cast<double>(p[3])};
+}
+
+PixelSums Film::SumsAt(int x, int y) const {
+  const size_t pixel = static_cast<size_t>(y) * Width() + x;
+  return precision_ == FilmPrecision::kDouble ? SumsAtT(sumsDouble_.data(), pixel)
+                                              : SumsAtT(sumsFloat_.data(), pixel);
+}
+
+Image Film::Develop() const {
+  Image image(Width(), Height());
+  float* out = image.Data();
+  for (size_t pixel = 0; pixel < image.PixelCount(); ++pixel) {
+    // Divide in the accumulation precision, round once at the end.
+    auto develop = [&](const auto* sums) {
+      const auto* p = sums + 4 * pixel;
+      if (p[3] == 0) return;  // no sample reached this pixel: stays black
+      for (int c = 0; c < 3; ++c) out[3 * pixel + c] = static_cast<float>(p[c] / p[3]);
+    };
+    if (precision_ == FilmPrecision::kDouble) develop(sumsDouble_.data());
+    else develop(sumsFloat_.data());
+  }
+  return image;
+}
+
+Image Film::WeightedSum() const {
+  Image image(Width(), Height());
+  for (int y = 0; y < Height(); ++y)
+    for (int x = 0; x < Width(); ++x) {
+      const PixelSums s = SumsAt(x, y);
+      image.Set(x, y, Color3(static_cast<float>(s.r), static_cast<float>(s.g), static_cast<float>(s.b)));
+    }
+  return image;
+}
+
+std::vector<double> Film::WeightSum() const {
+  std::vector<double> weights(static_cast<size_t>(Width()) * Height());
+  for (int y = 0; y < Height(); ++y)
+    for (int x = 0; x < Width(); ++x) weights[static_cast<size_t>(y) * Width() + x] = SumsAt(x, y).w;
+  return weights;
+}
+
+void Film::Clear() {
+  std::fill(sumsDouble_.begin(), sumsDouble_.end(), 0.0);
+  std::fill(sumsFloat_.begin(), sumsFloat_.end(), 0.0f);
+  rejected_ = 0;
+}
+
+}  // namespace wf

@@ -1,0 +1,26 @@
+#pragma once
+// Nori's image reconstruction filters, evaluated exactly (Nori tabulates them; we do not, so
+// a weight never depends on a table resolution). The 2D weight of an offset (dx, dy) is the
+// separable product EvalFilter(dx) * EvalFilter(dy). Filters are not normalised: the film
+// divides by the sum of weights, so only their shape matters.
+
+#include "scene/scene_desc.h"
+
+namespace wf {
+
+/// 1D filter weight at offset `x` (pixels, from the pixel centre to the sample). Support is the
+/// closed interval [-r, r] with r = FilterRadius(filter); 0 outside. Per type:
+///  - gaussian: max(0, exp(-x^2 / (2 stddev^2)) - exp(-r^2 / (2 stddev^2))) (zero at r);
+///  - mitchell: the Mitchell-Netravali cubic (B, C) on t = |2x / r| in [0, 2), divided by 6;
+///  - tent:     max(0, 1 - |x| / r);
+///  - box:      1 for |x| <= r.
+float EvalFilter(const FilterDesc& filter, float x);
+
+/// Radius of the filter's support in pixels (the film splats onto pixel centres within it).
+float FilterRadius(const FilterDesc& filter);
+
+/// Throws wf::Error unless the parameters make a usable filter (finite radius > 0, finite
+/// stddev > 0 for the gaussian, finite B and C for Mitchell).
+void ValidateFilter(const FilterDesc& filter);
+
+}  // namespace wf

@@ -1,0 +1,83 @@
+#pragma once
+// Linear float RGB images and their files: OpenEXR (the renderer's output and the references)
+// and PNG (8-bit sRGB previews, and the Nori PNG references). Only core/image.cpp includes
+// OpenEXR and libpng.
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+
+namespace wf {
+
+/// A linear RGB image of width x height pixels, row-major, pixel (0,0) at the top left and y
+/// pointing down. Values are whatever the producer stores (radiance, weighted sums, ...).
+class Image {
+ public:
+  Image() = default;
+  /// An image of the given size filled with `fill`. Negative sizes count as 0.
+  Image(int width, int height, Color3 fill = Color3(0.0f));
+
+  int Width() const { return width_; }
+  int Height() const { return height_; }
+  size_t PixelCount() const { return static_cast<size_t>(width_) * height_; }
+  bool Empty() const { return PixelCount() == 0; }
+
+  /// Pixel (x, y); 0 <= x < Width(), 0 <= y < Height() (not checked).
+  Color3 At(int x, int y) const {
+    const float* p = &data_[Index(x, y)];
+    return {p[0], p[1], p[2]};
+  }
+  void Set(int x, int y, Color3 c) {
+    float* p = &data_[Index(x, y)];
+    p[0] = c.r, p[1] = c.g, p[2] = c.b;
+  }
+
+  /// Interleaved RGB floats, 3 per pixel, rows top to bottom: 3 * PixelCount() values.
+  float* Data() { return data_.data(); }
+  const float* Data() const { return data_.data(); }
+
+  /// Changes the size; every pixel becomes `fill` (old contents are not kept).
+  void Resize(int width, int height, Color3 fill = Color3(0.0f));
+  /// Sets every pixel to `c`.
+  void Fill(Color3 c);
+
+  /// Same size and bitwise the same floats (so -0 != +0 and a NaN equals the same NaN).
+  bool BitwiseEqual(const Image& other) const;
+
+ private:
+  size_t Index(int x, int y) const { return 3 * (static_cast<size_t>(y) * width_ + x); }
+
+  int width_ = 0, height_ = 0;
+  std::vector<float> data_;
+};
+
+/// Reads an .exr (R,G,B channels, or Y as grey; half, float or uint; alpha ignored) or a .png
+/// (8/16-bit grey, grey+alpha, RGB, RGBA or palette; sRGB decoded to linear, alpha ignored).
+/// The format is chosen by the extension, case-insensitively. Throws wf::Error naming the path
+/// and the reason (missing, corrupt, unsupported).
+Image ReadImage(const std::string& path);
+
+/// Writes a 32-bit float RGB EXR (ZIP compression) with each entry of `headerAttributes` as a
+/// string attribute of the header (e.g. sample counts of a partial render). Atomic: an existing
+/// file at `path` is replaced only by a completely written one. Throws wf::Error on failure,
+/// including an attribute name that the EXR header already uses ("channels", ...).
+void WriteExr(const std::string& path, const Image& image,
+              const std::map<std::string, std::string>& headerAttributes = {});
+
+/// Every string attribute in the header of the EXR at `path` (others are skipped).
+/// Throws wf::Error if the file cannot be read as EXR.
+std::map<std::string, std::string> ReadExrAttributes(const std::string& path);
+
+/// Writes an 8-bit sRGB PNG preview: value * exposure, sRGB OETF, clamped to [0,1], rounded to
+/// the nearest of 256 levels; NaN becomes 0. Atomic like WriteExr. Throws wf::Error on failure.
+void WritePng(const std::string& path, const Image& image, float exposure = 1.0f);
+
+/// The sRGB OETF (linear -> encoded), for values in [0,1] (exact piecewise curve, not 2.2).
+float LinearToSrgb(float linear);
+/// The inverse of LinearToSrgb (encoded -> linear), for values in [0,1].
+float SrgbToLinear(float encoded);
+
+}  // namespace wf

@@ -1,0 +1,57 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!-- The Cornell box with its classic measured geometry (units of mm) and one area light.
+     The README's default scene: small enough to render in seconds. The `simple` integrator puts
+     its own point light just below the area light; path tracers use the area light itself. -->
+<scene>
+	<integrator type="simple">
+		<point name="position" value="278, 540, 279.5"/>
+		<color name="energy" value="3e6, 3e6, 3e6"/>
+	</integrator>
+
+	<sampler type="independent">
+		<integer name="sampleCount" value="64"/>
+	</sampler>
+
+	<camera type="perspective">
+		<transform name="toWorld">
+			<lookat origin="278, 273, -800" target="278, 273, 0" up="0, 1, 0"/>
+		</transform>
+		<float name="fov" value="39.3"/>
+		<integer name="width" value="256"/>
+		<integer name="height" value="256"/>
+	</camera>
+
+	<mesh type="obj">
+		<string name="filename" value="meshes/floor.obj"/>
+		<bsdf type="diffuse"><color name="albedo" value="0.725, 0.71, 0.68"/></bsdf>
+	</mesh>
+	<mesh type="obj">
+		<string name="filename" value="meshes/ceiling.obj"/>
+		<bsdf type="diffuse"><color name="albedo" value="0.725, 0.71, 0.68"/></bsdf>
+	</mesh>
+	<mesh type="obj">
+		<string name="filename" value="meshes/backwall.obj"/>
+		<bsdf type="diffuse"><color name="albedo" value="0.725, 0.71, 0.68"/></bsdf>
+	</mesh>
+	<mesh type="obj">
+		<string name="filename" value="meshes/leftwall.obj"/>
+		<bsdf type="diffuse"><color name="albedo" value="0.63, 0.065, 0.05"/></bsdf>
+	</mesh>
+	<mesh type="obj">
+		<string name="filename" value="meshes/rightwall.obj"/>
+		<bsdf type="diffuse"><color name="albedo" value="0.14, 0.45, 0.091"/></bsdf>
+	</mesh>
+	<mesh type="obj">
+		<string name="filename" value="meshes/shortblock.obj"/>
+		<bsdf type="diffuse"><color name="albedo" value="0.725, 0.71, 0.68"/></bsdf>
+	</mesh>
+	<mesh type="obj">
+		<string name="filename" value="meshes/tallblock.obj"/>
+		<bsdf type="diffuse"><color name="albedo" value="0.725, 0.71, 0.68"/></bsdf>
+	</mesh>
+	<mesh type="obj">
+		<string name="filename" value="meshes/light.obj"/>
+		<bsdf type="diffuse"><color name="albedo" value="0, 0, 0"/></bsdf>
+		<emitter type="area"><color name="radiance" value="17, 12, 4"/></emitter>
+	</mesh>
+</scene>

@@ -1,0 +1,18 @@
+#pragma once
+// Stage of the `ao` integrator (Nori pa3): at the first hit, one cosine-weighted direction
+// around the shading normal; the sample's radiance is its visibility to infinity. The cosine
+// and 1/pi of the AO integral cancel against the sampling pdf, so each unoccluded shadow ray
+// carries a contribution of exactly 1.
+
+#include <cstdint>
+
+#include "kernels/queues.h"
+
+namespace wf {
+
+/// One shadow ray per hit entry of q (in entry order); samples' pixel/sample keys come from
+/// slots. Random numbers: BsdfGroup(0) of each sample.
+void SampleAmbientOcclusion(const RayQueue& q, const SampleSlots& slots, uint64_t seed,
+                            ShadowQueue* shadows);
+
+}  // namespace wf

@@ -1,0 +1,109 @@
+// Stage: camera rays. Random numbers per (pixel, sample) first, then the ray maths on full SIMD
+// vectors of the best target this CPU has (Highway dynamic dispatch).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernels/camera_rays.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include "hwy/highway.h"
+#include "kernels/camera_rays-inl.h"
+#include "kernels/camera_rays.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace wf {
+namespace HWY_NAMESPACE {
+
+// Rays for entries [begin, end) of q, whose film positions are in slots and lens samples in
+// lensU/lensV (indexed like q). `end` may run into the padding: capacity is a lane multiple.
+void CameraRaysChunk(const CameraModel& cam, const SampleSlots& slots, const float* lensU,
+                     const float* lensV, size_t begin, size_t end, RayQueue& q) {
+  const hn::ScalableTag<float> d;
+  const size_t N = hn::Lanes(d);
+  for (size_t i = begin; i < end; i += N) {
+    hn::Vec<decltype(d)> ox, oy, oz, dx, dy, dz, tn, tf;
+    CameraRayLanes(d, cam, hn::LoadU(d, slots.filmX.data() + i), hn::LoadU(d, slots.filmY.data() + i),
+                   hn::LoadU(d, lensU + i), hn::LoadU(d, lensV + i), ox, oy, oz, dx, dy, dz, tn, tf);
+    hn::StoreU(ox, d, q.orgX.data() + i);
+    hn::StoreU(oy, d, q.orgY.data() + i);
+    hn::StoreU(oz, d, q.orgZ.data() + i);
+    hn::StoreU(dx, d, q.dirX.data() + i);
+    hn::StoreU(dy, d, q.dirY.data() + i);
+    hn::StoreU(dz, d, q.dirZ.data() + i);
+    hn::StoreU(tn, d, q.tnear.data() + i);
+    hn::StoreU(tf, d, q.tfar.data() + i);
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace wf
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include "core/parallel.h"
+#include "core/rng.h"
+#include "kernels/sample_dims.h"
+
+namespace wf {
+HWY_EXPORT(CameraRaysChunk);
+
+void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, uint64_t seed,
+                        uint64_t first, size_t count, RayQueue* q, SampleSlots* slots) {
+  // The lens samples live only until the rays exist: borrow the hit columns u/v, which
+  // intersection overwrites anyway.
+  float* lensU = q->u.data();
+  float* lensV = q->v.data();
+  ParallelChunks(count, kChunkSize, [&](size_t b, size_t e) {
+    for (size_t i = b; i < e; ++i) {
+      int px, py;
+      uint32_t s;
+      work.Item(first + i, px, py, s);
+      const uint32_t pixel = work.PixelKey(px, py);
+      const auto u = Uniform4(seed, pixel, s, kCameraGroup);
+      slots->pixel[i] = pixel;
+      slots->sample[i] = s;
+      slots->filmX[i] = float(px) + u[0];
+      slots->filmY[i] = float(py) + u[1];
+      lensU[i] = u[2];
+      lensV[i] = u[3];
+      slots->radianceR[i] = slots->radianceG[i] = slots->radianceB[i] = 0.0f;
+      q->slot[i] = uint32_t(i);
+      q->depth[i] = 0;
+      q->betaR[i] = q->betaG[i] = q->betaB[i] = 1.0f;
+      q->eta[i] = 1.0f;
+      q->prevPdf[i] = 0.0f;
+      q->prevFlags[i] = 0;
+    }
+    // Whole vectors: the last chunk's tail reads padding lanes, which is harmless.
+    const size_t eVec = (e == count) ? RoundUpToLanes(e) : e;
+    for (size_t i = e; i < eVec; ++i) {
+      slots->filmX[i] = slots->filmY[i] = 0.5f;
+      lensU[i] = lensV[i] = 0.0f;
+    }
+    HWY_DYNAMIC_DISPATCH(CameraRaysChunk)(cam, *slots, lensU, lensV, b, eVec, *q);
+  });
+  q->size = count;
+  slots->size = count;
+}
+
+}  // namespace wf
+#endif  // HWY_ONCE
+
+// The one-lane version for tests and scalar code, on the static target (the namespace
+// HWY_NAMESPACE names in the HWY_ONCE pass).
+#if HWY_ONCE
+namespace wf {
+CameraRay GenerateCameraRay(const CameraModel& cam, Vec2 film, Vec2 lens) {
+  namespace hn = hwy::HWY_NAMESPACE;
+  const hn::CappedTag<float, 1> d;
+  hn::Vec<decltype(d)> ox, oy, oz, dx, dy, dz, tn, tf;
+  wf::HWY_NAMESPACE::CameraRayLanes(d, cam, hn::Set(d, film.x), hn::Set(d, film.y),
+                                    hn::Set(d, lens.x), hn::Set(d, lens.y), ox, oy, oz, dx, dy,
+                                    dz, tn, tf);
+  CameraRay r;
+  r.origin = {hn::GetLane(ox), hn::GetLane(oy), hn::GetLane(oz)};
+  r.direction = {hn::GetLane(dx), hn::GetLane(dy), hn::GetLane(dz)};
+  r.tnear = hn::GetLane(tn);
+  r.tfar = hn::GetLane(tf);
+  return r;
+}
+}  // namespace wf
+#endif  // HWY_ONCE

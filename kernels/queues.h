@@ -1,0 +1,156 @@
+#pragma once
+// The wavefront's structure-of-arrays queues. Each queue is declared once as a column list
+// (X-macro), so allocation, compaction and memory accounting cannot miss a column.
+//
+// Column order follows Embree's RTCRayNp / RTCHitNp, so intersection is pointer binding plus
+// one call. Columns Embree needs but we never vary (time, mask, id, flags, instID) point into
+// shared constant columns (ConstantColumns) instead of costing memory per queue.
+//
+// Lifetime of one bounce: `RayQueue` holds the rays of the live paths (entry i of every column
+// belongs to path i); after intersection its hit columns are filled; surface resolution
+// overwrites the ray origin with the hit point and fills the shading frame columns.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/soa.h"
+
+namespace wf {
+
+// Ray columns, in RTCRayNp order (time/mask/id/flags come from ConstantColumns).
+#define WF_RAY_COLUMNS(X) \
+  X(float, orgX)          \
+  X(float, orgY)          \
+  X(float, orgZ)          \
+  X(float, tnear)         \
+  X(float, dirX)          \
+  X(float, dirY)          \
+  X(float, dirZ)          \
+  X(float, tfar)
+
+// Hit columns, in RTCHitNp order (instID comes from ConstantColumns' scratch).
+#define WF_HIT_COLUMNS(X) \
+  X(float, ngX)           \
+  X(float, ngY)           \
+  X(float, ngZ)           \
+  X(float, u)             \
+  X(float, v)             \
+  X(uint32_t, primId)     \
+  X(uint32_t, geomId)
+
+// Shading frame after surface resolution: unit shading normal (interpolated vertex normal, or
+// the geometric normal), unit geometric normal, and the hit point's error bound for offsets.
+#define WF_SURFACE_COLUMNS(X) \
+  X(float, nsX)               \
+  X(float, nsY)               \
+  X(float, nsZ)               \
+  X(float, pError)
+
+// Path state carried from bounce to bounce. `slot` is the path's index in the wavefront's
+// per-sample result arrays; throughput `beta`, accumulated eta (for russian roulette), the pdf
+// (solid angle) and flags of the previous vertex (for MIS of emitter hits).
+#define WF_PATH_COLUMNS(X) \
+  X(uint32_t, slot)        \
+  X(uint32_t, depth)       \
+  X(float, betaR)          \
+  X(float, betaG)          \
+  X(float, betaB)          \
+  X(float, eta)            \
+  X(float, prevPdf)        \
+  X(uint32_t, prevFlags)
+
+// Shadow rays carry the contribution they add when unoccluded (no back-pointers needed).
+#define WF_SHADOW_COLUMNS(X) \
+  X(uint32_t, slot)          \
+  X(float, contribR)         \
+  X(float, contribG)         \
+  X(float, contribB)
+
+#define WF_DECLARE_COLUMN(type, name) Column<type> name;
+#define WF_RESERVE_COLUMN(type, name) name.Reserve(capacity);
+#define WF_COUNT_BYTES(type, name) bytes += sizeof(type);
+
+/// Rays of live paths with their hits, shading frames and path state (one entry per path).
+struct RayQueue {
+  WF_RAY_COLUMNS(WF_DECLARE_COLUMN)
+  WF_HIT_COLUMNS(WF_DECLARE_COLUMN)
+  WF_SURFACE_COLUMNS(WF_DECLARE_COLUMN)
+  WF_PATH_COLUMNS(WF_DECLARE_COLUMN)
+  size_t size = 0;  ///< live entries [0, size)
+
+  void Reserve(size_t capacity) {
+    WF_RAY_COLUMNS(WF_RESERVE_COLUMN)
+    WF_HIT_COLUMNS(WF_RESERVE_COLUMN)
+    WF_SURFACE_COLUMNS(WF_RESERVE_COLUMN)
+    WF_PATH_COLUMNS(WF_RESERVE_COLUMN)
+  }
+  size_t Capacity() const { return orgX.Capacity(); }
+  /// Bytes of storage per path entry.
+  static constexpr size_t BytesPerEntry() {
+    size_t bytes = 0;
+    WF_RAY_COLUMNS(WF_COUNT_BYTES)
+    WF_HIT_COLUMNS(WF_COUNT_BYTES)
+    WF_SURFACE_COLUMNS(WF_COUNT_BYTES)
+    WF_PATH_COLUMNS(WF_COUNT_BYTES)
+    return bytes;
+  }
+};
+
+/// Shadow rays (occlusion queries) with the contribution each adds to its path when unoccluded.
+struct ShadowQueue {
+  WF_RAY_COLUMNS(WF_DECLARE_COLUMN)
+  WF_SHADOW_COLUMNS(WF_DECLARE_COLUMN)
+  size_t size = 0;
+
+  void Reserve(size_t capacity) {
+    WF_RAY_COLUMNS(WF_RESERVE_COLUMN)
+    WF_SHADOW_COLUMNS(WF_RESERVE_COLUMN)
+  }
+  size_t Capacity() const { return orgX.Capacity(); }
+  static constexpr size_t BytesPerEntry() {
+    size_t bytes = 0;
+    WF_RAY_COLUMNS(WF_COUNT_BYTES)
+    WF_SHADOW_COLUMNS(WF_COUNT_BYTES)
+    return bytes;
+  }
+};
+
+/// Per-sample results of one wavefront, indexed by slot (the sample's position in the
+/// wavefront's canonical order): which pixel and sample it is, where on the film it landed and
+/// the radiance its path gathered. Splatting reads these in slot order.
+struct SampleSlots {
+  Column<uint32_t> pixel;   ///< full-image pixel index y * width + x (the RNG's pixel key)
+  Column<uint32_t> sample;  ///< sample index within the pixel (the RNG's sample key)
+  Column<float> filmX, filmY;
+  Column<float> radianceR, radianceG, radianceB;
+  size_t size = 0;
+
+  void Reserve(size_t capacity) {
+    for (auto* c : {&pixel, &sample}) c->Reserve(capacity);
+    for (auto* c : {&filmX, &filmY, &radianceR, &radianceG, &radianceB}) c->Reserve(capacity);
+  }
+  static constexpr size_t BytesPerEntry() { return 2 * sizeof(uint32_t) + 5 * sizeof(float); }
+};
+
+/// Embree columns that hold the same value for every ray: time 0, mask all ones, id and flags
+/// 0, and a scratch column Embree writes instance ids into. Shared by all queues of a renderer.
+struct ConstantColumns {
+  Column<float> time;
+  Column<uint32_t> mask, zero, instIdScratch;
+  void Reserve(size_t capacity) {
+    if (time.Capacity() >= capacity) return;
+    time.Reserve(capacity);
+    mask.Reserve(capacity);
+    zero.Reserve(capacity);
+    instIdScratch.Reserve(capacity);
+    time.Fill(0.0f, time.Capacity());
+    mask.Fill(0xFFFFFFFFu, mask.Capacity());
+    zero.Fill(0u, zero.Capacity());
+  }
+};
+
+#undef WF_DECLARE_COLUMN
+#undef WF_RESERVE_COLUMN
+#undef WF_COUNT_BYTES
+
+}  // namespace wf

@@ -1,0 +1,37 @@
+#pragma once
+// Where a ray leaving a surface starts: the hit point pushed along the geometric normal, to the
+// side the ray leaves on, by the bound of the point's rounding error (pbrt's error-bounded
+// offset), so the ray cannot re-hit its own triangle and no fixed epsilon has to suit every
+// scene scale.
+
+#include <cmath>
+
+#include "core/vec.h"
+
+namespace wf {
+
+/// Bound on |error| of p = b0 p0 + b1 p1 + b2 p2 evaluated in float, projected on the unit
+/// normal n: gamma(7) * sum |b_i p_i| (Higham's gamma_n = n u / (1 - n u)), per component.
+inline float HitPointError(Vec3 p0, Vec3 p1, Vec3 p2, float b0, float b1, float b2, Vec3 n) {
+  constexpr float kU = 0x1p-24f;
+  constexpr float kGamma7 = 7 * kU / (1 - 7 * kU);
+  const Vec3 e = (Abs(p0 * b0) + Abs(p1 * b1) + Abs(p2 * b2)) * kGamma7;
+  // A small safety factor covers the error of the offset computation itself.
+  return 2.0f * Dot(Abs(n), e);
+}
+
+/// The origin of a ray leaving point p (error bound `err` along unit geometric normal ng) in
+/// direction dir.
+inline Vec3 OffsetRayOrigin(Vec3 p, Vec3 ng, float err, Vec3 dir) {
+  const float d = Dot(ng, dir) >= 0 ? err : -err;
+  Vec3 o = p + ng * d;
+  // Round away from p so the offset survives the float addition.
+  for (int i = 0; i < 3; ++i) {
+    const float delta = ng[i] * d;
+    if (delta > 0) o[i] = std::nextafter(o[i], INFINITY);
+    else if (delta < 0) o[i] = std::nextafter(o[i], -INFINITY);
+  }
+  return o;
+}
+
+}  // namespace wf

@@ -1,0 +1,42 @@
+#pragma once
+// Rendering a scene: builds the ray tracer, tables and plan once, then runs wavefronts over the
+// render's samples in canonical order and develops the film.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/image.h"
+#include "kernels/intersect.h"
+#include "scene/scene_desc.h"
+
+namespace wf {
+
+/// Overrides and engine knobs for one render. Zero means "the scene's value".
+struct RenderSettings {
+  int spp = 0;
+  int width = 0, height = 0;      ///< resolution override (keeps the horizontal fov)
+  uint64_t seed = 0;
+  size_t wavefrontSize = size_t(1) << 18;  ///< paths in flight: bounds the queues' memory
+  AccelOptions accel;
+  /// Called after each wavefront with samples done and total (from the calling thread).
+  std::function<void(uint64_t done, uint64_t total)> progress;
+};
+
+/// The developed image and what it cost.
+struct RenderResult {
+  Image image;
+  int width = 0, height = 0, spp = 0;
+  uint64_t samples = 0, closestRays = 0, shadowRays = 0, rejectedSamples = 0;
+  double buildSeconds = 0, renderSeconds = 0;
+  size_t queueBytes = 0;  ///< memory of the wavefront queues
+  std::string plan;       ///< DescribePlan of the stages that ran
+};
+
+/// Renders `scene` (throws wf::Error for an integrator or feature not supported).
+RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings);
+
+/// The stage plan `RenderScene` would run, as text (for `render --plan`).
+std::string DescribeScenePlan(const SceneDesc& scene);
+
+}  // namespace wf

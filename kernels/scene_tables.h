@@ -1,0 +1,32 @@
+#pragma once
+// Flat, read-only views of the scene that kernels index by Embree's geomID and primID.
+// Built once per render from the SceneDesc; kernels receive this, never the whole scene.
+
+#include <cstdint>
+#include <vector>
+
+#include "scene/scene_desc.h"
+
+namespace wf {
+
+/// One mesh as kernels see it (geomID = index in SceneTables::meshes).
+struct MeshView {
+  const Vec3* positions = nullptr;
+  const Vec3* normals = nullptr;  ///< null when the mesh has no vertex normals
+  const uint32_t* indices = nullptr;
+  uint32_t triangleCount = 0;
+  int bsdf = -1;     ///< index into SceneTables::bsdfs
+  int emitter = -1;  ///< index into SceneTables::emitters, or -1
+};
+
+/// Everything kernels read about the scene.
+struct SceneTables {
+  std::vector<MeshView> meshes;
+  std::vector<BsdfDesc> bsdfs;
+  std::vector<EmitterDesc> emitters;
+};
+
+/// Views into `scene` (which must outlive the tables).
+SceneTables MakeSceneTables(const SceneDesc& scene);
+
+}  // namespace wf

@@ -1,0 +1,50 @@
+#pragma once
+// The scheduler: streams one wavefront of samples through the stages of a Plan. It only
+// sequences kernels; all maths lives in them.
+
+#include <atomic>
+#include <cstdint>
+
+#include "kernels/intersect.h"
+#include "kernels/plan.h"
+#include "kernels/queues.h"
+#include "kernels/scene_tables.h"
+#include "kernels/work_range.h"
+#include "scene/camera.h"
+
+namespace wf {
+
+class Film;
+
+/// What the stages read: scene tables, the ray tracer, camera, sample order and seed.
+struct StageInputs {
+  const SceneTables* tables = nullptr;
+  const RayTracer* tracer = nullptr;
+  const IntegratorDesc* integrator = nullptr;
+  CameraModel camera;
+  WorkRange work;
+  uint64_t seed = 0;
+};
+
+/// The queues of one wavefront, allocated once for the wavefront size.
+struct WavefrontQueues {
+  RayQueue rays;
+  ShadowQueue shadows;
+  SampleSlots slots;
+  void Reserve(size_t capacity);
+  /// Bytes per in-flight path, all queues together.
+  static constexpr size_t BytesPerPath() {
+    return RayQueue::BytesPerEntry() + ShadowQueue::BytesPerEntry() + SampleSlots::BytesPerEntry();
+  }
+};
+
+/// Counts of work done, summed over wavefronts.
+struct TraceCounters {
+  std::atomic<uint64_t> closestRays{0}, shadowRays{0};
+};
+
+/// Runs samples [first, first + count) of inputs.work through `plan`, splatting into `film`.
+void RunWavefront(const Plan& plan, const StageInputs& inputs, uint64_t first, size_t count,
+                  WavefrontQueues* queues, Film* film, TraceCounters* counters);
+
+}  // namespace wf

@@ -1,0 +1,41 @@
+#pragma once
+// The plugins of the format as one explicit table per object tag (no static
+// self-registration: it is unreliable in static libraries). A plugin reads its properties
+// from the object's PropertyList, with Nori's names and defaults, and validates their ranges;
+// afterwards any property it did not read is reported as unknown.
+
+#include <string>
+#include <vector>
+
+#include "core/transform.h"
+#include "scene/scene_desc.h"
+#include "scene/xml_tree.h"
+
+namespace wf {
+
+/// The plugin type names accepted for a tag, in table order ("diffuse", "mirror", ... for bsdf).
+std::vector<std::string> PluginNames(ObjectTag tag);
+
+// Each Make* reads one object of the matching tag; an unknown `type` is an error naming the
+// known ones, and so is any property the plugin does not read. Child objects are not looked at.
+BsdfDesc MakeBsdf(XmlObject& obj);
+/// Area or point emitter; `mesh` is left at -1 for the caller to fill.
+EmitterDesc MakeEmitter(XmlObject& obj);
+FilterDesc MakeFilter(XmlObject& obj);
+IntegratorDesc MakeIntegrator(XmlObject& obj);
+SamplerDesc MakeSampler(XmlObject& obj);
+/// Camera parameters; the filter is a child object, set by the caller.
+CameraDesc MakeCamera(XmlObject& obj);
+
+/// The properties of a <mesh>: the file name as written and the object-to-world transform.
+struct MeshProperties {
+  std::string filename;
+  SourceLocation filenameWhere;  ///< of the filename property, for file errors
+  Transform toWorld;
+};
+MeshProperties MakeMeshProperties(XmlObject& obj);
+
+/// Test parameters of a <test> (ttest or chi2test); bsdfs and scenes are left to the caller.
+TestDesc MakeTest(XmlObject& obj);
+
+}  // namespace wf

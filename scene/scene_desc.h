@@ -1,0 +1,140 @@
+#pragma once
+// The parsed scene: plain tables of meshes, BSDF and emitter parameters, camera, filter,
+// sampler and integrator settings. No Embree, no XML: the loader fills it, the renderer reads it.
+// Everything is in world space after loading (mesh toWorld applied).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/discrete_pdf.h"
+#include "core/transform.h"
+#include "core/vec.h"
+
+namespace wf {
+
+/// Where an object was declared, for error messages ("file:line:col").
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string ToString() const;  ///< "file:line:col"
+};
+
+/// BSDF kinds. The order is the order of the per-type kernels in a stage plan.
+enum class BsdfType : uint8_t { kDiffuse, kMirror, kDielectric, kMicrofacet, kRoughDielectric };
+inline constexpr int kBsdfTypeCount = 5;
+/// Nori's plugin name of a BSDF type ("diffuse", "mirror", ...).
+const char* BsdfTypeName(BsdfType t);
+
+/// Parameters of every BSDF type; a type reads only its own fields. Defaults are Nori's.
+struct BsdfDesc {
+  BsdfType type = BsdfType::kDiffuse;
+  Color3 albedo{0.5f};          ///< diffuse
+  Color3 kd{0.5f};              ///< microfacet diffuse part; ks = 1 - max(kd)
+  float alpha = 0.1f;           ///< microfacet, roughdielectric: Beckmann roughness
+  float intIOR = 1.5046f;       ///< dielectric, microfacet, roughdielectric
+  float extIOR = 1.000277f;
+  SourceLocation where;
+};
+
+enum class EmitterType : uint8_t { kArea, kPoint };
+
+/// An emitter: an area light attached to one mesh (emits on the side its interpolated normal
+/// faces), or a point light (power in watts, radiant intensity power / 4pi).
+struct EmitterDesc {
+  EmitterType type = EmitterType::kArea;
+  Color3 radiance;  ///< area: emitted radiance
+  Vec3 position;    ///< point
+  Color3 power;     ///< point
+  int mesh = -1;    ///< area: index into SceneDesc::meshes
+  SourceLocation where;
+};
+
+/// A triangle mesh in world space. `normals` and `uvs` are per vertex and may be empty.
+struct MeshDesc {
+  std::string filename;           ///< as resolved on disk
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;      ///< normalised after the normal transform
+  std::vector<Vec2> uvs;
+  std::vector<uint32_t> indices;  ///< 3 per triangle (quads and polygons are fan-split)
+  int bsdf = -1;                  ///< index into SceneDesc::bsdfs (Nori's default diffuse if none given)
+  int emitter = -1;               ///< index into SceneDesc::emitters, or -1
+  DiscretePdf triangleAreas;      ///< normalised, by triangle area: uniform-by-area sampling
+  float surfaceArea = 0;          ///< sum of the triangle areas
+  SourceLocation where;
+  size_t TriangleCount() const { return indices.size() / 3; }
+};
+
+enum class FilterType : uint8_t { kGaussian, kMitchell, kTent, kBox };
+
+/// Reconstruction filter (Nori's defaults: gaussian radius 2 stddev 0.5; mitchell radius 2,
+/// B = C = 1/3; tent radius 1; box radius 0.5).
+struct FilterDesc {
+  FilterType type = FilterType::kGaussian;
+  float radius = 2.0f;
+  float stddev = 0.5f;
+  float B = 1.0f / 3.0f, C = 1.0f / 3.0f;
+};
+
+/// Perspective camera with an optional thin lens (apertureRadius > 0). `fov` is horizontal, in
+/// degrees.
+struct CameraDesc {
+  Transform toWorld;
+  float fov = 30.0f;
+  int width = 1280, height = 720;
+  float nearClip = 1e-4f, farClip = 1e4f;
+  float apertureRadius = 0.0f;
+  float focalDistance = 10.0f;
+  FilterDesc filter;
+  SourceLocation where;
+};
+
+struct SamplerDesc {
+  int sampleCount = 1;  ///< samples per pixel
+};
+
+/// The integrator by its Nori name, with the parameters any of them take.
+struct IntegratorDesc {
+  std::string type;          ///< "normals", "ao", "simple", "whitted", "path_mis", ...
+  Vec3 position;             ///< simple: point light position
+  Color3 energy;             ///< simple: point light energy
+  int maxDepth = -1;         ///< path tracers: bounce cap (-1: unlimited, russian roulette only)
+  bool russianRoulette = true;
+  SourceLocation where;
+};
+
+/// A whole scene as written in one <scene> element.
+struct SceneDesc {
+  std::string file;  ///< the XML file it came from
+  IntegratorDesc integrator;
+  CameraDesc camera;
+  SamplerDesc sampler;
+  std::vector<MeshDesc> meshes;
+  std::vector<BsdfDesc> bsdfs;
+  std::vector<EmitterDesc> emitters;
+  bool hasCamera = false;
+  /// Non-fatal problems met while loading (e.g. OBJ reader warnings), each one line starting
+  /// with "file:line:col: ". The loader never prints; a tool may show these.
+  std::vector<std::string> warnings;
+};
+
+/// A statistical test file (<test type="ttest"> or "chi2test"), parsed now, run by stattest.
+/// Parameters as Nori names them; defaults are Nori's.
+struct TestDesc {
+  std::string type;                 ///< "ttest" or "chi2test"
+  std::string file;
+  float significanceLevel = 0.01f;
+  std::vector<float> angles;        ///< ttest, BSDF mode: incident angles in degrees
+  std::vector<float> references;    ///< ttest: expected means, one per case
+  int sampleCount = -1;             ///< -1: Nori's default for the test type
+  int cosThetaResolution = 10;      ///< chi2test
+  int phiResolution = 20;           ///< chi2test
+  float minExpFrequency = 5.0f;     ///< chi2test
+  int testCount = 5;                ///< chi2test: random incident directions per BSDF
+  std::vector<BsdfDesc> bsdfs;
+  std::vector<SceneDesc> scenes;
+  SourceLocation where;
+};
+
+}  // namespace wf

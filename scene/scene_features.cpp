@@ -1,0 +1,35 @@
+#include "scene/scene_features.h"
+
+#include <fmt/format.h>
+
+namespace wf {
+
+SceneFeatures ComputeSceneFeatures(const SceneDesc& scene) {
+  SceneFeatures f;
+  // Only BSDFs that some mesh uses count: an unused <bsdf> costs no kernel.
+  for (const MeshDesc& m : scene.meshes) {
+    f.triangleCount += m.TriangleCount();
+    if (m.bsdf >= 0) f.hasBsdf[size_t(scene.bsdfs[size_t(m.bsdf)].type)] = true;
+  }
+  f.meshCount = scene.meshes.size();
+  f.hasDeltaBsdf = f.Has(BsdfType::kMirror) || f.Has(BsdfType::kDielectric);
+  for (const EmitterDesc& e : scene.emitters) {
+    if (e.type == EmitterType::kArea) f.hasAreaEmitters = true;
+    if (e.type == EmitterType::kPoint) f.hasPointEmitters = true;
+  }
+  f.emitterCount = scene.emitters.size();
+  f.hasThinLens = scene.camera.apertureRadius > 0;
+  return f;
+}
+
+std::string SceneFeatures::ToString() const {
+  std::string bsdfs;
+  for (int t = 0; t < kBsdfTypeCount; ++t)
+    if (hasBsdf[size_t(t)]) bsdfs += std::string(bsdfs.empty() ? "" : " ") + BsdfTypeName(BsdfType(t));
+  return fmt::format("bsdfs: {}; emitters: {}{}{}; meshes: {}; triangles: {}{}",
+                     bsdfs.empty() ? "none" : bsdfs, emitterCount,
+                     hasAreaEmitters ? " area" : "", hasPointEmitters ? " point" : "", meshCount,
+                     triangleCount, hasThinLens ? "; thin lens" : "");
+}
+
+}  // namespace wf

@@ -1,0 +1,32 @@
+#pragma once
+// What a scene contains, so the renderer runs only the stages it needs: a BSDF kernel only for
+// BSDF types present, light sampling only with emitters, and so on.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "scene/scene_desc.h"
+
+namespace wf {
+
+/// Summary of a scene's contents, derived once after loading.
+struct SceneFeatures {
+  std::array<bool, kBsdfTypeCount> hasBsdf{};  ///< indexed by BsdfType
+  bool hasAreaEmitters = false;
+  bool hasPointEmitters = false;
+  bool hasDeltaBsdf = false;     ///< mirror or dielectric (no light sampling at those hits)
+  bool hasThinLens = false;
+  size_t emitterCount = 0;
+  size_t meshCount = 0;
+  size_t triangleCount = 0;
+
+  bool Has(BsdfType t) const { return hasBsdf[size_t(t)]; }
+  bool HasEmitters() const { return hasAreaEmitters || hasPointEmitters; }
+  /// One line, e.g. "bsdfs: diffuse mirror; emitters: 1 area; triangles: 1234".
+  std::string ToString() const;
+};
+
+SceneFeatures ComputeSceneFeatures(const SceneDesc& scene);
+
+}  // namespace wf

@@ -1,0 +1,17 @@
+# One GoogleTest executable per topic; ctest labels: fast (unit), stat (statistical), image.
+include(GoogleTest)
+
+# wf_add_test(NAME <name> SOURCES <files...> LIBS <libs...> LABEL <fast|stat|image>)
+function(wf_add_test)
+  cmake_parse_arguments(T "" "NAME;LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main project_warnings)
+  target_compile_definitions(${T_NAME} PRIVATE
+    NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Tests are listed here one line each (keep alphabetical within a block).
+wf_add_test(NAME film_test SOURCES film_test.cpp LIBS core LABEL fast)
+wf_add_test(NAME image_test SOURCES image_test.cpp LIBS core LABEL fast)
+wf_add_test(NAME rng_test SOURCES rng_test.cpp LIBS core LABEL fast)

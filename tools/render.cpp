@@ -1,0 +1,96 @@
+// render: renders Nori XML scenes with the wavefront engine and writes EXR + PNG.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/image.h"
+#include "kernels/renderer.h"
+#include "scene/scene_loader.h"
+#include "tools/progress.h"
+
+namespace {
+
+// "WxH" -> width, height; throws wf::Error on anything else.
+void ParseResolution(const std::string& s, int& w, int& h) {
+  char x = 0;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &tail) != 3 || (x != 'x' && x != 'X') || w <= 0 || h <= 0)
+    throw wf::Error(fmt::format("--resolution: expected WxH with positive integers, got '{}'", s));
+}
+
+// Where the images of `scene` go: --output if given, else beside the scene (as Nori does).
+std::string OutputExrPath(const std::string& scene, const std::string& output) {
+  if (!output.empty()) return output;
+  return std::filesystem::path(scene).replace_extension(".exr").string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Render Nori XML scenes with the wavefront path tracer; writes FILE.exr and a FILE.png preview."};
+  std::vector<std::string> scenes;
+  int spp = 0, threads = 0;
+  uint64_t seed = 0;
+  size_t wavefront = size_t(1) << 18;
+  std::string output, resolution;
+  bool planOnly = false, quiet = false, packets = false;
+  app.add_option("scenes", scenes, "scene files (Nori XML)")->required()->check(CLI::ExistingFile);
+  app.add_option("--spp", spp, "samples per pixel (default: the scene's sampler)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed, "random seed (same seed, same image)");
+  app.add_option("--output", output, "output EXR path (one scene only); the PNG goes beside it");
+  app.add_option("--resolution", resolution, "override the camera's WxH, keeping its field of view");
+  app.add_option("--wavefront", wavefront, "paths in flight per wavefront (bounds memory)")->check(CLI::PositiveNumber);
+  app.add_flag("--plan", planOnly, "print the stages each scene would run, and exit");
+  app.add_flag("--packets", packets, "trace with rtcIntersect16 packets instead of the stream API");
+  app.add_flag("-q,--quiet", quiet, "no progress display");
+  CLI11_PARSE(app, argc, argv);
+
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  try {
+    if (!output.empty() && scenes.size() > 1) throw wf::Error("--output needs exactly one scene");
+    wf::RenderSettings settings;
+    settings.spp = spp;
+    settings.seed = seed;
+    settings.wavefrontSize = wavefront;
+    settings.accel.api = packets ? wf::TraceApi::kPacket16 : wf::TraceApi::kStream;
+    if (!resolution.empty()) ParseResolution(resolution, settings.width, settings.height);
+    for (const std::string& path : scenes) {
+      const wf::SceneDesc scene = wf::LoadScene(path);
+      if (planOnly) {
+        std::printf("%s", wf::DescribeScenePlan(scene).c_str());
+        continue;
+      }
+      wf::Progress progress(std::filesystem::path(path).filename().string());
+      if (!quiet) settings.progress = [&](uint64_t d, uint64_t t) { progress.Update(d, t); };
+      const wf::RenderResult r = wf::RenderScene(scene, settings);
+      progress.Finish();
+      const std::string exr = OutputExrPath(path, output);
+      const std::string png = std::filesystem::path(exr).replace_extension(".png").string();
+      wf::WriteExr(exr, r.image);
+      wf::WritePng(png, r.image);
+      const double rays = double(r.closestRays + r.shadowRays);
+      std::printf("%s: %dx%d, %d spp, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s%s -> %s\n",
+                  path.c_str(), r.width, r.height, r.spp, scene.integrator.type.c_str(), r.renderSeconds,
+                  r.buildSeconds, r.samples / r.renderSeconds * 1e-6, rays / r.renderSeconds * 1e-6,
+                  r.rejectedSamples ? fmt::format(", {} non-finite/negative samples dropped", r.rejectedSamples).c_str() : "",
+                  exr.c_str());
+    }
+  } catch (const wf::Error& e) {
+    std::fprintf(stderr, "render: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render: internal error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
