@@ -111,8 +111,11 @@ Chi2Result Chi2Evaluate(std::vector<double> observed, std::vector<double> expect
     if (!(e > 0)) {
       // The pdf says "never": tolerate a few samples (rounding at a support boundary).
       if (obs > double(sampleCount) * 1e-5 && r.reason.empty())
-        AppendReason(r, fmt::format("{} samples in cell (row {}, col {}) where the pdf integrates to 0",
-                               obs, i / size_t(cols), i % size_t(cols)));
+        AppendReason(r, i < size_t(rows) * cols
+                            ? fmt::format("{} samples in cell (row {}, col {}) where the pdf "
+                                          "integrates to 0", obs, i / size_t(cols), i % size_t(cols))
+                            : fmt::format("{} samples outside the grid where the pdf "
+                                          "integrates to 0", obs));
       continue;
     }
     if (e < o.minExpFrequency || (pooledCells > 0 && pooledExp < o.minExpFrequency)) {
@@ -138,7 +141,9 @@ Chi2Result Chi2TestSphere(const SphereSampler& sampler, const SpherePdf& pdf,
                           const Chi2Options& o) {
   const int rows = std::max(1, o.cosThetaResolution);
   const int cols = o.phiResolution > 0 ? o.phiResolution : 2 * rows;
-  std::vector<double> observed(size_t(rows) * cols, 0.0), expected(observed.size(), 0.0);
+  const double lo = std::clamp(o.cosThetaMin, -1.0, 0.999999);
+  const size_t gridCells = size_t(rows) * cols, below = gridCells;  // index of the extra cell
+  std::vector<double> observed(gridCells + (lo > -1 ? 1 : 0), 0.0), expected(observed.size(), 0.0);
 
   // Histogram over (cos theta, phi).
   SequenceRng rng(o.seed);
@@ -155,9 +160,13 @@ Chi2Result Chi2TestSphere(const SphereSampler& sampler, const SpherePdf& pdf,
       continue;
     }
     const double cosTheta = std::clamp(double(v.z), -1.0, 1.0);
+    if (cosTheta < lo) {
+      observed[below] += 1;
+      continue;
+    }
     double phi = std::atan2(double(v.y), double(v.x));
     if (phi < 0) phi += kTwoPi;
-    const int row = std::min(int((cosTheta + 1) * 0.5 * rows), rows - 1);
+    const int row = std::min(int((cosTheta - lo) / (1 - lo) * rows), rows - 1);
     const int col = std::min(int(phi / kTwoPi * cols), cols - 1);
     observed[size_t(row) * cols + col] += 1;
   }
@@ -171,12 +180,18 @@ Chi2Result Chi2TestSphere(const SphereSampler& sampler, const SpherePdf& pdf,
     for (int col = 0; col < cols; ++col)
       expected[size_t(row) * cols + col] =
           double(o.sampleCount) *
-          AdaptiveSimpson2D(integrand, -1 + 2.0 * row / rows, -1 + 2.0 * (row + 1) / rows,
-                            kTwoPi * col / cols, kTwoPi * (col + 1) / cols,
-                            o.integrationTolerance, o.integrationMaxDepth);
+          AdaptiveSimpson2D(integrand, lo + (1 - lo) * row / rows,
+                            lo + (1 - lo) * (row + 1) / rows, kTwoPi * col / cols,
+                            kTwoPi * (col + 1) / cols, o.integrationTolerance,
+                            o.integrationMaxDepth);
+  if (lo > -1)
+    expected[below] = double(o.sampleCount) * AdaptiveSimpson2D(integrand, -1, lo, 0, kTwoPi,
+                                                                o.integrationTolerance,
+                                                                o.integrationMaxDepth);
 
   Chi2Result r = Chi2Evaluate(std::move(observed), std::move(expected), rows, cols,
                               o.sampleCount, o);
+  r.cosThetaMin = lo;
   r.rejected = rejected;
   r.invalid = invalid;
   if (invalid > 0) AppendReason(r, fmt::format("{} samples were NaN/Inf or not unit vectors", invalid));

@@ -35,6 +35,10 @@ struct PlaneBounds {
 struct Chi2Options {
   int cosThetaResolution = 10;  ///< sphere: bins of cos(theta) over [-1, 1] (table rows)
   int phiResolution = 0;        ///< sphere: bins of phi over [0, 2 pi); 0 means 2 x rows
+  /// sphere: the rows cover cos(theta) in [cosThetaMin, 1] and everything below is one extra
+  /// cell. -1 is Nori's test; e.g. 0.99 resolves a Beckmann lobe of alpha 0.05, which the
+  /// default grid sees as a single row.
+  double cosThetaMin = -1;
   int planeResolution = 10;     ///< plane: bins per axis of the rectangle
   uint64_t sampleCount = 1'000'000;
   double minExpFrequency = 5;      ///< cells expected below this are pooled
@@ -56,9 +60,11 @@ struct Chi2Result {
   uint64_t sampleCount = 0, rejected = 0;
   uint64_t invalid = 0;     ///< NaN/Inf, non-unit directions or points outside the bounds
   double pdfMass = 0;       ///< sum of expected counts / sampleCount (1 for a normalised pdf)
-  /// Row-major tables, rows x cols. Sphere: row r holds cos(theta) bin r counted from -1,
-  /// column c the phi bin c counted from 0. Plane: row = y bin from y0, column = x bin from x0.
+  /// Row-major tables, rows x cols. Sphere: row r holds cos(theta) bin r counted from
+  /// cosThetaMin, column c the phi bin c counted from 0. Plane: row = y bin from y0, column =
+  /// x bin from x0. With cosThetaMin > -1 one extra entry follows: the cell below cosThetaMin.
   int rows = 0, cols = 0;
+  double cosThetaMin = -1;
   std::vector<double> observed, expected;
   std::string reason;   ///< why it failed other than by the p-value (empty if not)
   std::string summary;  ///< one line: verdict, statistic, dof, p, threshold
@@ -71,8 +77,8 @@ Chi2Result Chi2TestSphere(const SphereSampler& sampler, const SpherePdf& pdf,
 Chi2Result Chi2TestPlane(const PlaneSampler& sampler, const PlanePdf& pdf, PlaneBounds bounds,
                          const Chi2Options& options = {});
 
-/// The statistical part alone, on given tables (rows x cols, row-major): pooling, statistic,
-/// p-value and verdict. Cells expected at 0 that hold more than sampleCount * 1e-5 samples fail
+/// The statistical part alone, on given tables (rows x cols, row-major, optionally followed by
+/// extra cells outside the grid): pooling, statistic, p-value and verdict. Cells expected at 0 that hold more than sampleCount * 1e-5 samples fail
 /// the test (Nori's rule; a few are tolerated for rounding at support boundaries).
 Chi2Result Chi2Evaluate(std::vector<double> observed, std::vector<double> expected, int rows,
                         int cols, uint64_t sampleCount, const Chi2Options& options = {});

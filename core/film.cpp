@@ -26,6 +26,16 @@ constexpr float kMaxRadius = 64.0f;
 constexpr int32_t kSkipped = -1;   // out of reach of every stored pixel: no contribution
 constexpr int32_t kRejected = -2;  // invalid sample: counted
 
+// ceil and floor for values well inside int range; std::ceil is a libm call on baseline x86-64.
+inline int CeilToInt(float v) {
+  const int t = static_cast<int>(v);
+  return t < v ? t + 1 : t;
+}
+inline int FloorToInt(float v) {
+  const int t = static_cast<int>(v);
+  return t > v ? t - 1 : t;
+}
+
 // True for a usable radiance component: not NaN, not negative, not infinite.
 inline bool ValidComponent(float v) { return v >= 0.0f && v <= FLT_MAX; }
 
@@ -36,7 +46,12 @@ Film::Film(int width, int height, const FilterDesc& filter, FilmPrecision precis
 
 Film::Film(int fullWidth, int fullHeight, const CropWindow& crop, const FilterDesc& filter,
            FilmPrecision precision)
-    : fullWidth_(fullWidth), fullHeight_(fullHeight), crop_(crop), filter_(filter), precision_(precision) {
+    : fullWidth_(fullWidth),
+      fullHeight_(fullHeight),
+      crop_(crop),
+      filter_(filter),
+      evalFilter_(filter),
+      precision_(precision) {
   if (fullWidth <= 0 || fullHeight <= 0)
     throw Error(fmt::format("film size must be positive (got {}x{})", fullWidth, fullHeight));
   if (crop.x0 < 0 || crop.y0 < 0 || crop.x1 > fullWidth || crop.y1 > fullHeight || crop.x0 >= crop.x1 ||
@@ -60,10 +75,10 @@ Film::Footprint Film::FootprintOf(float px, float py) const {
       py < crop_.y0 + 0.5f - radius_ || py > crop_.y1 - 0.5f + radius_)
     return {0, -1, 0, -1};
   // Centre c = idx + 0.5 is within the radius iff ceil(p - 0.5 - r) <= idx <= floor(p - 0.5 + r).
-  return {std::max(static_cast<int>(std::ceil(px - 0.5f - radius_)), crop_.x0),
-          std::min(static_cast<int>(std::floor(px - 0.5f + radius_)), crop_.x1 - 1),
-          std::max(static_cast<int>(std::ceil(py - 0.5f - radius_)), crop_.y0),
-          std::min(static_cast<int>(std::floor(py - 0.5f + radius_)), crop_.y1 - 1)};
+  return {std::max(CeilToInt(px - 0.5f - radius_), crop_.x0),
+          std::min(FloorToInt(px - 0.5f + radius_), crop_.x1 - 1),
+          std::max(CeilToInt(py - 0.5f - radius_), crop_.y0),
+          std::min(FloorToInt(py - 0.5f + radius_), crop_.y1 - 1)};
 }
 
 size_t Film::BucketByBand(const Batch& batch, size_t n) {
@@ -128,8 +143,8 @@ void Film::SplatBand(T* sums, const Batch& batch, int band) const {
     Footprint fp = FootprintOf(px, py);
     fp.y0 = std::max(fp.y0, bandY0);
     fp.y1 = std::min(fp.y1, bandY1);
-    for (int ix = fp.x0; ix <= fp.x1; ++ix) wx[ix - fp.x0] = EvalFilter(filter_, (ix + 0.5f) - px);
-    for (int iy = fp.y0; iy <= fp.y1; ++iy) wy[iy - fp.y0] = EvalFilter(filter_, (iy + 0.5f) - py);
+    for (int ix = fp.x0; ix <= fp.x1; ++ix) wx[ix - fp.x0] = evalFilter_((ix + 0.5f) - px);
+    for (int iy = fp.y0; iy <= fp.y1; ++iy) wy[iy - fp.y0] = evalFilter_((iy + 0.5f) - py);
 
     const T r = batch.r[i], g = batch.g[i], b = batch.b[i];
     for (int iy = fp.y0; iy <= fp.y1; ++iy) {

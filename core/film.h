@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/filter.h"
 #include "core/image.h"
 #include "core/vec.h"
 #include "scene/scene_desc.h"
@@ -115,6 +116,7 @@ class Film {
   int fullWidth_, fullHeight_;
   CropWindow crop_;
   FilterDesc filter_;
+  FilterEvaluator evalFilter_;
   FilmPrecision precision_;
   float radius_;
   int bandHeight_;

@@ -8,21 +8,26 @@
 
 namespace wf {
 
-float EvalFilter(const FilterDesc& filter, float x) {
-  const float r = filter.radius;
+FilterEvaluator::FilterEvaluator(const FilterDesc& filter) : filter_(filter) {
+  if (filter.type == FilterType::kGaussian) {
+    gaussAlpha_ = -1.0f / (2.0f * filter.stddev * filter.stddev);
+    gaussOffset_ = std::exp(gaussAlpha_ * filter.radius * filter.radius);
+  }
+}
+
+float FilterEvaluator::operator()(float x) const {
+  const float r = filter_.radius;
   const float ax = std::fabs(x);
   if (!(ax <= r)) return 0.0f;  // also rejects NaN offsets
-  switch (filter.type) {
-    case FilterType::kGaussian: {
+  switch (filter_.type) {
+    case FilterType::kGaussian:
       // Shifted down by the value at the radius so the weight falls continuously to 0 there.
-      const float alpha = -1.0f / (2.0f * filter.stddev * filter.stddev);
-      return std::fmax(0.0f, std::exp(alpha * x * x) - std::exp(alpha * r * r));
-    }
+      return std::fmax(0.0f, std::exp(gaussAlpha_ * x * x) - gaussOffset_);
     case FilterType::kMitchell: {
       // Nori maps the radius onto the cubic's native support [0, 2].
       const float t = std::fabs(2.0f * x / r);
       const float t2 = t * t, t3 = t2 * t;
-      const float B = filter.B, C = filter.C;
+      const float B = filter_.B, C = filter_.C;
       if (t < 1.0f)
         return (1.0f / 6.0f) * ((12 - 9 * B - 6 * C) * t3 + (-18 + 12 * B + 6 * C) * t2 + (6 - 2 * B));
       if (t < 2.0f)
@@ -37,6 +42,8 @@ float EvalFilter(const FilterDesc& filter, float x) {
   }
   return 0.0f;
 }
+
+float EvalFilter(const FilterDesc& filter, float x) { return FilterEvaluator(filter)(x); }
 
 float FilterRadius(const FilterDesc& filter) { return filter.radius; }
 

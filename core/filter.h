@@ -16,6 +16,20 @@ namespace wf {
 ///  - box:      1 for |x| <= r.
 float EvalFilter(const FilterDesc& filter, float x);
 
+/// A filter with its per-filter constants computed once, for evaluating many offsets (the film
+/// evaluates one per pixel row and column of every splat). (*this)(x) == EvalFilter(filter, x)
+/// bitwise, since EvalFilter is implemented with it.
+class FilterEvaluator {
+ public:
+  explicit FilterEvaluator(const FilterDesc& filter);
+  float operator()(float x) const;
+
+ private:
+  FilterDesc filter_;
+  float gaussAlpha_ = 0;   // -1 / (2 stddev^2)
+  float gaussOffset_ = 0;  // exp(alpha r^2): the unshifted gaussian at the radius
+};
+
 /// Radius of the filter's support in pixels (the film splats onto pixel centres within it).
 float FilterRadius(const FilterDesc& filter);
 

@@ -95,35 +95,35 @@ CameraDesc SceneBuilder::BuildCamera(XmlObject& obj) {
 
 void SceneBuilder::AddMesh(XmlObject& obj, SceneDesc& scene) {
   const MeshProperties props = MakeMeshProperties(obj);
-  const int meshIndex = int(scene.meshes.size());
   MeshDesc mesh;
   mesh.where = obj.where;
-  LoadMeshFile(props, mesh, scene.warnings);
 
-  const XmlObject *bsdf = nullptr, *emitter = nullptr;
+  // The children first: their errors need no file I/O.
+  const XmlObject *bsdfObj = nullptr, *emitterObj = nullptr;
+  BsdfDesc bsdf;  // Nori gives every mesh without a BSDF a default diffuse one
+  bsdf.where = obj.where;
+  EmitterDesc emitter;
   for (XmlObject& child : obj.children) {
     if (child.tag == ObjectTag::kBsdf) {
-      CheckSingle(bsdf, child, "a mesh");
-      mesh.bsdf = int(scene.bsdfs.size());
-      scene.bsdfs.push_back(MakeBsdf(child));
+      CheckSingle(bsdfObj, child, "a mesh");
+      bsdf = MakeBsdf(child);
     } else {  // xml_tree admits only <bsdf> and <emitter> here
-      CheckSingle(emitter, child, "a mesh");
-      EmitterDesc e = MakeEmitter(child);
-      if (e.type != EmitterType::kArea)
+      CheckSingle(emitterObj, child, "a mesh");
+      emitter = MakeEmitter(child);
+      if (emitter.type != EmitterType::kArea)
         Fail(child.where, "a " + child.type + " emitter cannot be inside a <mesh>; put it directly in <scene>");
-      if (!(mesh.surfaceArea > 0))
-        Fail(child.where, "area emitter on mesh '" + props.filename + "', which has zero surface area");
-      e.mesh = meshIndex;
-      mesh.emitter = int(scene.emitters.size());
-      scene.emitters.push_back(e);
     }
   }
-  if (!bsdf) {
-    // Nori gives every mesh without a BSDF a default diffuse one.
-    BsdfDesc defaultBsdf;
-    defaultBsdf.where = obj.where;
-    mesh.bsdf = int(scene.bsdfs.size());
-    scene.bsdfs.push_back(defaultBsdf);
+
+  LoadMeshFile(props, mesh, scene.warnings);
+  mesh.bsdf = int(scene.bsdfs.size());
+  scene.bsdfs.push_back(bsdf);
+  if (emitterObj) {
+    if (!(mesh.surfaceArea > 0))
+      Fail(emitterObj->where, "area emitter on mesh '" + props.filename + "', which has zero surface area");
+    emitter.mesh = int(scene.meshes.size());
+    mesh.emitter = int(scene.emitters.size());
+    scene.emitters.push_back(emitter);
   }
   scene.meshes.push_back(std::move(mesh));
 }

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <initializer_list>
 #include <optional>
+#include <string_view>
 
 #include "core/error.h"
 #include "scene/xml_values.h"
@@ -103,8 +104,15 @@ class TreeParser {
   }
 
   void CheckNotText(pugi::xml_node n, const std::string& inside) const {
-    if ((n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) && !IsBlank(n.value()))
-      Fail(At(n.offset_debug()), fmt::format("unexpected text '{}' in {}", n.value(), inside));
+    if ((n.type() != pugi::node_pcdata && n.type() != pugi::node_cdata) || IsBlank(n.value())) return;
+    // Point at the first word, and quote the text on one line.
+    std::string_view text = n.value();
+    const size_t lead = text.find_first_not_of(" \t\r\n");
+    text = text.substr(lead, text.find_last_not_of(" \t\r\n") + 1 - lead);
+    std::string oneLine(text.substr(0, 40));
+    std::replace_if(oneLine.begin(), oneLine.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+    Fail(At(n.offset_debug() + ptrdiff_t(lead)),
+         fmt::format("unexpected text '{}{}' in {}", oneLine, text.size() > 40 ? "..." : "", inside));
   }
 
   /// Every attribute must be one of `names`, each exactly once (all of them are required).

@@ -15,7 +15,7 @@ namespace wf {
 namespace {
 
 // Chi-square tests below that are expected to pass share one Sidak-corrected level.
-constexpr int kPassingTests = 4;
+constexpr int kPassingTests = 3;
 
 Chi2Options Options(uint64_t seed, uint64_t samples = 200'000) {
   Chi2Options o;
@@ -64,6 +64,16 @@ TEST(Chi2Sphere, RejectsAWrongPdf) {
       },
       [](const Vec3& m) { return SquareToBeckmannPdf(m, 0.33f); }, o);
   EXPECT_FALSE(c.pass) << c.summary;
+  // For a narrow lobe only the zoomed grid sees the same 10% error.
+  o.cosThetaMin = 0.99;
+  const Chi2Result d = Chi2TestSphere(
+      [](SequenceRng& rng, Vec3& v) {
+        v = SquareToBeckmann({rng.Next(), rng.Next()}, 0.05f);
+        return true;
+      },
+      [](const Vec3& m) { return SquareToBeckmannPdf(m, 0.055f); }, o);
+  EXPECT_FALSE(d.pass) << d.summary;
+  EXPECT_EQ(d.observed.size(), size_t(d.rows * d.cols + 1));
 }
 
 TEST(Chi2Sphere, RejectedSamplesAreNotCounted) {

@@ -6,6 +6,7 @@
 #include <hwy/targets.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,7 +20,7 @@ namespace wf {
 namespace {
 
 // All chi-square tests of this file share one Sidak-corrected significance level.
-constexpr int kChi2TestCount = 12;  // 11 warps of AllWarps() + discrete strips
+constexpr int kChi2TestCount = 14;  // 13 of Chi2Cases() + discrete strips
 constexpr float kOneMinusEps = 0x1.fffffep-1f;
 
 /// One warp as the tests see it: planar warps return z = 0.
@@ -31,6 +32,7 @@ struct WarpCase {
   std::function<Vec3(Vec2)> sample;
   std::function<float(Vec3)> pdf;
   PlaneBounds bounds;  // planar only
+  double cosThetaMin = -1;  // chi-square grid zoom for peaked lobes
 };
 
 std::vector<WarpCase> AllWarps() {
@@ -64,6 +66,19 @@ std::vector<WarpCase> AllWarps() {
   return cases;
 }
 
+// Nori's grid sees a Beckmann lobe of alpha <= 0.1 as one row of cells, which checks little
+// more than phi; the zoomed grids also test the shape of the lobe in theta.
+std::vector<WarpCase> Chi2Cases() {
+  std::vector<WarpCase> cases = AllWarps();
+  for (auto [alpha, cosMin] : {std::pair{0.05f, 0.99}, std::pair{0.1f, 0.95}}) {
+    const std::string name = "beckmann_" + std::to_string(int(std::lround(alpha * 100))) + "_zoom";
+    cases.push_back({name, WarpType::kBeckmann, alpha, false,
+                     [alpha](Vec2 u) { return SquareToBeckmann(u, alpha); },
+                     [alpha](Vec3 m) { return SquareToBeckmannPdf(m, alpha); }, {}, cosMin});
+  }
+  return cases;
+}
+
 Chi2Options TestOptions(uint64_t seed) {
   Chi2Options o;
   o.testCount = kChi2TestCount;
@@ -91,13 +106,18 @@ TEST_P(WarpChi2, MatchesItsPdf) {
           v = w.sample({rng.Next(), rng.Next()});
           return true;
         },
-        w.pdf, TestOptions(seed));
+        w.pdf, [&] {
+          Chi2Options o = TestOptions(seed);
+          o.cosThetaMin = w.cosThetaMin;
+          return o;
+        }());
   }
+  std::printf("%s: %s\n", w.name.c_str(), r.summary.c_str());  // p-values in the test log
   EXPECT_TRUE(r.pass) << w.name << ": " << r.summary;
   EXPECT_NEAR(r.pdfMass, 1.0, 1e-4) << w.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllWarps, WarpChi2, testing::ValuesIn(AllWarps()),
+INSTANTIATE_TEST_SUITE_P(AllWarps, WarpChi2, testing::ValuesIn(Chi2Cases()),
                          [](const auto& info) { return info.param.name; });
 
 TEST(WarpChi2, DiscreteStripsWithSampleReuse) {
@@ -166,7 +186,11 @@ void ExpectInDomain(const WarpCase& w, Vec3 v, Vec2 u) {
                          std::to_string(u.x) + ", " + std::to_string(u.y) + ")";
   ASSERT_TRUE(IsFinite(v)) << at;
   const float p = w.pdf(v);
-  EXPECT_TRUE(std::isfinite(p) && p > 0) << at << " pdf=" << p;
+  // The tent's density really is 0 on its border, where u = 0 puts a sample; elsewhere a
+  // sampled point must have a positive density (estimators divide by it).
+  const bool tentBorder =
+      w.type == WarpType::kTent && (std::fabs(v.x) == 1 || std::fabs(v.y) == 1);
+  EXPECT_TRUE(std::isfinite(p) && (p > 0 || (tentBorder && p == 0))) << at << " pdf=" << p;
   const float slack = 1e-6f;
   switch (w.type) {
     case WarpType::kSquare: EXPECT_TRUE(v.x >= 0 && v.x < 1 && v.y >= 0 && v.y < 1) << at; break;
@@ -177,7 +201,9 @@ void ExpectInDomain(const WarpCase& w, Vec3 v, Vec2 u) {
       break;
     default:
       EXPECT_NEAR(Length(v), 1.0f, 1e-5f) << at;
-      if (w.type != WarpType::kSphere) EXPECT_GE(v.z, 0.0f) << at;
+      if (w.type != WarpType::kSphere) {
+        EXPECT_GE(v.z, 0.0f) << at;
+      }
   }
 }
 
@@ -200,7 +226,9 @@ TEST(WarpHardCases, PdfOutsideSupportIsZeroNotNan) {
     for (Vec3 m : grazing) {
       const float p = SquareToBeckmannPdf(m, alpha);
       EXPECT_TRUE(std::isfinite(p) && p >= 0) << alpha << " " << m.z << " -> " << p;
-      if (m.z <= 1e-4f && alpha <= 1.0f) EXPECT_EQ(p, 0.0f) << alpha << " " << m.z;
+      if (m.z <= 1e-4f && alpha <= 1.0f) {
+        EXPECT_EQ(p, 0.0f) << alpha << " " << m.z;
+      }
     }
   // The peak: D(0) cos(0) = 1 / (pi alpha^2), finite even for alpha = 1e-4.
   EXPECT_NEAR(SquareToBeckmannPdf({0, 0, 1}, 1e-4f) * 1e-8 * M_PI, 1.0, 1e-5);
@@ -213,9 +241,10 @@ TEST(WarpHardCases, PdfOutsideSupportIsZeroNotNan) {
 }
 
 // SIMD batch against the scalar one-lane API on every target Highway compiled and this CPU
-// runs. FMA contraction and different polynomial rounding make bitwise equality impossible;
-// 2e-6 relative covers a few ulp, and the Beckmann pdf gets 2e-5 because exp amplifies the
-// relative error of its exponent (|exponent| <= 17 for samples) by that factor.
+// runs. Targets with FMA round differently, so bitwise equality is impossible: directions may
+// differ by an ulp or two (1e-6), and the Beckmann pdf by 1e-5 relative because exp amplifies
+// the relative error of its exponent (|exponent| <= 17 for samples) by that factor (measured:
+// 1.2e-7 and 2.4e-6 on AVX3).
 TEST(WarpSimd, BatchMatchesScalarOnEveryTarget) {
   std::vector<float> u1, u2;
   SequenceRng rng(7);
@@ -235,13 +264,13 @@ TEST(WarpSimd, BatchMatchesScalarOnEveryTarget) {
     EXPECT_EQ(WarpBatchTarget(), target) << hwy::TargetName(target);
     for (const WarpCase& w : cases) {
       WarpBatch(w.type, u1.data(), u2.data(), x.data(), y.data(), z.data(), pdf.data(), n, w.param);
-      const float pdfTol = w.type == WarpType::kBeckmann ? 2e-5f : 2e-6f;
+      const float pdfTol = w.type == WarpType::kBeckmann ? 1e-5f : 1e-6f;
       int failures = 0;
       for (size_t i = 0; i < n && failures < 5; ++i) {
         const Vec3 s = w.sample({u1[i], u2[i]});
         const float p = w.pdf(s);
-        const bool ok = std::fabs(x[i] - s.x) <= 2e-6f && std::fabs(y[i] - s.y) <= 2e-6f &&
-                        std::fabs(z[i] - s.z) <= 2e-6f &&
+        const bool ok = std::fabs(x[i] - s.x) <= 1e-6f && std::fabs(y[i] - s.y) <= 1e-6f &&
+                        std::fabs(z[i] - s.z) <= 1e-6f &&
                         std::fabs(pdf[i] - p) <= pdfTol * std::max(1.0f, p);
         if (!ok) {
           ++failures;

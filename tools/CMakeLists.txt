@@ -4,3 +4,7 @@ target_link_libraries(tool_support PUBLIC core PRIVATE project_warnings)
 
 add_executable(render render.cpp)
 target_link_libraries(render PRIVATE kernels tool_support CLI11::CLI11 TBB::tbb fmt::fmt project_warnings)
+
+add_executable(bench bench.cpp bench_queues.cpp)
+target_link_libraries(bench PRIVATE kernels benchmark::benchmark TBB::tbb project_warnings)
+target_compile_definitions(bench PRIVATE NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")

@@ -1,0 +1,142 @@
+// Whole renders through the wavefront engine: determinism across threads and wavefront sizes,
+// Nori's bunny normals against Nori's reference, the pa1-pa3 scenes.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "core/error.h"
+#include "core/image.h"
+#include "kernels/renderer.h"
+#include "scene/scene_loader.h"
+#include "tests/test_paths.h"
+
+namespace wf {
+namespace {
+
+RenderResult RenderWith(const SceneDesc& scene, int threads, size_t wavefront, int res, int spp) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  RenderSettings s;
+  s.width = s.height = res;
+  s.spp = spp;
+  s.wavefrontSize = wavefront;
+  s.seed = 17;
+  return RenderScene(scene, s);
+}
+
+bool BitwiseEqual(const Image& a, const Image& b) {
+  return a.Width() == b.Width() && a.Height() == b.Height() &&
+         std::memcmp(a.Data(), b.Data(), a.PixelCount() * 3 * sizeof(float)) == 0;
+}
+
+SceneDesc CornellBox(const std::string& integrator) {
+  SceneDesc s = LoadScene(test::DataDir() + "/scenes/cbox/cbox.xml");
+  s.integrator.type = integrator;
+  return s;
+}
+
+// The image must not depend on how the work is cut: thread count, or wavefront size (which
+// changes which samples share a queue and the order of kernel chunks).
+TEST(Render, BitwiseIdenticalForAnyThreadCountAndWavefrontSize) {
+  for (const char* integrator : {"normals", "ao", "simple"}) {
+    SCOPED_TRACE(integrator);
+    const SceneDesc scene = CornellBox(integrator);
+    const RenderResult ref = RenderWith(scene, 1, 1 << 18, 48, 6);
+    EXPECT_GT(ref.closestRays, 0u);
+    EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 1 << 18, 48, 6).image));
+    EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 1000, 48, 6).image));
+    EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 1, 4096 + 7, 48, 6).image));
+  }
+}
+
+TEST(Render, SeedChangesTheNoiseNotTheMean) {
+  const SceneDesc scene = CornellBox("ao");
+  RenderSettings s;
+  s.width = s.height = 32;
+  s.spp = 16;
+  s.seed = 1;
+  const Image a = RenderScene(scene, s).image;
+  s.seed = 2;
+  const Image b = RenderScene(scene, s).image;
+  EXPECT_FALSE(BitwiseEqual(a, b));
+  double ma = 0, mb = 0;
+  for (size_t i = 0; i < a.PixelCount() * 3; ++i) {
+    ma += a.Data()[i];
+    mb += b.Data()[i];
+  }
+  EXPECT_NEAR(ma / mb, 1.0, 0.02);
+}
+
+TEST(Render, AmbientOcclusionIsOneOnAnOpenFloorAndFinite) {
+  // AO is a visibility fraction: every pixel lies in [0, 1], and no sample is rejected.
+  const RenderResult r = RenderWith(CornellBox("ao"), 2, 1 << 18, 32, 8);
+  EXPECT_EQ(r.rejectedSamples, 0u);
+  for (size_t i = 0; i < r.image.PixelCount() * 3; ++i) {
+    EXPECT_GE(r.image.Data()[i], 0.0f);
+    EXPECT_LE(r.image.Data()[i], 1.0f + 1e-6f);
+  }
+}
+
+TEST(Render, UnimplementedIntegratorIsAClearError) {
+  SceneDesc scene = CornellBox("path_mis");
+  try {
+    RenderScene(scene, {});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("path_mis"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cbox.xml:"), std::string::npos) << e.what();
+  }
+}
+
+// Nori's pa1 bunny (normals, 1 spp) against Nori's own rendering. Edge pixels differ with the
+// sampler's random jitter; interior pixels must not.
+TEST(Render, BunnyNormalsMatchNoriReference) {
+  WF_REQUIRE_NORI();
+  const SceneDesc scene = LoadScene(test::NoriDir() + "/scenes/pa1/bunny.xml");
+  const RenderResult r = RenderScene(scene, {});
+  const Image ref = ReadImage(test::NoriDir() + "/references/bunny.exr");
+  ASSERT_EQ(r.image.Width(), ref.Width());
+  ASSERT_EQ(r.image.Height(), ref.Height());
+  const int w = ref.Width(), h = ref.Height();
+  double mad = 0;
+  for (size_t i = 0; i < ref.PixelCount() * 3; ++i) mad += std::fabs(r.image.Data()[i] - ref.Data()[i]);
+  mad /= double(ref.PixelCount() * 3);
+  EXPECT_LT(mad, 0.01);
+  // 8x8 box-filtered difference: sampling noise at edges averages out.
+  double madBlur = 0;
+  int blocks = 0;
+  for (int by = 0; by + 8 <= h; by += 8)
+    for (int bx = 0; bx + 8 <= w; bx += 8) {
+      for (int c = 0; c < 3; ++c) {
+        double d = 0;
+        for (int y = by; y < by + 8; ++y)
+          for (int x = bx; x < bx + 8; ++x) d += r.image.At(x, y)[c] - ref.At(x, y)[c];
+        madBlur += std::fabs(d / 64);
+      }
+      ++blocks;
+    }
+  madBlur /= 3.0 * blocks;
+  EXPECT_LT(madBlur, 0.002);
+  RecordProperty("mean_abs_diff", std::to_string(mad));
+  RecordProperty("mean_abs_diff_8x8", std::to_string(madBlur));
+  std::printf("bunny: mean |diff| %.5f, after 8x8 box filter %.5f\n", mad, madBlur);
+}
+
+// pa2/pa3 need ajax.obj, which was never published: they must fail by naming the mesh.
+TEST(Render, AjaxScenesNameTheMissingMesh) {
+  WF_REQUIRE_NORI();
+  for (const char* f : {"pa2/ajax-normals.xml", "pa3/ajax-ao.xml", "pa3/ajax-simple.xml"}) {
+    try {
+      LoadScene(test::NoriDir() + "/scenes/" + f);
+      FAIL() << f << " loaded although ajax.obj is missing";
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("ajax.obj"), std::string::npos) << m;
+      EXPECT_NE(m.find(std::string(f).substr(4)), std::string::npos) << m;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wf
