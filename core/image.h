@@ -54,7 +54,8 @@ class Image {
   std::vector<float> data_;
 };
 
-/// Reads an .exr (R,G,B channels, or Y as grey; half, float or uint; alpha ignored) or a .png
+/// Reads an .exr (R,G,B channels, or Y as grey; half, float or uint; alpha ignored; the image is
+/// the data window, first part only) or a .png
 /// (8/16-bit grey, grey+alpha, RGB, RGBA or palette; sRGB decoded to linear, alpha ignored).
 /// The format is chosen by the extension, case-insensitively. Throws wf::Error naming the path
 /// and the reason (missing, corrupt, unsupported).

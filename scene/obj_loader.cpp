@@ -29,11 +29,16 @@ struct VertexKeyHash {
   }
 };
 
-/// Splits tinyobjloader's multi-line warning text into single lines.
+/// Splits tinyobjloader's multi-line warning text into single lines. "usemtl of an unknown
+/// material" is dropped: we skip mtllib on purpose, so every usemtl would warn.
 void AddWarnings(const std::string& text, std::vector<std::string>& warnings) {
   std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);)
-    if (!line.empty()) warnings.push_back(line);
+  for (std::string line; std::getline(lines, line);) {
+    const bool unknownMaterial =
+        line.rfind("material [", 0) == 0 && line.find("not found in .mtl") != std::string::npos;
+    // "." alone: tinyobjloader writes "Degenerated face found\n." (sic).
+    if (!line.empty() && line != "." && !unknownMaterial) warnings.push_back(line);
+  }
 }
 
 /// Reads the file with tinyobjloader, from a stream we opened ourselves so that a missing

@@ -18,13 +18,18 @@ std::vector<std::string> PluginNames(ObjectTag tag);
 
 // Each Make* reads one object of the matching tag; an unknown `type` is an error naming the
 // known ones, and so is any property the plugin does not read. Child objects are not looked at.
+
+/// A <bsdf>: diffuse, mirror, dielectric, microfacet, roughdielectric.
 BsdfDesc MakeBsdf(XmlObject& obj);
-/// Area or point emitter; `mesh` is left at -1 for the caller to fill.
+/// An <emitter>: area or point; `mesh` is left at -1 for the caller to fill.
 EmitterDesc MakeEmitter(XmlObject& obj);
+/// An <rfilter>: gaussian, mitchell, tent, box, with each type's default radius.
 FilterDesc MakeFilter(XmlObject& obj);
+/// An <integrator>: normals, ao, simple, whitted, direct_*, path_* (maxDepth on path_* only).
 IntegratorDesc MakeIntegrator(XmlObject& obj);
+/// A <sampler>: independent.
 SamplerDesc MakeSampler(XmlObject& obj);
-/// Camera parameters; the filter is a child object, set by the caller.
+/// A <camera>: perspective. The filter is a child object, set by the caller.
 CameraDesc MakeCamera(XmlObject& obj);
 
 /// The properties of a <mesh>: the file name as written and the object-to-world transform.
@@ -33,6 +38,7 @@ struct MeshProperties {
   SourceLocation filenameWhere;  ///< of the filename property, for file errors
   Transform toWorld;
 };
+/// A <mesh>: obj. Reads filename and toWorld; the file itself is loaded by the caller.
 MeshProperties MakeMeshProperties(XmlObject& obj);
 
 /// Test parameters of a <test> (ttest or chi2test); bsdfs and scenes are left to the caller.

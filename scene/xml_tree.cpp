@@ -82,6 +82,7 @@ class TreeParser {
       if (root) Fail(At(n), fmt::format("more than one root element (<{}> and <{}>)", root.name(), n.name()));
       root = n;
     }
+    if (!root) Fail(At(0), "the document has no root element");
     const std::optional<ObjectTag> tag = AsObjectTag(root.name());
     if (!tag || (*tag != ObjectTag::kScene && *tag != ObjectTag::kTest))
       Fail(At(root), fmt::format("the root element must be <scene> or <test>, found <{}>", root.name()));

@@ -1,10 +1,9 @@
 #include "scene/xml_values.h"
 
 #include <cctype>
-#include <cerrno>
-#include <climits>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -25,41 +24,45 @@ std::string_view Trim(std::string_view s) {
   throw Error(where.ToString() + ": " + message);
 }
 
+/// The token without surrounding whitespace and without one leading '+', which from_chars
+/// does not take but strtod (Nori) does.
+std::string_view NumberToken(std::string_view text) {
+  std::string_view t = Trim(text);
+  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') t.remove_prefix(1);
+  return t;
+}
+
 }  // namespace
 
 double ParseDouble(std::string_view text, const SourceLocation& where) {
-  // strtod needs a terminated string; the copy also stops it reading past the token.
-  const std::string token(Trim(text));
+  // from_chars, not strtod: it ignores the C locale, so "0.5" parses under a decimal-comma locale.
+  const std::string_view token = NumberToken(text);
   if (token.empty()) Fail(where, fmt::format("expected a number, got '{}'", text));
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(token.c_str(), &end);
-  if (end != token.c_str() + token.size())
-    Fail(where, fmt::format("cannot parse '{}' as a number", token));
-  // Overflow gives HUGE_VAL; underflow to a tiny finite value is harmless and accepted.
-  if (!std::isfinite(v) || (errno == ERANGE && std::fabs(v) > 1.0))
-    Fail(where, fmt::format("'{}' is not a finite number", token));
+  double v = 0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
+  if (ec == std::errc::invalid_argument || end != token.data() + token.size())
+    Fail(where, fmt::format("cannot parse '{}' as a number", Trim(text)));
+  if (ec == std::errc::result_out_of_range || !std::isfinite(v))
+    Fail(where, fmt::format("'{}' is not a finite number", Trim(text)));
   return v;
 }
 
 float ParseFloat(std::string_view text, const SourceLocation& where) {
   const double v = ParseDouble(text, where);
-  // A double that overflows float would turn into inf only after the check above.
-  if (std::fabs(v) > double(3.4028234663852886e38))
+  // Finite as a double but infinite as a float.
+  if (std::fabs(v) > double(std::numeric_limits<float>::max()))
     Fail(where, fmt::format("'{}' is not a finite number (float overflow)", Trim(text)));
   return float(v);
 }
 
 int ParseInteger(std::string_view text, const SourceLocation& where) {
-  const std::string token(Trim(text));
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(token.c_str(), &end, 10);
-  if (token.empty() || end != token.c_str() + token.size())
-    Fail(where, fmt::format("cannot parse '{}' as an integer", token));
-  if (errno == ERANGE || v < INT_MIN || v > INT_MAX)
-    Fail(where, fmt::format("integer '{}' is out of range", token));
-  return int(v);
+  const std::string_view token = NumberToken(text);
+  int v = 0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v, 10);
+  if (token.empty() || ec == std::errc::invalid_argument || end != token.data() + token.size())
+    Fail(where, fmt::format("cannot parse '{}' as an integer", Trim(text)));
+  if (ec == std::errc::result_out_of_range) Fail(where, fmt::format("integer '{}' is out of range", Trim(text)));
+  return v;
 }
 
 bool ParseBoolean(std::string_view text, const SourceLocation& where) {

@@ -185,6 +185,7 @@ TEST(SharedScenes, CornellBoxValues) {
   EXPECT_EQ(s.meshes[5].emitter, 0);
   EXPECT_EQ(s.meshes[0].emitter, -1);
   EXPECT_EQ(s.emitters[0].where.ToString(), s.file + ":60:3");
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];  // usemtl without mtllib is not worth a warning
 }
 
 TEST(SharedScenes, TtestMicrofacet) {
@@ -328,26 +329,42 @@ TEST(Errors, MissingRequired) {
   ExpectErrorAt(xml, "<integrator", {"requires", "'energy'"});
 }
 
-TEST(Errors, UnparseableNumbers) {
-  std::string xml = Scene("", "    <float name=\"fov\" value=\"1.5x\"/>\n");
-  ExpectErrorAt(xml, "value=\"1.5x\"", {"cannot parse '1.5x'"});
-  xml = Scene("", "    <float name=\"fov\" value=\"nan\"/>\n");
+TEST(Errors, UnparseableNumber) {
+  const std::string xml = Scene("", "    <float name=\"fov\" value=\"1.5x\"/>\n");
+  ExpectErrorAt(xml, "value=\"1.5x\"", {"cannot parse '1.5x' as a number"});
+}
+
+TEST(Errors, NonFiniteNumber) {
+  std::string xml = Scene("", "    <float name=\"fov\" value=\"nan\"/>\n");
   ExpectErrorAt(xml, "value=\"nan\"", {"'nan' is not a finite number"});
+  xml = Scene("", "    <float name=\"fov\" value=\"-inf\"/>\n");
+  ExpectErrorAt(xml, "value=\"-inf\"", {"'-inf' is not a finite number"});
   xml = Scene("", "    <float name=\"fov\" value=\"1e999\"/>\n");
   ExpectErrorAt(xml, "value=\"1e999\"", {"not a finite number"});
-  xml = Scene("", "    <integer name=\"width\" value=\"3.0\"/>\n");
+}
+
+TEST(Errors, IntegerGivenAsFloat) {
+  const std::string xml = Scene("", "    <integer name=\"width\" value=\"3.0\"/>\n");
   ExpectErrorAt(xml, "value=\"3.0\"", {"cannot parse '3.0' as an integer"});
-  xml = Scene("  <emitter type=\"point\">\n    <point name=\"position\" value=\"1, 2\"/>\n  </emitter>\n");
+}
+
+TEST(Errors, VectorsAndBooleans) {
+  std::string xml = Scene("  <emitter type=\"point\">\n    <point name=\"position\" value=\"1, 2\"/>\n  </emitter>\n");
   ExpectErrorAt(xml, "value=\"1, 2\"", {"expected 3 numbers, got 2"});
   xml = Scene("", "    <boolean name=\"x\" value=\"yes\"/>\n");
   ExpectErrorAt(xml, "value=\"yes\"", {"cannot parse 'yes' as a boolean"});
-  // Accepted forms: exponent, commas and/or spaces.
-  xml = Scene("  <emitter type=\"point\">\n    <point name=\"position\" value=\"1,2 3\"/>\n"
-              "    <color name=\"power\" value=\" 1e-6 , 0.5 0.25 \"/>\n  </emitter>\n");
+}
+
+TEST(Values, AcceptedNumberForms) {
+  // Exponents, a leading '+', commas and/or spaces between components.
+  const std::string xml = Scene("  <emitter type=\"point\">\n    <point name=\"position\" value=\"1,2 3\"/>\n"
+                                "    <color name=\"power\" value=\" 1e-6 , 0.5 0.25 \"/>\n  </emitter>\n");
   const SceneDesc s = ParseScene(xml);
   ASSERT_EQ(s.emitters.size(), 1u);
+  EXPECT_EQ(s.emitters[0].type, EmitterType::kPoint);
   ExpectVec(s.emitters[0].position, {1, 2, 3});
   EXPECT_EQ(s.emitters[0].power, Color3(1e-6f, 0.5f, 0.25f));
+  EXPECT_FLOAT_EQ(ParseScene(Scene("", "<float name=\"fov\" value=\"+1e-6\"/>")).camera.fov, 1e-6f);
 }
 
 TEST(Errors, OutOfRangeValues) {
@@ -517,6 +534,20 @@ TEST(ObjLoader, MeshFileInSceneUsesToWorldAndBaseDir) {
   EXPECT_EQ(s.emitters[0].mesh, 0);
   EXPECT_EQ(s.bsdfs.size(), 1u);  // Nori's default diffuse
   EXPECT_EQ(s.bsdfs[0].type, BsdfType::kDiffuse);
+}
+
+TEST(ObjLoader, WarningsAreCollectedNotPrinted) {
+  TempDir dir;
+  const std::string path = dir.Write("m.obj", kQuadVertices + "f 1 2\nf 1 2 3\n");
+  MeshDesc mesh;
+  std::vector<std::string> warnings;
+  testing::internal::CaptureStdout();
+  LoadObjMesh(path, Transform(), mesh, warnings);
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(mesh.TriangleCount(), 1u);
+  // tinyobjloader drops the two-corner face itself and says so.
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "Degenerated face found");
 }
 
 TEST(ObjLoader, ErrorsAreBareReasons) {

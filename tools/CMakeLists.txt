@@ -8,3 +8,5 @@ target_link_libraries(render PRIVATE kernels tool_support CLI11::CLI11 TBB::tbb 
 add_executable(bench bench.cpp bench_queues.cpp)
 target_link_libraries(bench PRIVATE kernels benchmark::benchmark TBB::tbb project_warnings)
 target_compile_definitions(bench PRIVATE NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")
+add_executable(warptest warptest.cpp warptest_plot.cpp)
+target_link_libraries(warptest PRIVATE core CLI11::CLI11 project_warnings)

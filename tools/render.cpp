@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -29,6 +31,17 @@ void ParseResolution(const std::string& s, int& w, int& h) {
 std::string OutputExrPath(const std::string& scene, const std::string& output) {
   if (!output.empty()) return output;
   return std::filesystem::path(scene).replace_extension(".exr").string();
+}
+
+// Fails before a long render when its images could not be written afterwards.
+void CheckWritableDirectory(const std::string& file) {
+  std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw wf::Error(fmt::format("cannot write '{}': directory '{}' does not exist", file, dir.string()));
+  if (access(dir.c_str(), W_OK) != 0)
+    throw wf::Error(fmt::format("cannot write '{}': directory '{}' is not writable", file, dir.string()));
 }
 
 }  // namespace
@@ -70,12 +83,13 @@ int main(int argc, char** argv) {
         std::printf("%s", wf::DescribeScenePlan(scene).c_str());
         continue;
       }
+      const std::string exr = OutputExrPath(path, output);
+      const std::string png = std::filesystem::path(exr).replace_extension(".png").string();
+      CheckWritableDirectory(exr);
       wf::Progress progress(std::filesystem::path(path).filename().string());
       if (!quiet) settings.progress = [&](uint64_t d, uint64_t t) { progress.Update(d, t); };
       const wf::RenderResult r = wf::RenderScene(scene, settings);
       progress.Finish();
-      const std::string exr = OutputExrPath(path, output);
-      const std::string png = std::filesystem::path(exr).replace_extension(".png").string();
       wf::WriteExr(exr, r.image);
       wf::WritePng(png, r.image);
       const double rays = double(r.closestRays + r.shadowRays);

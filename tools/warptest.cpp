@@ -1,0 +1,266 @@
+// warptest: chi-square test of one sample warp against its pdf, with a PNG of the histograms.
+//
+//   warptest beckmann --param 0.1 --png beckmann.png
+//
+// Prints the verdict line; exit status 0 on PASS, 1 on FAIL, 2 on bad arguments. New warps
+// (and BSDF samplers) are one row of kWarps below.
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/chi2_test.h"
+#include "core/discrete_pdf.h"
+#include "core/error.h"
+#include "core/image.h"
+#include "core/warp.h"
+#include "tools/warptest_plot.h"
+
+namespace wf {
+namespace {
+
+enum class Domain { kPlane, kSphere };
+
+/// One testable warp. Planar warps write z = 0. `param` is the entry's parameter (or unused).
+struct WarpEntry {
+  const char* name;
+  Domain domain;
+  PlaneBounds bounds;          // plane: the rectangle that holds the support
+  bool hasParam;
+  float defaultParam;
+  const char* paramName;       // shown in the title, e.g. "ALPHA"
+  double defaultCosThetaMin;   // sphere: histogram zoom (-1: Nori's full grid)
+  bool (*sample)(SequenceRng& rng, float param, Vec3& out);  // false rejects the sample
+  float (*pdf)(const Vec3& v, float param);
+};
+
+Vec2 Next2(SequenceRng& rng) {
+  const float a = rng.Next();
+  return {a, rng.Next()};
+}
+Vec3 Lift(Vec2 p) { return {p.x, p.y, 0}; }
+// The fixed strip weights of the "discrete" entry: one zero weight, so that its strip must
+// stay empty.
+const DiscretePdf& TestStrips() {
+  static const DiscretePdf strips = [] {
+    DiscretePdf d;
+    for (float w : {1.0f, 3.0f, 0.0f, 2.0f, 4.0f}) d.Append(w);
+    d.Normalize();
+    return d;
+  }();
+  return strips;
+}
+
+const WarpEntry kWarps[] = {
+    {"square", Domain::kPlane, {0, 0, 1, 1}, false, 0, "", -1,
+     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToUniformSquare(Next2(g))), true; },
+     [](const Vec3& v, float) { return SquareToUniformSquarePdf({v.x, v.y}); }},
+    {"tent", Domain::kPlane, {-1, -1, 1, 1}, false, 0, "", -1,
+     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToTent(Next2(g))), true; },
+     [](const Vec3& v, float) { return SquareToTentPdf({v.x, v.y}); }},
+    {"disk", Domain::kPlane, {-1, -1, 1, 1}, false, 0, "", -1,
+     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToUniformDisk(Next2(g))), true; },
+     [](const Vec3& v, float) { return SquareToUniformDiskPdf({v.x, v.y}); }},
+    {"triangle", Domain::kPlane, {0, 0, 1, 1}, false, 0, "", -1,
+     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToUniformTriangle(Next2(g))), true; },
+     [](const Vec3& v, float) { return SquareToUniformTrianglePdf({v.x, v.y}); }},
+    {"discrete", Domain::kPlane, {0, 0, 1, 1}, false, 0, "", -1,
+     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToDiscreteStrips(TestStrips(), Next2(g))), true; },
+     [](const Vec3& v, float) { return SquareToDiscreteStripsPdf(TestStrips(), {v.x, v.y}); }},
+    {"sphere", Domain::kSphere, {}, false, 0, "", -1,
+     [](SequenceRng& g, float, Vec3& v) { return v = SquareToUniformSphere(Next2(g)), true; },
+     [](const Vec3& v, float) { return SquareToUniformSpherePdf(v); }},
+    {"hemisphere", Domain::kSphere, {}, false, 0, "", -1,
+     [](SequenceRng& g, float, Vec3& v) { return v = SquareToUniformHemisphere(Next2(g)), true; },
+     [](const Vec3& v, float) { return SquareToUniformHemispherePdf(v); }},
+    {"cosine_hemisphere", Domain::kSphere, {}, false, 0, "", -1,
+     [](SequenceRng& g, float, Vec3& v) { return v = SquareToCosineHemisphere(Next2(g)), true; },
+     [](const Vec3& v, float) { return SquareToCosineHemispherePdf(v); }},
+    {"beckmann", Domain::kSphere, {}, true, 0.1f, "ALPHA", -1,
+     [](SequenceRng& g, float a, Vec3& v) { return v = SquareToBeckmann(Next2(g), a), true; },
+     [](const Vec3& v, float a) { return SquareToBeckmannPdf(v, a); }},
+};
+
+const WarpEntry* FindWarp(const std::string& name) {
+  for (const WarpEntry& w : kWarps)
+    if (name == w.name) return &w;
+  return nullptr;
+}
+std::string WarpNames() {
+  std::string s;
+  for (const WarpEntry& w : kWarps) s += (s.empty() ? "" : ", ") + std::string(w.name);
+  return s;
+}
+
+// --cos-min auto: the cos(theta) below which a pilot run puts 0.1% of its samples, minus a
+// margin, so that the grid covers the lobe (-1 when the lobe is not narrow).
+double AutoCosThetaMin(const WarpEntry& w, float param, uint64_t seed) {
+  SequenceRng rng(seed ^ 0x5bd1e995u);
+  std::vector<float> z;
+  for (int i = 0; i < 20000; ++i) {
+    Vec3 v;
+    if (w.sample(rng, param, v) && std::isfinite(v.z)) z.push_back(v.z);
+  }
+  if (z.empty()) return -1;
+  std::nth_element(z.begin(), z.begin() + z.size() / 1000, z.end());
+  const double q = z[z.size() / 1000];
+  const double lo = q - 0.1 * (1 - q);
+  return lo < -0.8 ? -1.0 : std::min(lo, 0.999999);
+}
+
+// A note for the reader when Nori's grid puts almost everything into one row of cells.
+std::string ZoomHint(const Chi2Result& r) {
+  std::vector<double> rowSum(size_t(r.rows), 0.0);
+  double total = 0;
+  for (int row = 0; row < r.rows; ++row)
+    for (int col = 0; col < r.cols; ++col) rowSum[size_t(row)] += r.observed[size_t(row) * r.cols + col];
+  for (double v : rowSum) total += v;
+  const double top = rowSum.empty() ? 0 : *std::max_element(rowSum.begin(), rowSum.end());
+  if (r.rows < 2 || !(total > 0) || top < 0.9 * total) return "";
+  return fmt::format("hint: {:.1f}% of the samples fall into one cos(theta) row; --cos-min auto zooms in",
+                     100 * top / total);
+}
+
+std::string Upper(std::string s) {
+  for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+int Run(int argc, char** argv) {
+  CLI::App app{"Chi-square test of a sample warp against its pdf; optional PNG of the histograms"};
+  std::string warpName, pngPath, scaleName = "linear";
+  float param = NAN;
+  uint64_t samples = 1'000'000, seed = 1;
+  int resolution = 0, pointCount = 4000;
+  std::string cosMinText;
+  app.add_option("warp", warpName, "one of: " + WarpNames())->required();
+  app.add_option("--param", param, "warp parameter (beckmann: alpha, default 0.1)");
+  app.add_option("--samples", samples, "number of samples (default 1000000)")->check(CLI::PositiveNumber);
+  app.add_option("--seed", seed, "rng seed (default 1)");
+  app.add_option("--res", resolution,
+                 "bins of cos(theta) (phi gets twice as many) or per axis of the plane; default 10")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--cos-min", cosMinText,
+                 "sphere: histogram only cos(theta) in [X, 1], the rest in one cell; X in "
+                 "[-1, 0.999999] or 'auto' (zoom on a narrow lobe)");
+  app.add_option("--png", pngPath, "write observed / expected / residual histograms here");
+  app.add_option("--scale", scaleName, "PNG colour scale of the counts: linear, sqrt or log")
+      ->check(CLI::IsMember({"linear", "sqrt", "log"}));
+  app.add_option("--points", pointCount, "points drawn in the PNG (default 4000)")->check(CLI::Range(0, 1000000));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "warptest: %s (see --help)\n", e.what());
+    return 2;
+  }
+  const WarpEntry* warp = FindWarp(warpName);
+  if (!warp) {
+    std::fprintf(stderr, "warptest: unknown warp '%s' (known: %s)\n", warpName.c_str(), WarpNames().c_str());
+    return 2;
+  }
+  if (!warp->hasParam && !std::isnan(param)) {
+    std::fprintf(stderr, "warptest: warp '%s' takes no --param\n", warp->name);
+    return 2;
+  }
+  if (warp->domain == Domain::kPlane && !cosMinText.empty()) {
+    std::fprintf(stderr, "warptest: --cos-min applies to directional warps only\n");
+    return 2;
+  }
+  if (std::isnan(param)) param = warp->defaultParam;
+  if (!std::isfinite(param) || param < 0) {
+    std::fprintf(stderr, "warptest: --param must be a finite non-negative number\n");
+    return 2;
+  }
+  double cosThetaMin = warp->defaultCosThetaMin;
+  if (cosMinText == "auto") {
+    cosThetaMin = AutoCosThetaMin(*warp, param, seed);
+  } else if (!cosMinText.empty()) {
+    char* end = nullptr;
+    cosThetaMin = std::strtod(cosMinText.c_str(), &end);
+    if (end == cosMinText.c_str() || *end != '\0' || !(cosThetaMin >= -1 && cosThetaMin <= 0.999999)) {
+      std::fprintf(stderr, "warptest: --cos-min must be 'auto' or a number in [-1, 0.999999], not '%s'\n",
+                   cosMinText.c_str());
+      return 2;
+    }
+  }
+
+  // The test itself.
+  Chi2Options o;
+  o.sampleCount = samples;
+  o.seed = seed;
+  if (resolution > 0) o.cosThetaResolution = o.planeResolution = resolution;
+  o.cosThetaMin = cosThetaMin;
+  const auto sample = [&](SequenceRng& g, Vec3& v) { return warp->sample(g, param, v); };
+  const auto pdf = [&](const Vec3& v) { return warp->pdf(v, param); };
+  Chi2Result r;
+  if (warp->domain == Domain::kPlane) {
+    r = Chi2TestPlane([&](SequenceRng& g, Vec2& p) {
+          Vec3 v;
+          const bool ok = sample(g, v);
+          p = {v.x, v.y};
+          return ok;
+        },
+        [&](const Vec2& p) { return pdf(Vec3(p.x, p.y, 0)); }, warp->bounds, o);
+  } else {
+    r = Chi2TestSphere(sample, pdf, o);
+  }
+  const std::string title =
+      warp->hasParam ? fmt::format("{} {}={:g}", warp->name, warp->paramName, param) : warp->name;
+  std::printf("%s: %s\n", title.c_str(), r.summary.c_str());
+  const std::string hint = warp->domain == Domain::kSphere && r.cosThetaMin == -1 ? ZoomHint(r) : "";
+  if (!hint.empty()) std::printf("%s\n", hint.c_str());
+
+  if (!pngPath.empty()) {
+    // Points in the tables' coordinates, from the same rng sequence as the test.
+    WarpPlot plot;
+    plot.result = &r;
+    plot.scale = scaleName == "sqrt" ? PlotScale::kSqrt : scaleName == "log" ? PlotScale::kLog : PlotScale::kLinear;
+    plot.title = Upper(fmt::format("{}  SAMPLES={}  SEED={}", title, samples, seed));
+    plot.note = Upper(hint);
+    SequenceRng rng(seed);
+    const PlaneBounds& b = warp->bounds;
+    for (int i = 0; i < pointCount; ++i) {
+      Vec3 v;
+      if (!sample(rng, v)) continue;
+      if (warp->domain == Domain::kPlane) {
+        plot.points.push_back({float((v.x - b.x0) / (b.x1 - b.x0)), float((v.y - b.y0) / (b.y1 - b.y0))});
+      } else if (v.z >= r.cosThetaMin) {
+        const float phi = std::atan2(v.y, v.x);
+        plot.points.push_back({float((phi < 0 ? phi + 2 * kPi : phi) / (2 * kPi)),
+                               float((v.z - r.cosThetaMin) / (1 - r.cosThetaMin))});
+      }
+    }
+    if (warp->domain == Domain::kPlane) {
+      plot.xAxis = fmt::format("X: {:g} TO {:g} (LEFT TO RIGHT)", b.x0, b.x1);
+      plot.yAxis = fmt::format("Y: {:g} TO {:g} (BOTTOM TO TOP)", b.y0, b.y1);
+    } else {
+      plot.xAxis = "X: PHI 0 TO 2PI (LEFT TO RIGHT)";
+      const bool zoomed = r.observed.size() > size_t(r.rows) * r.cols;
+      plot.yAxis = fmt::format("Y: COS THETA {:.6g} TO 1 (BOTTOM TO TOP)", r.cosThetaMin);
+      if (zoomed)  // the cell below the grid is not drawn: give its counts
+        plot.yAxis += fmt::format(", BELOW: O={:.0f} E={:.1f}", r.observed.back(), r.expected.back());
+    }
+    WritePng(pngPath, RenderWarpPlot(plot));
+    std::printf("wrote %s\n", pngPath.c_str());
+  }
+  return r.pass ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace wf
+
+int main(int argc, char** argv) {
+  try {
+    return wf::Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warptest: %s\n", e.what());
+    return 2;
+  }
+}
