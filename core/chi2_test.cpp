@@ -17,8 +17,8 @@ constexpr int kMinDepth = 3;             // 8 panels per axis before trusting th
 // One bisection step of adaptive Simpson on [a, b] (fa, fm, fb at a, mid, b; `whole` is the
 // Simpson estimate on [a, b]). Stops when Richardson's error estimate is below 15 eps.
 template <class F>
-double SimpsonRefine(const F& f, double a, double b, double fa, double fm, double fb,
-                     double whole, double eps, int depth, int maxDepth) {
+double SimpsonRefine(const F& f, double a, double b, double fa, double fm, double fb, double whole,
+                     double eps, int depth, int maxDepth) {
   const double m = 0.5 * (a + b), lm = 0.5 * (a + m), rm = 0.5 * (m + b);
   const double flm = f(lm), frm = f(rm);
   const double left = (m - a) / 6 * (fa + 4 * flm + fm);
@@ -30,10 +30,9 @@ double SimpsonRefine(const F& f, double a, double b, double fa, double fm, doubl
 }
 
 // Adaptive Simpson over [a, b]. A first pass over 2^kMinDepth panels sets the scale of the
-// tolerance, so a narrow peak that the 3-point rule would miss still gets refined.
+// tolerance and sees peaks down to a panel's width, which the 3-point rule on [a, b] would miss.
 template <class F>
-double AdaptiveSimpson(const F& f, double a, double b, double relTol, double absTol,
-                       int maxDepth) {
+double AdaptiveSimpson(const F& f, double a, double b, double relTol, double absTol, int maxDepth) {
   constexpr int kPanels = 1 << kMinDepth;
   const double h = (b - a) / kPanels;
   double fx[2 * kPanels + 1];
@@ -82,8 +81,7 @@ double AdaptiveSimpson2D(const std::function<double(double, double)>& f, double 
                          double y0, double y1, double relTol, int maxDepth) {
   const double innerAbs = kAbsTolerance / std::max(x1 - x0, 1e-300);
   const auto inner = [&](double x) {
-    return AdaptiveSimpson([&](double y) { return f(x, y); }, y0, y1, relTol, innerAbs,
-                           maxDepth);
+    return AdaptiveSimpson([&](double y) { return f(x, y); }, y0, y1, relTol, innerAbs, maxDepth);
   };
   return AdaptiveSimpson(inner, x0, x1, relTol, kAbsTolerance, maxDepth);
 }
@@ -113,9 +111,11 @@ Chi2Result Chi2Evaluate(std::vector<double> observed, std::vector<double> expect
       if (obs > double(sampleCount) * 1e-5 && r.reason.empty())
         AppendReason(r, i < size_t(rows) * cols
                             ? fmt::format("{} samples in cell (row {}, col {}) where the pdf "
-                                          "integrates to 0", obs, i / size_t(cols), i % size_t(cols))
+                                          "integrates to 0",
+                                          obs, i / size_t(cols), i % size_t(cols))
                             : fmt::format("{} samples outside the grid where the pdf "
-                                          "integrates to 0", obs));
+                                          "integrates to 0",
+                                          obs));
       continue;
     }
     if (e < o.minExpFrequency || (pooledCells > 0 && pooledExp < o.minExpFrequency)) {
@@ -179,22 +179,22 @@ Chi2Result Chi2TestSphere(const SphereSampler& sampler, const SpherePdf& pdf,
   for (int row = 0; row < rows; ++row)
     for (int col = 0; col < cols; ++col)
       expected[size_t(row) * cols + col] =
-          double(o.sampleCount) *
-          AdaptiveSimpson2D(integrand, lo + (1 - lo) * row / rows,
-                            lo + (1 - lo) * (row + 1) / rows, kTwoPi * col / cols,
-                            kTwoPi * (col + 1) / cols, o.integrationTolerance,
-                            o.integrationMaxDepth);
+          double(o.sampleCount) * AdaptiveSimpson2D(integrand, lo + (1 - lo) * row / rows,
+                                                    lo + (1 - lo) * (row + 1) / rows,
+                                                    kTwoPi * col / cols, kTwoPi * (col + 1) / cols,
+                                                    o.integrationTolerance, o.integrationMaxDepth);
   if (lo > -1)
-    expected[below] = double(o.sampleCount) * AdaptiveSimpson2D(integrand, -1, lo, 0, kTwoPi,
-                                                                o.integrationTolerance,
-                                                                o.integrationMaxDepth);
+    expected[below] =
+        double(o.sampleCount) * AdaptiveSimpson2D(integrand, -1, lo, 0, kTwoPi,
+                                                  o.integrationTolerance, o.integrationMaxDepth);
 
-  Chi2Result r = Chi2Evaluate(std::move(observed), std::move(expected), rows, cols,
-                              o.sampleCount, o);
+  Chi2Result r =
+      Chi2Evaluate(std::move(observed), std::move(expected), rows, cols, o.sampleCount, o);
   r.cosThetaMin = lo;
   r.rejected = rejected;
   r.invalid = invalid;
-  if (invalid > 0) AppendReason(r, fmt::format("{} samples were NaN/Inf or not unit vectors", invalid));
+  if (invalid > 0)
+    AppendReason(r, fmt::format("{} samples were NaN/Inf or not unit vectors", invalid));
   Finish(r, o);  // again, now that the summary can report rejected and invalid samples
   return r;
 }
@@ -235,11 +235,11 @@ Chi2Result Chi2TestPlane(const PlaneSampler& sampler, const PlanePdf& pdf, Plane
                             b.y0 + h * row / res, b.y0 + h * (row + 1) / res,
                             o.integrationTolerance, o.integrationMaxDepth);
 
-  Chi2Result r = Chi2Evaluate(std::move(observed), std::move(expected), res, res,
-                              o.sampleCount, o);
+  Chi2Result r = Chi2Evaluate(std::move(observed), std::move(expected), res, res, o.sampleCount, o);
   r.rejected = rejected;
   r.invalid = invalid;
-  if (invalid > 0) AppendReason(r, fmt::format("{} samples were NaN/Inf or outside the bounds", invalid));
+  if (invalid > 0)
+    AppendReason(r, fmt::format("{} samples were NaN/Inf or outside the bounds", invalid));
   Finish(r, o);  // again, now that the summary can report rejected and invalid samples
   return r;
 }

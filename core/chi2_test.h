@@ -39,12 +39,12 @@ struct Chi2Options {
   /// cell. -1 is Nori's test; e.g. 0.99 resolves a Beckmann lobe of alpha 0.05, which the
   /// default grid sees as a single row.
   double cosThetaMin = -1;
-  int planeResolution = 10;     ///< plane: bins per axis of the rectangle
+  int planeResolution = 10;  ///< plane: bins per axis of the rectangle
   uint64_t sampleCount = 1'000'000;
-  double minExpFrequency = 5;      ///< cells expected below this are pooled
-  double significanceLevel = 0.01;  ///< before the Sidak correction
-  int testCount = 1;               ///< number of tests sharing significanceLevel (Sidak)
-  uint64_t seed = 1;               ///< SequenceRng seed
+  double minExpFrequency = 5;          ///< cells expected below this are pooled
+  double significanceLevel = 0.01;     ///< before the Sidak correction
+  int testCount = 1;                   ///< number of tests sharing significanceLevel (Sidak)
+  uint64_t seed = 1;                   ///< SequenceRng seed
   double integrationTolerance = 1e-6;  ///< relative error per cell of the pdf integral
   int integrationMaxDepth = 16;        ///< adaptive Simpson bisection limit per axis
 };
@@ -58,8 +58,8 @@ struct Chi2Result {
   double significance = 0;  ///< Sidak-corrected level; pass iff pValue >= significance
   double threshold = 0;     ///< the statistic at which pValue == significance
   uint64_t sampleCount = 0, rejected = 0;
-  uint64_t invalid = 0;     ///< NaN/Inf, non-unit directions or points outside the bounds
-  double pdfMass = 0;       ///< sum of expected counts / sampleCount (1 for a normalised pdf)
+  uint64_t invalid = 0;  ///< NaN/Inf, non-unit directions or points outside the bounds
+  double pdfMass = 0;    ///< sum of expected counts / sampleCount (1 for a normalised pdf)
   /// Row-major tables, rows x cols. Sphere: row r holds cos(theta) bin r counted from
   /// cosThetaMin, column c the phi bin c counted from 0. Plane: row = y bin from y0, column =
   /// x bin from x0. With cosThetaMin > -1 one extra entry follows: the cell below cosThetaMin.
@@ -78,14 +78,15 @@ Chi2Result Chi2TestPlane(const PlaneSampler& sampler, const PlanePdf& pdf, Plane
                          const Chi2Options& options = {});
 
 /// The statistical part alone, on given tables (rows x cols, row-major, optionally followed by
-/// extra cells outside the grid): pooling, statistic, p-value and verdict. Cells expected at 0 that hold more than sampleCount * 1e-5 samples fail
-/// the test (Nori's rule; a few are tolerated for rounding at support boundaries).
+/// extra cells outside the grid): pooling, statistic, p-value and verdict. Cells expected at 0 that
+/// hold more than sampleCount * 1e-5 samples fail the test (Nori's rule; a few are tolerated for
+/// rounding at support boundaries).
 Chi2Result Chi2Evaluate(std::vector<double> observed, std::vector<double> expected, int rows,
                         int cols, uint64_t sampleCount, const Chi2Options& options = {});
 
 /// Integral of f over [x0, x1] x [y0, y1] by nested adaptive Simpson quadrature (outer x,
-/// inner y), each axis split at least 8 times and at most maxDepth levels deep, to a relative
-/// tolerance relTol (with an absolute floor of 1e-12 so that empty regions stop early).
+/// inner y), each axis cut into at least 8 panels and bisected at most maxDepth levels deep, to a
+/// relative tolerance relTol (with an absolute floor of 1e-12 so that empty regions stop early).
 double AdaptiveSimpson2D(const std::function<double(double x, double y)>& f, double x0, double x1,
                          double y0, double y1, double relTol = 1e-6, int maxDepth = 16);
 

@@ -39,8 +39,8 @@ struct TTestResult {
   double tStatistic = 0;  ///< (mean - reference) / sqrt(variance / count)
   double pValue = 0;      ///< two-sided, Student's t with count - 1 degrees of freedom
   double significance = 0;
-  bool pass = false;      ///< pValue >= significance
-  std::string summary;    ///< one line: "PASS mean=... ref=... t=... p=... (alpha=...)"
+  bool pass = false;    ///< pValue >= significance
+  std::string summary;  ///< one line: "PASS mean=... ref=... t=... p=... (alpha=...)"
 };
 
 /// Tests H0 "the samples' expectation is `reference`" at level `significance` (already

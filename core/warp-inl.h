@@ -76,8 +76,8 @@ HWY_INLINE void SquareToUniformSquare(D d, V u1, V u2, V& x, V& y) {
 template <class D, class V = hn::Vec<D>>
 HWY_INLINE V SquareToUniformSquarePdf(D d, V x, V y) {
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  const auto inside = hn::And(hn::And(hn::Ge(x, zero), hn::Le(x, one)),
-                              hn::And(hn::Ge(y, zero), hn::Le(y, one)));
+  const auto inside =
+      hn::And(hn::And(hn::Ge(x, zero), hn::Le(x, one)), hn::And(hn::Ge(y, zero), hn::Le(y, one)));
   return hn::IfThenElseZero(inside, one);
 }
 

@@ -60,8 +60,8 @@ HWY_INLINE void WarpChunk(D d, const float* u1, const float* u2, float* x, float
 }
 
 template <WarpType T>
-void WarpLoop(const float* u1, const float* u2, float* x, float* y, float* z, float* pdf,
-              size_t n, float param) {
+void WarpLoop(const float* u1, const float* u2, float* x, float* y, float* z, float* pdf, size_t n,
+              float param) {
   const hn::ScalableTag<float> d;
   const size_t lanes = hn::Lanes(d);
   size_t i = 0;
@@ -73,21 +73,19 @@ void WarpLoop(const float* u1, const float* u2, float* x, float* y, float* z, fl
 
 }  // namespace
 
-void WarpBatchImpl(WarpType type, const float* u1, const float* u2, float* x, float* y,
-                   float* z, float* pdf, size_t n, float param) {
+void WarpBatchImpl(WarpType type, const float* u1, const float* u2, float* x, float* y, float* z,
+                   float* pdf, size_t n, float param) {
   switch (type) {
     case WarpType::kSquare: return WarpLoop<WarpType::kSquare>(u1, u2, x, y, z, pdf, n, param);
     case WarpType::kTent: return WarpLoop<WarpType::kTent>(u1, u2, x, y, z, pdf, n, param);
     case WarpType::kDisk: return WarpLoop<WarpType::kDisk>(u1, u2, x, y, z, pdf, n, param);
-    case WarpType::kTriangle:
-      return WarpLoop<WarpType::kTriangle>(u1, u2, x, y, z, pdf, n, param);
+    case WarpType::kTriangle: return WarpLoop<WarpType::kTriangle>(u1, u2, x, y, z, pdf, n, param);
     case WarpType::kSphere: return WarpLoop<WarpType::kSphere>(u1, u2, x, y, z, pdf, n, param);
     case WarpType::kHemisphere:
       return WarpLoop<WarpType::kHemisphere>(u1, u2, x, y, z, pdf, n, param);
     case WarpType::kCosineHemisphere:
       return WarpLoop<WarpType::kCosineHemisphere>(u1, u2, x, y, z, pdf, n, param);
-    case WarpType::kBeckmann:
-      return WarpLoop<WarpType::kBeckmann>(u1, u2, x, y, z, pdf, n, param);
+    case WarpType::kBeckmann: return WarpLoop<WarpType::kBeckmann>(u1, u2, x, y, z, pdf, n, param);
   }
 }
 

@@ -10,14 +10,14 @@ namespace wf {
 
 /// The warps of core/warp-inl.h.
 enum class WarpType {
-  kSquare,             ///< planar, [0,1)^2
-  kTent,               ///< planar, [-1,1]^2
-  kDisk,               ///< planar, unit disk
-  kTriangle,           ///< planar, barycentrics (b0, b1); pdf over the (b0, b1) plane = 2
-  kSphere,             ///< direction, uniform sphere
-  kHemisphere,         ///< direction, uniform hemisphere z >= 0
-  kCosineHemisphere,   ///< direction, cos(theta)/pi
-  kBeckmann,           ///< direction, Beckmann normals; param = alpha
+  kSquare,            ///< planar, [0,1)^2
+  kTent,              ///< planar, [-1,1]^2
+  kDisk,              ///< planar, unit disk
+  kTriangle,          ///< planar, barycentrics (b0, b1); pdf over the (b0, b1) plane = 2
+  kSphere,            ///< direction, uniform sphere
+  kHemisphere,        ///< direction, uniform hemisphere z >= 0
+  kCosineHemisphere,  ///< direction, cos(theta)/pi
+  kBeckmann,          ///< direction, Beckmann normals; param = alpha
 };
 
 /// Warps n sample pairs (u1[i], u2[i]) into points (x[i], y[i], z[i]) with their densities

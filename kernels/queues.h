@@ -60,11 +60,18 @@ namespace wf {
   X(uint32_t, prevFlags)
 
 // Shadow rays carry the contribution they add when unoccluded (no back-pointers needed).
+// For next-event estimation the light-sampling stage first stores the light's Le / pdf in the
+// contribution and its solid-angle pdf in lightPdf (0 for a point light); the BSDF kernel then
+// multiplies in throughput, BSDF value, cosine and MIS weight.
 #define WF_SHADOW_COLUMNS(X) \
   X(uint32_t, slot)          \
   X(float, contribR)         \
   X(float, contribG)         \
-  X(float, contribB)
+  X(float, contribB)         \
+  X(float, lightPdf)
+
+/// Bits of RayQueue::prevFlags.
+inline constexpr uint32_t kPrevDelta = 1u;  ///< the previous vertex sampled a delta lobe (or is the camera)
 
 #define WF_DECLARE_COLUMN(type, name) Column<type> name;
 #define WF_RESERVE_COLUMN(type, name) name.Reserve(capacity);

@@ -16,7 +16,21 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
     t.meshes.push_back(v);
   }
   t.bsdfs = scene.bsdfs;
-  t.emitters = scene.emitters;
+  for (const EmitterDesc& e : scene.emitters) {
+    EmitterView v;
+    v.type = e.type;
+    v.radiance = e.radiance;
+    v.mesh = e.mesh;
+    if (e.type == EmitterType::kArea) {
+      const MeshDesc& m = scene.meshes[size_t(e.mesh)];
+      v.triangles = &m.triangleAreas;
+      v.area = m.surfaceArea;
+    }
+    v.position = e.position;
+    v.intensity = e.power * kInvFourPi;
+    t.emitters.push_back(v);
+  }
+  t.emitterPickPdf = t.emitters.empty() ? 0.0f : 1.0f / float(t.emitters.size());
   return t;
 }
 

@@ -2,6 +2,7 @@
 // Flat, read-only views of the scene that kernels index by Embree's geomID and primID.
 // Built once per render from the SceneDesc; kernels receive this, never the whole scene.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -19,11 +20,24 @@ struct MeshView {
   int emitter = -1;  ///< index into SceneTables::emitters, or -1
 };
 
+/// One emitter as the light-sampling and emitter-hit kernels see it.
+struct EmitterView {
+  EmitterType type = EmitterType::kArea;
+  Color3 radiance;                        ///< area: emitted radiance (on the side its normal faces)
+  int mesh = -1;                          ///< area: the emitting mesh
+  const DiscretePdf* triangles = nullptr; ///< area: triangle choice by area
+  float area = 0;                         ///< area: total surface area
+  Vec3 position;                          ///< point
+  Color3 intensity;                       ///< point: power / (4 pi), W/sr
+};
+
 /// Everything kernels read about the scene.
 struct SceneTables {
   std::vector<MeshView> meshes;
   std::vector<BsdfDesc> bsdfs;
-  std::vector<EmitterDesc> emitters;
+  std::vector<EmitterView> emitters;
+  /// Lights are picked uniformly (Nori): probability 1 / emitters.size().
+  float emitterPickPdf = 0;
 };
 
 /// Views into `scene` (which must outlive the tables).

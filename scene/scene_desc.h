@@ -26,6 +26,8 @@ enum class BsdfType : uint8_t { kDiffuse, kMirror, kDielectric, kMicrofacet, kRo
 inline constexpr int kBsdfTypeCount = 5;
 /// Nori's plugin name of a BSDF type ("diffuse", "mirror", ...).
 const char* BsdfTypeName(BsdfType t);
+/// Whether every lobe of the type is a Dirac delta (no light sampling at its vertices).
+constexpr bool IsDeltaBsdf(BsdfType t) { return t == BsdfType::kMirror || t == BsdfType::kDielectric; }
 
 /// Parameters of every BSDF type; a type reads only its own fields. Defaults are Nori's.
 struct BsdfDesc {

@@ -50,8 +50,7 @@ TEST(Chi2Sphere, RejectsAWrongPdf) {
   EXPECT_FALSE(a.pass) << a.summary;
   EXPECT_FALSE(a.reason.empty());
   // Same support, wrong shape: decided by the p-value alone.
-  const Chi2Result b =
-      Chi2TestSphere(CosineHemisphere, SquareToUniformHemispherePdf, Options(3));
+  const Chi2Result b = Chi2TestSphere(CosineHemisphere, SquareToUniformHemispherePdf, Options(3));
   EXPECT_FALSE(b.pass) << b.summary;
   EXPECT_TRUE(b.reason.empty()) << b.reason;
   EXPECT_LT(b.pValue, 1e-10);
@@ -78,9 +77,9 @@ TEST(Chi2Sphere, RejectsAWrongPdf) {
 
 TEST(Chi2Sphere, RejectedSamplesAreNotCounted) {
   // Only upper-hemisphere samples are kept: the pdf of the accepted ones integrates to 1/2.
-  const Chi2Result r = Chi2TestSphere(
-      [](SequenceRng& rng, Vec3& v) { return UniformSphere(rng, v) && v.z >= 0; },
-      [](const Vec3& v) { return v.z >= 0 ? kInvFourPi : 0.0f; }, Options(5));
+  const Chi2Result r =
+      Chi2TestSphere([](SequenceRng& rng, Vec3& v) { return UniformSphere(rng, v) && v.z >= 0; },
+                     [](const Vec3& v) { return v.z >= 0 ? kInvFourPi : 0.0f; }, Options(5));
   EXPECT_TRUE(r.pass) << r.summary;
   EXPECT_NEAR(double(r.rejected) / double(r.sampleCount), 0.5, 0.01);
   EXPECT_NEAR(r.pdfMass, 0.5, 1e-6);
@@ -111,8 +110,8 @@ TEST(Chi2Plane, AcceptsRightAndRejectsWrong) {
   const PlaneBounds b{-1, -1, 1, 1};
   const Chi2Result ok = Chi2TestPlane(disk, SquareToUniformDiskPdf, b, Options(7));
   EXPECT_TRUE(ok.pass) << ok.summary;
-  const Chi2Result wrong =
-      Chi2TestPlane(tent, [](const Vec2&) { return 0.25f; }, b, Options(8));
+  const Chi2Result wrong = Chi2TestPlane(
+      tent, [](const Vec2&) { return 0.25f; }, b, Options(8));
   EXPECT_FALSE(wrong.pass) << wrong.summary;
   // Points outside the stated bounds are a failure, not silently clamped.
   const Chi2Result outside = Chi2TestPlane(tent, SquareToTentPdf, {0, 0, 1, 1}, Options(9, 1000));
@@ -151,13 +150,13 @@ TEST(Chi2Evaluate, SidakSignificance) {
 }
 
 TEST(AdaptiveSimpson2D, SmoothPeakedAndDiscontinuous) {
-  EXPECT_NEAR(AdaptiveSimpson2D([](double x, double y) { return x * x * y; }, 0, 1, 0, 1),
-              1.0 / 6, 1e-12);
+  EXPECT_NEAR(AdaptiveSimpson2D([](double x, double y) { return x * x * y; }, 0, 1, 0, 1), 1.0 / 6,
+              1e-12);
   // A Gaussian of width 1e-3 in x, placed off the initial Simpson nodes.
   const double s = 1e-3;
   const double gauss = AdaptiveSimpson2D(
-      [&](double x, double) { return std::exp(-0.5 * (x - 0.31) * (x - 0.31) / (s * s)); }, 0,
-      1, 0, 2);
+      [&](double x, double) { return std::exp(-0.5 * (x - 0.31) * (x - 0.31) / (s * s)); }, 0, 1, 0,
+      2);
   EXPECT_NEAR(gauss, 2 * s * std::sqrt(2 * M_PI), 1e-6 * gauss);
   // Quarter disk: the jump across the arc limits the accuracy to the deepest bisection.
   const double quarter = AdaptiveSimpson2D(

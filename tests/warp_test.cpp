@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -31,38 +32,58 @@ struct WarpCase {
   bool planar;
   std::function<Vec3(Vec2)> sample;
   std::function<float(Vec3)> pdf;
-  PlaneBounds bounds;  // planar only
+  PlaneBounds bounds;       // planar only
   double cosThetaMin = -1;  // chi-square grid zoom for peaked lobes
 };
 
+// Names instead of byte dumps in gtest's and ctest's test names.
+void PrintTo(const WarpCase& w, std::ostream* os) { *os << w.name; }
+
+WarpCase Plane(const char* name, WarpType type, Vec2 (*s)(Vec2), float (*p)(Vec2), PlaneBounds b) {
+  return {name,
+          type,
+          0,
+          true,
+          [s](Vec2 u) {
+            const Vec2 q = s(u);
+            return Vec3(q.x, q.y, 0);
+          },
+          [p](Vec3 v) {
+            return p(Vec2{v.x, v.y});
+          },
+          b};
+}
+WarpCase Sphere(const char* name, WarpType type, Vec3 (*s)(Vec2), float (*p)(Vec3)) {
+  return {name, type, 0, false, s, p, {}};
+}
+WarpCase Beckmann(float alpha, double cosThetaMin = -1) {
+  std::string name = "beckmann_" + std::to_string(int(std::lround(alpha * 100)));
+  if (cosThetaMin > -1) name += "_zoom";
+  return {name,
+          WarpType::kBeckmann,
+          alpha,
+          false,
+          [alpha](Vec2 u) { return SquareToBeckmann(u, alpha); },
+          [alpha](Vec3 m) { return SquareToBeckmannPdf(m, alpha); },
+          {},
+          cosThetaMin};
+}
+
 std::vector<WarpCase> AllWarps() {
-  const auto plane = [](Vec2 (*s)(Vec2), float (*p)(Vec2)) {
-    return std::pair{std::function<Vec3(Vec2)>([s](Vec2 u) { const Vec2 q = s(u); return Vec3(q.x, q.y, 0); }),
-                     std::function<float(Vec3)>([p](Vec3 v) { return p(Vec2{v.x, v.y}); })};
+  std::vector<WarpCase> cases = {
+      Plane("square", WarpType::kSquare, SquareToUniformSquare, SquareToUniformSquarePdf,
+            {0, 0, 1, 1}),
+      Plane("tent", WarpType::kTent, SquareToTent, SquareToTentPdf, {-1, -1, 1, 1}),
+      Plane("disk", WarpType::kDisk, SquareToUniformDisk, SquareToUniformDiskPdf, {-1, -1, 1, 1}),
+      Plane("triangle", WarpType::kTriangle, SquareToUniformTriangle, SquareToUniformTrianglePdf,
+            {0, 0, 1, 1}),
+      Sphere("sphere", WarpType::kSphere, SquareToUniformSphere, SquareToUniformSpherePdf),
+      Sphere("hemisphere", WarpType::kHemisphere, SquareToUniformHemisphere,
+             SquareToUniformHemispherePdf),
+      Sphere("cosine_hemisphere", WarpType::kCosineHemisphere, SquareToCosineHemisphere,
+             SquareToCosineHemispherePdf),
   };
-  std::vector<WarpCase> cases;
-  const auto addPlane = [&](const char* name, WarpType t, Vec2 (*s)(Vec2), float (*p)(Vec2),
-                            PlaneBounds b) {
-    auto [fs, fp] = plane(s, p);
-    cases.push_back({name, t, 0.0f, true, fs, fp, b});
-  };
-  addPlane("square", WarpType::kSquare, SquareToUniformSquare, SquareToUniformSquarePdf, {0, 0, 1, 1});
-  addPlane("tent", WarpType::kTent, SquareToTent, SquareToTentPdf, {-1, -1, 1, 1});
-  addPlane("disk", WarpType::kDisk, SquareToUniformDisk, SquareToUniformDiskPdf, {-1, -1, 1, 1});
-  addPlane("triangle", WarpType::kTriangle, SquareToUniformTriangle, SquareToUniformTrianglePdf,
-           {0, 0, 1, 1});
-  cases.push_back({"sphere", WarpType::kSphere, 0, false, SquareToUniformSphere,
-                   SquareToUniformSpherePdf, {}});
-  cases.push_back({"hemisphere", WarpType::kHemisphere, 0, false, SquareToUniformHemisphere,
-                   SquareToUniformHemispherePdf, {}});
-  cases.push_back({"cosine_hemisphere", WarpType::kCosineHemisphere, 0, false,
-                   SquareToCosineHemisphere, SquareToCosineHemispherePdf, {}});
-  for (float alpha : {0.05f, 0.1f, 0.3f, 1.0f}) {
-    const std::string name = "beckmann_" + std::to_string(int(std::lround(alpha * 100)));
-    cases.push_back({name, WarpType::kBeckmann, alpha, false,
-                     [alpha](Vec2 u) { return SquareToBeckmann(u, alpha); },
-                     [alpha](Vec3 m) { return SquareToBeckmannPdf(m, alpha); }, {}});
-  }
+  for (float alpha : {0.05f, 0.1f, 0.3f, 1.0f}) cases.push_back(Beckmann(alpha));
   return cases;
 }
 
@@ -70,12 +91,8 @@ std::vector<WarpCase> AllWarps() {
 // more than phi; the zoomed grids also test the shape of the lobe in theta.
 std::vector<WarpCase> Chi2Cases() {
   std::vector<WarpCase> cases = AllWarps();
-  for (auto [alpha, cosMin] : {std::pair{0.05f, 0.99}, std::pair{0.1f, 0.95}}) {
-    const std::string name = "beckmann_" + std::to_string(int(std::lround(alpha * 100))) + "_zoom";
-    cases.push_back({name, WarpType::kBeckmann, alpha, false,
-                     [alpha](Vec2 u) { return SquareToBeckmann(u, alpha); },
-                     [alpha](Vec3 m) { return SquareToBeckmannPdf(m, alpha); }, {}, cosMin});
-  }
+  cases.push_back(Beckmann(0.05f, 0.99));
+  cases.push_back(Beckmann(0.1f, 0.95));
   return cases;
 }
 
@@ -106,7 +123,8 @@ TEST_P(WarpChi2, MatchesItsPdf) {
           v = w.sample({rng.Next(), rng.Next()});
           return true;
         },
-        w.pdf, [&] {
+        w.pdf,
+        [&] {
           Chi2Options o = TestOptions(seed);
           o.cosThetaMin = w.cosThetaMin;
           return o;
@@ -143,7 +161,8 @@ double IntegrateOverDomain(const WarpCase& w) {
     const double dx = (w.bounds.x1 - w.bounds.x0) / n, dy = (w.bounds.y1 - w.bounds.y0) / n;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
-        sum += w.pdf(Vec3(float(w.bounds.x0 + (i + 0.5) * dx), float(w.bounds.y0 + (j + 0.5) * dy), 0));
+        sum += w.pdf(
+            Vec3(float(w.bounds.x0 + (i + 0.5) * dx), float(w.bounds.y0 + (j + 0.5) * dy), 0));
     return sum * dx * dy;
   }
   // Beckmann mass beyond tan^2 = 100 alpha^2 is exp(-100): integrate theta up to there only,
@@ -167,8 +186,7 @@ double IntegrateOverDomain(const WarpCase& w) {
 TEST(WarpPdf, IntegratesToOne) {
   std::vector<WarpCase> cases = AllWarps();
   for (float alpha : {1e-4f, 1e-3f, 3.0f}) {
-    cases.push_back({"beckmann", WarpType::kBeckmann, alpha, false, nullptr,
-                     [alpha](Vec3 m) { return SquareToBeckmannPdf(m, alpha); }, {}});
+    cases.push_back(Beckmann(alpha));
   }
   for (const WarpCase& w : cases) {
     // Planar pdfs jump at the support boundary, so the midpoint rule is only ~1e-3 accurate.
@@ -178,8 +196,8 @@ TEST(WarpPdf, IntegratesToOne) {
 
 // The values that break careless warps: both ends of the sample range (and 1.0 and negative
 // zero, which callers should not pass but which must not produce NaN either).
-const std::vector<float> kHardSamples = {0.0f, -0.0f, 0x1p-24f, 1e-30f, 0.25f, 0.5f,
-                                         0.75f, kOneMinusEps, 1.0f};
+const std::vector<float> kHardSamples = {0.0f, -0.0f, 0x1p-24f,     1e-30f, 0.25f,
+                                         0.5f, 0.75f, kOneMinusEps, 1.0f};
 
 void ExpectInDomain(const WarpCase& w, Vec3 v, Vec2 u) {
   const std::string at = w.name + " alpha=" + std::to_string(w.param) + " u=(" +
@@ -188,8 +206,7 @@ void ExpectInDomain(const WarpCase& w, Vec3 v, Vec2 u) {
   const float p = w.pdf(v);
   // The tent's density really is 0 on its border, where u = 0 puts a sample; elsewhere a
   // sampled point must have a positive density (estimators divide by it).
-  const bool tentBorder =
-      w.type == WarpType::kTent && (std::fabs(v.x) == 1 || std::fabs(v.y) == 1);
+  const bool tentBorder = w.type == WarpType::kTent && (std::fabs(v.x) == 1 || std::fabs(v.y) == 1);
   EXPECT_TRUE(std::isfinite(p) && (p > 0 || (tentBorder && p == 0))) << at << " pdf=" << p;
   const float slack = 1e-6f;
   switch (w.type) {
@@ -210,9 +227,7 @@ void ExpectInDomain(const WarpCase& w, Vec3 v, Vec2 u) {
 TEST(WarpHardCases, FiniteInDomainPositivePdf) {
   std::vector<WarpCase> cases = AllWarps();
   for (float alpha : {0.0f, 1e-4f, 1e-3f, 1.0f, 10.0f}) {
-    cases.push_back({"beckmann", WarpType::kBeckmann, alpha, false,
-                     [alpha](Vec2 u) { return SquareToBeckmann(u, alpha); },
-                     [alpha](Vec3 m) { return SquareToBeckmannPdf(m, alpha); }, {}});
+    cases.push_back(Beckmann(alpha));
   }
   for (const WarpCase& w : cases)
     for (float a : kHardSamples)
@@ -220,8 +235,8 @@ TEST(WarpHardCases, FiniteInDomainPositivePdf) {
 }
 
 TEST(WarpHardCases, PdfOutsideSupportIsZeroNotNan) {
-  const Vec3 grazing[] = {{1, 0, 0}, {0, -1, 0}, {1, 0, 1e-20f}, {1, 0, 1e-10f}, {1, 0, 1e-4f},
-                          {0, 0, -1}, {0.6f, 0, -0.8f}};
+  const Vec3 grazing[] = {{1, 0, 0},     {0, -1, 0}, {1, 0, 1e-20f},  {1, 0, 1e-10f},
+                          {1, 0, 1e-4f}, {0, 0, -1}, {0.6f, 0, -0.8f}};
   for (float alpha : {0.0f, 1e-4f, 0.05f, 1.0f, 100.0f})
     for (Vec3 m : grazing) {
       const float p = SquareToBeckmannPdf(m, alpha);
@@ -254,9 +269,7 @@ TEST(WarpSimd, BatchMatchesScalarOnEveryTarget) {
   const size_t n = u1.size();
   std::vector<float> x(n), y(n), z(n), pdf(n);
   std::vector<WarpCase> cases = AllWarps();
-  cases.push_back({"beckmann", WarpType::kBeckmann, 1e-4f, false,
-                   [](Vec2 u) { return SquareToBeckmann(u, 1e-4f); },
-                   [](Vec3 m) { return SquareToBeckmannPdf(m, 1e-4f); }, {}});
+  cases.push_back(Beckmann(1e-4f));
   const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
   ASSERT_FALSE(targets.empty());
   for (int64_t target : targets) {
@@ -275,9 +288,9 @@ TEST(WarpSimd, BatchMatchesScalarOnEveryTarget) {
         if (!ok) {
           ++failures;
           ADD_FAILURE() << hwy::TargetName(target) << " " << w.name << " alpha=" << w.param
-                        << " u=(" << u1[i] << ", " << u2[i] << "): batch (" << x[i] << ", "
-                        << y[i] << ", " << z[i] << ") pdf " << pdf[i] << " vs scalar (" << s.x
-                        << ", " << s.y << ", " << s.z << ") pdf " << p;
+                        << " u=(" << u1[i] << ", " << u2[i] << "): batch (" << x[i] << ", " << y[i]
+                        << ", " << z[i] << ") pdf " << pdf[i] << " vs scalar (" << s.x << ", "
+                        << s.y << ", " << s.z << ") pdf " << p;
         }
       }
     }

@@ -31,11 +31,11 @@ enum class Domain { kPlane, kSphere };
 struct WarpEntry {
   const char* name;
   Domain domain;
-  PlaneBounds bounds;          // plane: the rectangle that holds the support
+  PlaneBounds bounds;  // plane: the rectangle that holds the support
   bool hasParam;
   float defaultParam;
-  const char* paramName;       // shown in the title, e.g. "ALPHA"
-  double defaultCosThetaMin;   // sphere: histogram zoom (-1: Nori's full grid)
+  const char* paramName;      // shown in the title, e.g. "ALPHA"
+  double defaultCosThetaMin;  // sphere: histogram zoom (-1: Nori's full grid)
   bool (*sample)(SequenceRng& rng, float param, Vec3& out);  // false rejects the sample
   float (*pdf)(const Vec3& v, float param);
 };
@@ -57,35 +57,63 @@ const DiscretePdf& TestStrips() {
   return strips;
 }
 
+// Adapters from the warp API to the table's signatures.
+template <Vec2 (*Warp)(Vec2)>
+bool PlaneSample(SequenceRng& g, float, Vec3& v) {
+  v = Lift(Warp(Next2(g)));
+  return true;
+}
+template <float (*Pdf)(Vec2)>
+float PlanePdf(const Vec3& v, float) {
+  return Pdf({v.x, v.y});
+}
+template <Vec3 (*Warp)(Vec2)>
+bool SphereSample(SequenceRng& g, float, Vec3& v) {
+  v = Warp(Next2(g));
+  return true;
+}
+template <float (*Pdf)(Vec3)>
+float SpherePdf(const Vec3& v, float) {
+  return Pdf(v);
+}
+bool DiscreteSample(SequenceRng& g, float, Vec3& v) {
+  v = Lift(SquareToDiscreteStrips(TestStrips(), Next2(g)));
+  return true;
+}
+float DiscretePdfAt(const Vec3& v, float) {
+  return SquareToDiscreteStripsPdf(TestStrips(), {v.x, v.y});
+}
+bool BeckmannSample(SequenceRng& g, float alpha, Vec3& v) {
+  v = SquareToBeckmann(Next2(g), alpha);
+  return true;
+}
+float BeckmannPdf(const Vec3& v, float alpha) { return SquareToBeckmannPdf(v, alpha); }
+
+constexpr PlaneBounds kUnit{0, 0, 1, 1}, kSigned{-1, -1, 1, 1};
+
+// clang-format off
 const WarpEntry kWarps[] = {
-    {"square", Domain::kPlane, {0, 0, 1, 1}, false, 0, "", -1,
-     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToUniformSquare(Next2(g))), true; },
-     [](const Vec3& v, float) { return SquareToUniformSquarePdf({v.x, v.y}); }},
-    {"tent", Domain::kPlane, {-1, -1, 1, 1}, false, 0, "", -1,
-     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToTent(Next2(g))), true; },
-     [](const Vec3& v, float) { return SquareToTentPdf({v.x, v.y}); }},
-    {"disk", Domain::kPlane, {-1, -1, 1, 1}, false, 0, "", -1,
-     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToUniformDisk(Next2(g))), true; },
-     [](const Vec3& v, float) { return SquareToUniformDiskPdf({v.x, v.y}); }},
-    {"triangle", Domain::kPlane, {0, 0, 1, 1}, false, 0, "", -1,
-     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToUniformTriangle(Next2(g))), true; },
-     [](const Vec3& v, float) { return SquareToUniformTrianglePdf({v.x, v.y}); }},
-    {"discrete", Domain::kPlane, {0, 0, 1, 1}, false, 0, "", -1,
-     [](SequenceRng& g, float, Vec3& v) { return v = Lift(SquareToDiscreteStrips(TestStrips(), Next2(g))), true; },
-     [](const Vec3& v, float) { return SquareToDiscreteStripsPdf(TestStrips(), {v.x, v.y}); }},
-    {"sphere", Domain::kSphere, {}, false, 0, "", -1,
-     [](SequenceRng& g, float, Vec3& v) { return v = SquareToUniformSphere(Next2(g)), true; },
-     [](const Vec3& v, float) { return SquareToUniformSpherePdf(v); }},
-    {"hemisphere", Domain::kSphere, {}, false, 0, "", -1,
-     [](SequenceRng& g, float, Vec3& v) { return v = SquareToUniformHemisphere(Next2(g)), true; },
-     [](const Vec3& v, float) { return SquareToUniformHemispherePdf(v); }},
-    {"cosine_hemisphere", Domain::kSphere, {}, false, 0, "", -1,
-     [](SequenceRng& g, float, Vec3& v) { return v = SquareToCosineHemisphere(Next2(g)), true; },
-     [](const Vec3& v, float) { return SquareToCosineHemispherePdf(v); }},
-    {"beckmann", Domain::kSphere, {}, true, 0.1f, "ALPHA", -1,
-     [](SequenceRng& g, float a, Vec3& v) { return v = SquareToBeckmann(Next2(g), a), true; },
-     [](const Vec3& v, float a) { return SquareToBeckmannPdf(v, a); }},
+  // name                domain          bounds   param  default name     cosMin  sample / pdf
+  {"square",            Domain::kPlane,  kUnit,   false, 0,      "",      -1,
+   PlaneSample<SquareToUniformSquare>, PlanePdf<SquareToUniformSquarePdf>},
+  {"tent",              Domain::kPlane,  kSigned, false, 0,      "",      -1,
+   PlaneSample<SquareToTent>, PlanePdf<SquareToTentPdf>},
+  {"disk",              Domain::kPlane,  kSigned, false, 0,      "",      -1,
+   PlaneSample<SquareToUniformDisk>, PlanePdf<SquareToUniformDiskPdf>},
+  {"triangle",          Domain::kPlane,  kUnit,   false, 0,      "",      -1,
+   PlaneSample<SquareToUniformTriangle>, PlanePdf<SquareToUniformTrianglePdf>},
+  {"discrete",          Domain::kPlane,  kUnit,   false, 0,      "",      -1,
+   DiscreteSample, DiscretePdfAt},
+  {"sphere",            Domain::kSphere, {},      false, 0,      "",      -1,
+   SphereSample<SquareToUniformSphere>, SpherePdf<SquareToUniformSpherePdf>},
+  {"hemisphere",        Domain::kSphere, {},      false, 0,      "",      -1,
+   SphereSample<SquareToUniformHemisphere>, SpherePdf<SquareToUniformHemispherePdf>},
+  {"cosine_hemisphere", Domain::kSphere, {},      false, 0,      "",      -1,
+   SphereSample<SquareToCosineHemisphere>, SpherePdf<SquareToCosineHemispherePdf>},
+  {"beckmann",          Domain::kSphere, {},      true,  0.1f,   "ALPHA", -1,
+   BeckmannSample, BeckmannPdf},
 };
+// clang-format on
 
 const WarpEntry* FindWarp(const std::string& name) {
   for (const WarpEntry& w : kWarps)
@@ -119,12 +147,14 @@ std::string ZoomHint(const Chi2Result& r) {
   std::vector<double> rowSum(size_t(r.rows), 0.0);
   double total = 0;
   for (int row = 0; row < r.rows; ++row)
-    for (int col = 0; col < r.cols; ++col) rowSum[size_t(row)] += r.observed[size_t(row) * r.cols + col];
+    for (int col = 0; col < r.cols; ++col)
+      rowSum[size_t(row)] += r.observed[size_t(row) * r.cols + col];
   for (double v : rowSum) total += v;
   const double top = rowSum.empty() ? 0 : *std::max_element(rowSum.begin(), rowSum.end());
   if (r.rows < 2 || !(total > 0) || top < 0.9 * total) return "";
-  return fmt::format("hint: {:.1f}% of the samples fall into one cos(theta) row; --cos-min auto zooms in",
-                     100 * top / total);
+  return fmt::format(
+      "hint: {:.1f}% of the samples fall into one cos(theta) row; --cos-min auto zooms in",
+      100 * top / total);
 }
 
 std::string Upper(std::string s) {
@@ -141,7 +171,8 @@ int Run(int argc, char** argv) {
   std::string cosMinText;
   app.add_option("warp", warpName, "one of: " + WarpNames())->required();
   app.add_option("--param", param, "warp parameter (beckmann: alpha, default 0.1)");
-  app.add_option("--samples", samples, "number of samples (default 1000000)")->check(CLI::PositiveNumber);
+  app.add_option("--samples", samples, "number of samples (default 1000000)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--seed", seed, "rng seed (default 1)");
   app.add_option("--res", resolution,
                  "bins of cos(theta) (phi gets twice as many) or per axis of the plane; default 10")
@@ -152,7 +183,8 @@ int Run(int argc, char** argv) {
   app.add_option("--png", pngPath, "write observed / expected / residual histograms here");
   app.add_option("--scale", scaleName, "PNG colour scale of the counts: linear, sqrt or log")
       ->check(CLI::IsMember({"linear", "sqrt", "log"}));
-  app.add_option("--points", pointCount, "points drawn in the PNG (default 4000)")->check(CLI::Range(0, 1000000));
+  app.add_option("--points", pointCount, "points drawn in the PNG (default 4000)")
+      ->check(CLI::Range(0, 1000000));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -162,7 +194,8 @@ int Run(int argc, char** argv) {
   }
   const WarpEntry* warp = FindWarp(warpName);
   if (!warp) {
-    std::fprintf(stderr, "warptest: unknown warp '%s' (known: %s)\n", warpName.c_str(), WarpNames().c_str());
+    std::fprintf(stderr, "warptest: unknown warp '%s' (known: %s)\n", warpName.c_str(),
+                 WarpNames().c_str());
     return 2;
   }
   if (!warp->hasParam && !std::isnan(param)) {
@@ -184,8 +217,10 @@ int Run(int argc, char** argv) {
   } else if (!cosMinText.empty()) {
     char* end = nullptr;
     cosThetaMin = std::strtod(cosMinText.c_str(), &end);
-    if (end == cosMinText.c_str() || *end != '\0' || !(cosThetaMin >= -1 && cosThetaMin <= 0.999999)) {
-      std::fprintf(stderr, "warptest: --cos-min must be 'auto' or a number in [-1, 0.999999], not '%s'\n",
+    if (end == cosMinText.c_str() || *end != '\0' ||
+        !(cosThetaMin >= -1 && cosThetaMin <= 0.999999)) {
+      std::fprintf(stderr,
+                   "warptest: --cos-min must be 'auto' or a number in [-1, 0.999999], not '%s'\n",
                    cosMinText.c_str());
       return 2;
     }
@@ -201,7 +236,8 @@ int Run(int argc, char** argv) {
   const auto pdf = [&](const Vec3& v) { return warp->pdf(v, param); };
   Chi2Result r;
   if (warp->domain == Domain::kPlane) {
-    r = Chi2TestPlane([&](SequenceRng& g, Vec2& p) {
+    r = Chi2TestPlane(
+        [&](SequenceRng& g, Vec2& p) {
           Vec3 v;
           const bool ok = sample(g, v);
           p = {v.x, v.y};
@@ -214,14 +250,17 @@ int Run(int argc, char** argv) {
   const std::string title =
       warp->hasParam ? fmt::format("{} {}={:g}", warp->name, warp->paramName, param) : warp->name;
   std::printf("%s: %s\n", title.c_str(), r.summary.c_str());
-  const std::string hint = warp->domain == Domain::kSphere && r.cosThetaMin == -1 ? ZoomHint(r) : "";
+  const std::string hint =
+      warp->domain == Domain::kSphere && r.cosThetaMin == -1 ? ZoomHint(r) : "";
   if (!hint.empty()) std::printf("%s\n", hint.c_str());
 
   if (!pngPath.empty()) {
     // Points in the tables' coordinates, from the same rng sequence as the test.
     WarpPlot plot;
     plot.result = &r;
-    plot.scale = scaleName == "sqrt" ? PlotScale::kSqrt : scaleName == "log" ? PlotScale::kLog : PlotScale::kLinear;
+    plot.scale = scaleName == "sqrt"  ? PlotScale::kSqrt
+                 : scaleName == "log" ? PlotScale::kLog
+                                      : PlotScale::kLinear;
     plot.title = Upper(fmt::format("{}  SAMPLES={}  SEED={}", title, samples, seed));
     plot.note = Upper(hint);
     SequenceRng rng(seed);
@@ -230,7 +269,8 @@ int Run(int argc, char** argv) {
       Vec3 v;
       if (!sample(rng, v)) continue;
       if (warp->domain == Domain::kPlane) {
-        plot.points.push_back({float((v.x - b.x0) / (b.x1 - b.x0)), float((v.y - b.y0) / (b.y1 - b.y0))});
+        plot.points.push_back(
+            {float((v.x - b.x0) / (b.x1 - b.x0)), float((v.y - b.y0) / (b.y1 - b.y0))});
       } else if (v.z >= r.cosThetaMin) {
         const float phi = std::atan2(v.y, v.x);
         plot.points.push_back({float((phi < 0 ? phi + 2 * kPi : phi) / (2 * kPi)),
@@ -245,7 +285,8 @@ int Run(int argc, char** argv) {
       const bool zoomed = r.observed.size() > size_t(r.rows) * r.cols;
       plot.yAxis = fmt::format("Y: COS THETA {:.6g} TO 1 (BOTTOM TO TOP)", r.cosThetaMin);
       if (zoomed)  // the cell below the grid is not drawn: give its counts
-        plot.yAxis += fmt::format(", BELOW: O={:.0f} E={:.1f}", r.observed.back(), r.expected.back());
+        plot.yAxis +=
+            fmt::format(", BELOW: O={:.0f} E={:.1f}", r.observed.back(), r.expected.back());
     }
     WritePng(pngPath, RenderWarpPlot(plot));
     std::printf("wrote %s\n", pngPath.c_str());

@@ -43,7 +43,8 @@ constexpr Glyph kFont[] = {
     {'_', "..............................#####"}, {'<', "...#...#...#...#.....#.....#.....#."},
     {'>', ".#.....#.....#.....#...#...#...#..."}, {'[', ".###..#....#....#....#....#....###."},
     {']', ".###....#....#....#....#....#..###."}, {'%', "##...##..#...#...#...#...#..##...##"},
-    {';', "......##...##........##....#...#..."}, {'*', ".......#..#.#.#.###.#.#.#..#......."}, {'?', ".###.#...#....#...#...#.........#.."},
+    {';', "......##...##........##....#...#..."}, {'*', ".......#..#.#.#.###.#.#.#..#......."},
+    {'?', ".###.#...#....#...#...#.........#.."},
 };
 
 constexpr int kTextScale = 2;                 // font pixels per glyph pixel
@@ -123,8 +124,9 @@ Image RenderWarpPlot(const WarpPlot& plot) {
   const int panelW = cols * cell, panelH = rows * cell;
   const int margin = 20, gap = 28;
   const std::string verdict = r.summary;
-  const int contentW = std::max({3 * panelW + 2 * gap, TextWidth(plot.title),
-                                 TextWidth(verdict), TextWidth(plot.note), TextWidth(plot.xAxis), TextWidth(plot.yAxis)});
+  const int contentW =
+      std::max({3 * panelW + 2 * gap, TextWidth(plot.title), TextWidth(verdict),
+                TextWidth(plot.note), TextWidth(plot.xAxis), TextWidth(plot.yAxis)});
   const int headerH = 3 * kLineHeight;
   const int panelTop = margin + headerH + 8 + kLineHeight;  // a label line above the panels
   const int barTop = panelTop + panelH + 12;
@@ -134,7 +136,8 @@ Image RenderWarpPlot(const WarpPlot& plot) {
 
   // Header: what was tested and the verdict in green or red.
   DrawText(img, margin, margin, plot.title, kText);
-  DrawText(img, margin, margin + kLineHeight, verdict, r.pass ? Srgb(90, 220, 110) : Srgb(255, 90, 90));
+  DrawText(img, margin, margin + kLineHeight, verdict,
+           r.pass ? Srgb(90, 220, 110) : Srgb(255, 90, 90));
   DrawText(img, margin, margin + 2 * kLineHeight, plot.note, Srgb(255, 200, 90));
 
   // The three panels: observed, expected (same scale), residual (O - E) / sqrt(E).
@@ -164,10 +167,13 @@ Image RenderWarpPlot(const WarpPlot& plot) {
 
   // Colour bars with their ranges.
   const int countBarW = 2 * panelW + gap;
-  for (int x = 0; x < countBarW; ++x) FillRect(img, x0 + x, barTop, 1, 12, CountColour(float(x) / float(countBarW - 1)));
+  for (int x = 0; x < countBarW; ++x)
+    FillRect(img, x0 + x, barTop, 1, 12, CountColour(float(x) / float(countBarW - 1)));
   for (int x = 0; x < panelW; ++x)
     FillRect(img, x2 + x, barTop, 1, 12, ResidualColour(2.0f * float(x) / float(panelW - 1) - 1));
-  const char* scaleName = plot.scale == PlotScale::kSqrt ? "SQRT" : plot.scale == PlotScale::kLog ? "LOG" : "LINEAR";
+  const char* scaleName = plot.scale == PlotScale::kSqrt  ? "SQRT"
+                          : plot.scale == PlotScale::kLog ? "LOG"
+                                                          : "LINEAR";
   const std::string maxLabel = fmt::format("{} SCALE, MAX {:.0f}", scaleName, maxCount);
   DrawText(img, x0, barTop + 18, "0", kText);
   DrawText(img, x0 + countBarW - TextWidth(maxLabel), barTop + 18, maxLabel, kText);
@@ -182,7 +188,8 @@ Image RenderWarpPlot(const WarpPlot& plot) {
   DrawText(img, x2, axisTop + kLineHeight, "MAGENTA: SAMPLES WHERE PDF 0", kImpossible);
 
   // The point set, in the same coordinates as the tables.
-  DrawText(img, x0, pointsTop - kLineHeight, fmt::format("POINTS (FIRST {})", plot.points.size()), kText);
+  DrawText(img, x0, pointsTop - kLineHeight, fmt::format("POINTS (FIRST {})", plot.points.size()),
+           kText);
   FillRect(img, x0, pointsTop, panelW, panelH, Srgb(0, 0, 4));
   Frame(img, x0, pointsTop, panelW, panelH);
   const int dot = panelW * panelH >= 90000 ? 2 : 1;

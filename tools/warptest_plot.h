@@ -15,10 +15,10 @@ namespace wf {
 enum class PlotScale { kLinear, kSqrt, kLog };
 
 struct WarpPlot {
-  std::string title;          ///< first header line, e.g. "BECKMANN ALPHA=0.05 SAMPLES=1000000"
+  std::string title;  ///< first header line, e.g. "BECKMANN ALPHA=0.05 SAMPLES=1000000"
   const Chi2Result* result = nullptr;
-  std::string note;           ///< optional third header line (a hint), may be empty
-  std::string xAxis, yAxis;   ///< what the table columns and rows measure, with their ranges
+  std::string note;          ///< optional third header line (a hint), may be empty
+  std::string xAxis, yAxis;  ///< what the table columns and rows measure, with their ranges
   /// Points to draw, normalised to the panel: x in [0,1] to the right, y in [0,1] upwards.
   std::vector<Vec2> points;
   PlotScale scale = PlotScale::kLinear;

@@ -1,0 +1,36 @@
+#pragma once
+// Stage: light sampling for next-event estimation. At every hit whose BSDF is not a delta, pick
+// one emitter uniformly (Nori), then a point on it uniformly by area (triangle by area with
+// sample reuse, then uniform barycentrics), or the point light's position. The result is an
+// unfinished shadow ray per entry: direction, length, Le / pdf and the solid-angle pdf, which
+// the BSDF kernel completes (or deactivates).
+
+#include <cstdint>
+
+#include "kernels/queues.h"
+#include "kernels/scene_tables.h"
+
+namespace wf {
+
+/// Solid-angle pdf of sampling the point y of an area emitter (seen at distance `dist` under
+/// cosine `cosLight`) by SampleLights: pick * (1 / area) * dist^2 / cosLight. Shared with the
+/// emitter-hit stage so both MIS weights use the same number.
+inline float AreaLightPdf(const SceneTables& t, const EmitterView& e, float dist, float cosLight) {
+  return cosLight > 0 ? t.emitterPickPdf * dist * dist / (e.area * cosLight) : 0.0f;
+}
+
+/// For each entry of q: a shadow ray at the same index of `shadows` (shadows->size = q.size);
+/// entries with no valid light sample (miss, delta BSDF, light facing away) are inactive
+/// (tfar < tnear) with zero contribution. Random numbers: LightGroup(depth).
+void SampleLights(const SceneTables& tables, const RayQueue& q, const SampleSlots& slots,
+                  uint64_t seed, ShadowQueue* shadows);
+
+/// Marks shadow ray j inactive: Embree skips it, TraceShadowRays adds nothing.
+inline void DeactivateShadowRay(ShadowQueue& s, size_t j) {
+  s.tnear[j] = 0.0f;
+  s.tfar[j] = -1.0f;
+  s.contribR[j] = s.contribG[j] = s.contribB[j] = 0.0f;
+  s.lightPdf[j] = 0.0f;
+}
+
+}  // namespace wf
