@@ -104,6 +104,49 @@ Vec3 RayTracer::BoundsMax() const {
 
 namespace {
 
+RTCRay MakeRay1(Vec3 o, Vec3 d, float tnear, float tfar) {
+  RTCRay r;
+  r.org_x = o.x;
+  r.org_y = o.y;
+  r.org_z = o.z;
+  r.tnear = tnear;
+  r.dir_x = d.x;
+  r.dir_y = d.y;
+  r.dir_z = d.z;
+  r.time = 0;
+  r.tfar = tfar;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
+  return r;
+}
+
+}  // namespace
+
+bool RayTracer::IntersectOne(Vec3 o, Vec3 d, float tnear, float tfar, Hit* hit) const {
+  RTCIntersectContext ctx = MakeContext(Coherence::kIncoherent);
+  RTCRayHit rh;
+  rh.ray = MakeRay1(o, d, tnear, tfar);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx, &rh);
+  hit->t = rh.ray.tfar;
+  hit->u = rh.hit.u;
+  hit->v = rh.hit.v;
+  hit->geomId = rh.hit.geomID;
+  hit->primId = rh.hit.primID;
+  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+bool RayTracer::OccludedOne(Vec3 o, Vec3 d, float tnear, float tfar) const {
+  RTCIntersectContext ctx = MakeContext(Coherence::kIncoherent);
+  RTCRay r = MakeRay1(o, d, tnear, tfar);
+  rtcOccluded1(impl_->scene, &ctx, &r);
+  return !(r.tfar >= 0.0f);
+}
+
+namespace {
+
 // Binds the queue's columns (offset by `begin`) to an RTCRayNp.
 template <class Queue>
 RTCRayNp BindRays(Queue& q, ConstantColumns& k, size_t begin) {

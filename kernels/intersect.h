@@ -44,6 +44,16 @@ class RayTracer {
   /// Occlusion for entries [begin, end): tfar becomes -inf where the segment is blocked.
   void Occluded(ShadowQueue& q, size_t begin, size_t end, Coherence coherence) const;
 
+  /// One ray at a time (scalar reference code and tests): closest hit along o + t d for t in
+  /// [tnear, tfar]. Returns false on a miss.
+  struct Hit {
+    float t = 0, u = 0, v = 0;
+    uint32_t geomId = kInvalidId, primId = kInvalidId;
+  };
+  bool IntersectOne(Vec3 o, Vec3 d, float tnear, float tfar, Hit* hit) const;
+  /// True when something blocks o + t d for t in [tnear, tfar].
+  bool OccludedOne(Vec3 o, Vec3 d, float tnear, float tfar) const;
+
   /// Scene bounds (world space), for scale-aware offsets and camera checks.
   Vec3 BoundsMin() const;
   Vec3 BoundsMax() const;

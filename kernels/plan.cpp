@@ -14,11 +14,64 @@ const char* StageName(Stage s) {
     case Stage::kShadeNormals: return "shade-normals";
     case Stage::kSampleAmbientOcclusion: return "sample-ambient-occlusion";
     case Stage::kSampleSimpleLight: return "sample-simple-light";
+    case Stage::kEmitterHits: return "emitter-hits";
+    case Stage::kClassifyHits: return "classify-hits";
+    case Stage::kSampleLights: return "sample-lights";
+    case Stage::kBsdf: return "bsdf";
     case Stage::kTraceShadowRays: return "trace-shadow-rays";
+    case Stage::kContinuePaths: return "continue-paths";
     case Stage::kSplat: return "splat";
   }
   return "?";
 }
+
+namespace {
+
+// The path-tracing family: how each Nori integrator weights emission, samples lights and
+// continues paths.
+bool PathModeFor(const IntegratorDesc& in, PathMode& m) {
+  const std::string& t = in.type;
+  if (t == "whitted") {
+    m = {EmissionWeight::kAfterDelta, true, false, false, 0.95f, false, -1};
+  } else if (t == "direct_ems") {
+    m = {EmissionWeight::kAfterDelta, true, false, false, 0.0f, false, -1};
+  } else if (t == "direct_mats") {
+    m = {EmissionWeight::kAlways, false, false, true, 1.0f, false, 2};
+  } else if (t == "direct_mis") {
+    m = {EmissionWeight::kBalance, true, true, true, 1.0f, false, 2};
+  } else if (t == "path_mats") {
+    m = {EmissionWeight::kAlways, false, false, true, 1.0f, true, in.maxDepth};
+  } else if (t == "path_ems") {
+    m = {EmissionWeight::kAfterDelta, true, false, true, 1.0f, true, in.maxDepth};
+  } else if (t == "path_mis") {
+    m = {EmissionWeight::kBalance, true, true, true, 1.0f, true, in.maxDepth};
+  } else {
+    return false;
+  }
+  if (t.rfind("path_", 0) == 0) m.russianRoulette = in.russianRoulette;
+  return true;
+}
+
+void AddPathStages(Plan& p, const SceneFeatures& f) {
+  const PathMode& m = p.mode;
+  p.bounce.push_back({Stage::kTraceClosest, Coherence::kCoherent});
+  p.bounce.push_back({Stage::kResolveHits});
+  if (f.hasAreaEmitters) p.bounce.push_back({Stage::kEmitterHits});
+  else p.skipped.push_back("emitter-hits: no area emitters");
+  p.bounce.push_back({Stage::kClassifyHits});
+  const bool lights = m.nextEvent && f.HasEmitters();
+  if (lights) p.bounce.push_back({Stage::kSampleLights});
+  else p.skipped.push_back(m.nextEvent ? "sample-lights, trace-shadow-rays: no emitters"
+                                       : "sample-lights, trace-shadow-rays: the integrator does not sample lights");
+  for (int t = 0; t < kBsdfTypeCount; ++t) {
+    if (f.hasBsdf[size_t(t)]) p.bounce.push_back({Stage::kBsdf, Coherence::kIncoherent, BsdfType(t)});
+    else p.skipped.push_back(fmt::format("bsdf {}: not in the scene", BsdfTypeName(BsdfType(t))));
+  }
+  if (lights) p.bounce.push_back({Stage::kTraceShadowRays, Coherence::kIncoherent});
+  p.bounce.push_back({Stage::kContinuePaths});
+}
+
+}  // namespace
 
 Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
   Plan p;
@@ -29,31 +82,38 @@ Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
   const PlanStep resolve{Stage::kResolveHits};
   if (integrator.type == "normals") {
     p.bounce = {trace, resolve, {Stage::kShadeNormals}};
+    p.maxBounces = 1;
   } else if (integrator.type == "ao") {
-    p.bounce = {trace, resolve, {Stage::kSampleAmbientOcclusion},
-                {Stage::kTraceShadowRays, Coherence::kIncoherent}};
+    p.bounce = {trace, resolve, {Stage::kSampleAmbientOcclusion}, {Stage::kTraceShadowRays, Coherence::kIncoherent}};
+    p.maxBounces = 1;
   } else if (integrator.type == "simple") {
     // All shadow rays converge on one point: coherent.
-    p.bounce = {trace, resolve, {Stage::kSampleSimpleLight},
-                {Stage::kTraceShadowRays, Coherence::kCoherent}};
+    p.bounce = {trace, resolve, {Stage::kSampleSimpleLight}, {Stage::kTraceShadowRays, Coherence::kCoherent}};
+    p.maxBounces = 1;
+  } else if (PathModeFor(integrator, p.mode)) {
+    AddPathStages(p, features);
+    return p;
   } else {
-    throw Error(fmt::format("{}: integrator '{}' is not implemented yet (available: normals, ao, simple)",
-                            integrator.where.ToString(), integrator.type));
+    throw Error(fmt::format("{}: unknown integrator '{}'", integrator.where.ToString(), integrator.type));
   }
   if (features.HasEmitters())
-    p.skipped.push_back(fmt::format("emitter stages: the '{}' integrator ignores the scene's emitters",
-                                    integrator.type));
+    p.skipped.push_back(fmt::format("emitter stages: the '{}' integrator ignores the scene's emitters", integrator.type));
   return p;
 }
 
 std::string DescribePlan(const Plan& p) {
   std::string s = fmt::format("integrator {}: per wavefront\n", p.integrator);
   for (const PlanStep& st : p.camera) s += fmt::format("  {}\n", StageName(st.stage));
-  s += fmt::format("  per bounce (at most {}):\n", p.maxBounces);
+  if (p.maxBounces < (1 << 20)) s += fmt::format("  per bounce (at most {}):\n", p.maxBounces);
+  else s += "  per bounce, while paths are alive:\n";
   for (const PlanStep& st : p.bounce) {
-    const bool traces = st.stage == Stage::kTraceClosest || st.stage == Stage::kTraceShadowRays;
-    s += fmt::format("    {}{}\n", StageName(st.stage),
-                     traces ? (st.coherence == Coherence::kCoherent ? " (coherent)" : " (incoherent)") : "");
+    std::string extra;
+    if (st.stage == Stage::kTraceClosest)
+      extra = st.coherence == Coherence::kCoherent ? " (coherent at the camera, then incoherent)" : " (incoherent)";
+    if (st.stage == Stage::kTraceShadowRays)
+      extra = st.coherence == Coherence::kCoherent ? " (coherent)" : " (incoherent)";
+    if (st.stage == Stage::kBsdf) extra = std::string(" ") + BsdfTypeName(st.bsdf);
+    s += fmt::format("    {}{}\n", StageName(st.stage), extra);
   }
   for (const PlanStep& st : p.finish) s += fmt::format("  {}\n", StageName(st.stage));
   for (const std::string& why : p.skipped) s += fmt::format("  skipped: {}\n", why);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kernels/intersect.h"
+#include "kernels/path_mode.h"
 #include "scene/scene_desc.h"
 #include "scene/scene_features.h"
 
@@ -14,34 +15,41 @@ namespace wf {
 
 /// The wavefront stages, one kernel each.
 enum class Stage : uint8_t {
-  kCameraRays,          ///< primary rays of a range of samples
-  kTraceClosest,        ///< closest hits (Embree)
-  kResolveHits,         ///< hit point, normals, error bounds
-  kShadeNormals,        ///< normals integrator
+  kCameraRays,              ///< primary rays of a range of samples
+  kTraceClosest,            ///< closest hits (Embree)
+  kResolveHits,             ///< hit point, normals, error bounds
+  kShadeNormals,            ///< normals integrator
   kSampleAmbientOcclusion,  ///< ao integrator: cosine-weighted visibility ray
-  kSampleSimpleLight,   ///< simple integrator: its point light
-  kTraceShadowRays,     ///< occlusion; unblocked rays add their contribution
-  kSplat,               ///< filter the wavefront's samples into the film
+  kSampleSimpleLight,       ///< simple integrator: its point light
+  kEmitterHits,             ///< emission seen by the rays, MIS-weighted
+  kClassifyHits,            ///< hit entries into per-BSDF-type lists
+  kSampleLights,            ///< next-event estimation: a point on a light per non-delta hit
+  kBsdf,                    ///< one BSDF type: finish light samples, sample the continuation
+  kTraceShadowRays,         ///< occlusion; unblocked rays add their contribution
+  kContinuePaths,           ///< russian roulette, compaction into the next bounce's queue
+  kSplat,                   ///< filter the wavefront's samples into the film
 };
 const char* StageName(Stage s);
 
-/// One stage with how coherent its rays are (only tracing stages care).
+/// One stage: for tracing stages, how coherent the rays are; for kBsdf, which type.
 struct PlanStep {
   Stage stage;
-  Coherence coherence = Coherence::kIncoherent;
+  Coherence coherence = Coherence::kIncoherent;  ///< camera rays / first bounce
+  BsdfType bsdf = BsdfType::kDiffuse;
 };
 
 /// A whole integrator. Per wavefront: `camera` once, then `bounce` while paths are alive
-/// (at most maxBounces times), then `finish`.
+/// (at most maxBounces times), then `finish`. Tracing after the first bounce is incoherent.
 struct Plan {
   std::string integrator;
   std::vector<PlanStep> camera, bounce, finish;
-  int maxBounces = 1;
+  int maxBounces = 1 << 20;
+  PathMode mode;
   std::vector<std::string> skipped;  ///< stages left out, with the reason
 };
 
 /// The plan for `integrator` on a scene with `features`. Throws wf::Error (naming the
-/// integrator's file:line:col) for integrators not implemented yet.
+/// integrator's file:line:col) for an unknown integrator.
 Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features);
 
 /// Multi-line description: one stage per line, then the skipped stages.

@@ -37,6 +37,7 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   in.tables = &tables;
   in.tracer = &tracer;
   in.integrator = &scene.integrator;
+  in.features = &features;
   in.camera = MakeCameraModel(scene.camera, settings.width, settings.height);
   in.seed = settings.seed;
   r.width = in.camera.width;

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 
+#include "kernels/classify_hits.h"
 #include "kernels/intersect.h"
 #include "kernels/plan.h"
 #include "kernels/queues.h"
@@ -21,20 +22,24 @@ struct StageInputs {
   const SceneTables* tables = nullptr;
   const RayTracer* tracer = nullptr;
   const IntegratorDesc* integrator = nullptr;
+  const SceneFeatures* features = nullptr;
   CameraModel camera;
   WorkRange work;
   uint64_t seed = 0;
 };
 
-/// The queues of one wavefront, allocated once for the wavefront size.
+/// The queues of one wavefront, allocated once for the wavefront size. `rays` holds this
+/// bounce's paths, `next` the survivors for the next bounce (swapped after each bounce).
 struct WavefrontQueues {
-  RayQueue rays;
+  RayQueue rays, next;
   ShadowQueue shadows;
+  BsdfQueues byBsdf;
   SampleSlots slots;
   void Reserve(size_t capacity);
   /// Bytes per in-flight path, all queues together.
   static constexpr size_t BytesPerPath() {
-    return RayQueue::BytesPerEntry() + ShadowQueue::BytesPerEntry() + SampleSlots::BytesPerEntry();
+    return 2 * RayQueue::BytesPerEntry() + ShadowQueue::BytesPerEntry() + SampleSlots::BytesPerEntry() +
+           kBsdfTypeCount * sizeof(uint32_t);
   }
 };
 

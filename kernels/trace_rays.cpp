@@ -14,10 +14,12 @@ void TraceClosestHits(const RayTracer& tracer, Coherence coherence, RayQueue* q)
 
 uint64_t TraceShadowRays(const RayTracer& tracer, Coherence coherence, ShadowQueue* s,
                          SampleSlots* slots) {
-  std::atomic<uint64_t> visible{0};
+  std::atomic<uint64_t> active{0};
   ParallelChunks(s->size, kTraceChunk, [&](size_t b, size_t e) {
-    tracer.Occluded(*s, b, e, coherence);
     uint64_t n = 0;
+    for (size_t i = b; i < e; ++i) n += s->tnear[i] <= s->tfar[i];
+    active.fetch_add(n, std::memory_order_relaxed);
+    tracer.Occluded(*s, b, e, coherence);
     for (size_t i = b; i < e; ++i) {
       // Embree marks a blocked segment with tfar = -inf.
       if (!(s->tfar[i] >= 0.0f)) continue;
@@ -25,11 +27,9 @@ uint64_t TraceShadowRays(const RayTracer& tracer, Coherence coherence, ShadowQue
       slots->radianceR[k] += s->contribR[i];
       slots->radianceG[k] += s->contribG[i];
       slots->radianceB[k] += s->contribB[i];
-      ++n;
     }
-    visible.fetch_add(n, std::memory_order_relaxed);
   });
-  return visible.load();
+  return active.load();
 }
 
 }  // namespace wf

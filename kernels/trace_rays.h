@@ -18,7 +18,7 @@ inline constexpr size_t kTraceChunk = 1024;
 void TraceClosestHits(const RayTracer& tracer, Coherence coherence, RayQueue* q);
 
 /// Occlusion for shadows[0, size); unoccluded rays add their contribution to slots' radiance.
-/// Returns the number of unoccluded rays.
+/// Inactive entries (tnear > tfar) are skipped. Returns the number of active rays traced.
 uint64_t TraceShadowRays(const RayTracer& tracer, Coherence coherence, ShadowQueue* shadows,
                          SampleSlots* slots);
 

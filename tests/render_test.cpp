@@ -78,13 +78,14 @@ TEST(Render, AmbientOcclusionIsOneOnAnOpenFloorAndFinite) {
   }
 }
 
-TEST(Render, UnimplementedIntegratorIsAClearError) {
-  SceneDesc scene = CornellBox("path_mis");
+TEST(Render, UnknownIntegratorIsAClearError) {
+  // The parser rejects unknown names; a SceneDesc built in code must fail just as clearly.
+  SceneDesc scene = CornellBox("path_magic");
   try {
     RenderScene(scene, {});
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("path_mis"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("path_magic"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("cbox.xml:"), std::string::npos) << e.what();
   }
 }

@@ -1,0 +1,29 @@
+#pragma once
+// Stage: one BSDF kernel per BSDF type, run over the entries of that type only.
+//
+// Per entry (a path at a surface): with next-event estimation, finish the light sample that
+// SampleLights left in the shadow queue: contribution = throughput * f * |cos| * Le/pdf * w,
+// w the balance heuristic against the BSDF's pdf (or 1); then sample the BSDF for the
+// continuation: new direction, origin offset, throughput * weight, the sampled pdf and delta
+// flag (for MIS at the next emitter hit) and eta. A path that ends (absorbed, invalid sample,
+// or the integrator does not continue here) gets tfar = -1, which ContinuePaths drops.
+//
+// Maths: core/bsdf_*-inl.h on full SIMD vectors (Highway dynamic dispatch); gathering the
+// entries' data into lane buffers and scattering the results is scalar.
+
+#include <cstdint>
+
+#include "kernels/path_mode.h"
+#include "kernels/queues.h"
+#include "kernels/scene_tables.h"
+
+namespace wf {
+
+/// Runs the `type` kernel over q's entries listed in entries[0, n). `shadows` is null when the
+/// plan has no next-event estimation. Random numbers: BsdfGroup(depth) (u1, u2 for the BSDF,
+/// the third for whitted's continuation at delta vertices).
+void RunBsdfKernel(BsdfType type, const SceneTables& tables, const PathMode& mode, uint64_t seed,
+                   const uint32_t* entries, size_t n, const SampleSlots& slots, RayQueue* q,
+                   ShadowQueue* shadows);
+
+}  // namespace wf

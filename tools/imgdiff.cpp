@@ -1,0 +1,50 @@
+// imgdiff: error metrics between two images (EXR or PNG) of the same size.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "core/error.h"
+#include "core/image.h"
+#include "core/image_metrics.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Compare an image against a reference: MSE, RMSE, relMSE, MAPE, max error, PSNR."};
+  std::string test, reference, metric = "rmse";
+  double threshold = -1;
+  int blur = 0;
+  app.add_option("test", test, "image to check (.exr or .png)")->required();
+  app.add_option("reference", reference, "reference image (.exr or .png)")->required();
+  app.add_option("--metric", metric, "metric compared with --threshold: mse rmse relmse mape max")
+      ->check(CLI::IsMember({"mse", "rmse", "relmse", "mape", "max"}));
+  app.add_option("--threshold", threshold, "exit 1 when the chosen metric exceeds this");
+  app.add_option("--blur", blur, "also print the mean |difference| after KxK box filtering")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const wf::Image a = wf::ReadImage(test), b = wf::ReadImage(reference);
+    const wf::ImageMetrics m = wf::CompareImages(a, b);
+    std::printf("%-6s %12s %12s %12s %12s %12s %9s %12s %12s\n", "", "MSE", "RMSE", "relMSE", "MAPE", "max", "PSNR",
+                "mean", "mean(ref)");
+    const char* names[] = {"r", "g", "b"};
+    for (int c = 0; c < 3; ++c) {
+      const auto& v = m.channel[size_t(c)];
+      std::printf("%-6s %12.6g %12.6g %12.6g %12.6g %12.6g %9.3f %12.6g %12.6g\n", names[c], v.mse, v.rmse, v.relMse,
+                  v.mape, v.maxError, v.psnr, v.meanTest, v.meanReference);
+    }
+    const auto& v = m.all;
+    std::printf("%-6s %12.6g %12.6g %12.6g %12.6g %12.6g %9.3f %12.6g %12.6g\n", "all", v.mse, v.rmse, v.relMse, v.mape,
+                v.maxError, v.psnr, v.meanTest, v.meanReference);
+    if (blur > 0) std::printf("mean |difference| after %dx%d box filter: %.6g\n", blur, blur, wf::BlurredMeanAbsDifference(a, b, blur));
+    const std::map<std::string, double> values = {
+        {"mse", v.mse}, {"rmse", v.rmse}, {"relmse", v.relMse}, {"mape", v.mape}, {"max", v.maxError}};
+    if (threshold >= 0 && values.at(metric) > threshold) {
+      std::printf("FAIL: %s %.6g > %.6g\n", metric.c_str(), values.at(metric), threshold);
+      return 1;
+    }
+  } catch (const wf::Error& e) {
+    std::fprintf(stderr, "imgdiff: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
