@@ -40,6 +40,7 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   in.features = &features;
   in.camera = MakeCameraModel(scene.camera, settings.width, settings.height);
   in.seed = settings.seed;
+  in.onSamples = &settings.onSamples;
   r.width = in.camera.width;
   r.height = in.camera.height;
   r.spp = settings.spp > 0 ? settings.spp : scene.sampler.sampleCount;

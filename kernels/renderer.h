@@ -8,6 +8,7 @@
 
 #include "core/image.h"
 #include "kernels/intersect.h"
+#include "kernels/queues.h"
 #include "scene/scene_desc.h"
 
 namespace wf {
@@ -21,6 +22,9 @@ struct RenderSettings {
   AccelOptions accel;
   /// Called after each wavefront with samples done and total (from the calling thread).
   std::function<void(uint64_t done, uint64_t total)> progress;
+  /// Called after each wavefront, before splatting, with its samples in canonical order
+  /// (statistical tests read the raw per-sample radiance here).
+  std::function<void(const SampleSlots& samples)> onSamples;
 };
 
 /// The developed image and what it cost.

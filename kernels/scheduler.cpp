@@ -71,6 +71,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       ContinuePaths(w.rays, w.slots, plan.mode, in.seed, &w.next);
       break;
     case Stage::kSplat:
+      if (in.onSamples && *in.onSamples) (*in.onSamples)(w.slots);
       film.SplatBatch(w.slots.filmX.data(), w.slots.filmY.data(), w.slots.radianceR.data(),
                       w.slots.radianceG.data(), w.slots.radianceB.data(), w.slots.size);
       break;

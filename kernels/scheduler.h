@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 
 #include "kernels/classify_hits.h"
 #include "kernels/intersect.h"
@@ -24,6 +25,8 @@ struct StageInputs {
   const IntegratorDesc* integrator = nullptr;
   const SceneFeatures* features = nullptr;
   CameraModel camera;
+  /// Optional: sees each wavefront's samples before they are splatted.
+  const std::function<void(const SampleSlots&)>* onSamples = nullptr;
   WorkRange work;
   uint64_t seed = 0;
 };

@@ -1,0 +1,17 @@
+#pragma once
+// Estimators over whole scenes for statistical tests: run the wavefront engine and collect the
+// raw per-sample radiance (before any reconstruction filter), as Nori's scene t-tests do
+// (camera weight times Li over uniform film positions; Nori's camera weight is 1).
+
+#include <cstdint>
+
+#include "core/t_test.h"
+#include "scene/scene_desc.h"
+
+namespace wf {
+
+/// Luminance statistics of at least `samples` camera samples of `scene` (rounded up to whole
+/// samples per pixel), rendered with `seed`.
+RunningStats SceneLuminanceStats(const SceneDesc& scene, uint64_t samples, uint64_t seed);
+
+}  // namespace wf
