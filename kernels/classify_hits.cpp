@@ -6,7 +6,7 @@
 namespace wf {
 
 void ClassifyHits(const SceneTables& t, const RayQueue& q, const std::array<bool, kBsdfTypeCount>& present,
-                  BsdfQueues* out) {
+                  const PathMode& mode, BsdfQueues* out) {
   for (int type = 0; type < kBsdfTypeCount; ++type) {
     out->size[size_t(type)] = 0;
     if (!present[size_t(type)]) continue;
@@ -15,7 +15,8 @@ void ClassifyHits(const SceneTables& t, const RayQueue& q, const std::array<bool
         q.size,
         [&](size_t i) {
           const uint32_t g = q.geomId[i];
-          return g != RayTracer::kInvalidId && int(t.bsdfs[size_t(t.meshes[g].bsdf)].type) == type;
+          return g != RayTracer::kInvalidId && BouncesLeft(mode, q.depth[i]) &&
+                 int(t.bsdfs[size_t(t.meshes[g].bsdf)].type) == type;
         },
         [&](size_t i, size_t j) { dst[j] = uint32_t(i); });
   }

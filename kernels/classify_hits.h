@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "kernels/path_mode.h"
 #include "kernels/queues.h"
 #include "kernels/scene_tables.h"
 
@@ -18,8 +19,9 @@ struct BsdfQueues {
   }
 };
 
-/// Fills `out` for the types marked in `present` (others stay empty).
+/// Fills `out` for the types marked in `present` (others stay empty). Vertices with no
+/// bounces left (PathMode::maxDepth) are left out: they only emit.
 void ClassifyHits(const SceneTables& tables, const RayQueue& q,
-                  const std::array<bool, kBsdfTypeCount>& present, BsdfQueues* out);
+                  const std::array<bool, kBsdfTypeCount>& present, const PathMode& mode, BsdfQueues* out);
 
 }  // namespace wf

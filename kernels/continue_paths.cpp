@@ -24,7 +24,7 @@ void ContinuePaths(const RayQueue& cur, const SampleSlots& slots, const PathMode
                    RayQueue* next) {
   auto survives = [&](size_t i) {
     if (cur.geomId[i] == RayTracer::kInvalidId || !(cur.tfar[i] > 0)) return false;
-    if (mode.maxDepth >= 0 && int(cur.depth[i]) + 1 >= mode.maxDepth) return false;
+    if (!BouncesLeft(mode, cur.depth[i])) return false;
     const float p = SurvivalProbability(cur, i, mode);
     if (p >= 1.0f) return true;
     const uint32_t k = cur.slot[i];

@@ -16,8 +16,16 @@ struct PathMode {
   /// Whitted: continue from delta vertices with this probability (weight divided by it).
   float deltaContinueProbability = 1.0f;
   bool russianRoulette = true;   ///< after kRouletteDepth bounces
-  int maxDepth = -1;             ///< bounce cap (-1: none)
+  /// Bounce cap (-1: none): light that scattered at most maxDepth times reaches the camera.
+  /// A vertex at depth d (0 = the camera ray's hit) scatters, by light sampling or by
+  /// continuing, only while d < maxDepth; at d == maxDepth it only adds what it emits.
+  int maxDepth = -1;
 };
+
+/// Whether a path vertex at `depth` may still scatter (sample lights, continue).
+inline bool BouncesLeft(const PathMode& mode, uint32_t depth) {
+  return mode.maxDepth < 0 || int(depth) < mode.maxDepth;
+}
 
 /// Russian roulette starts at this vertex depth (Nori: after 3 bounces).
 inline constexpr uint32_t kRouletteDepth = 3;

@@ -36,9 +36,9 @@ bool PathModeFor(const IntegratorDesc& in, PathMode& m) {
   } else if (t == "direct_ems") {
     m = {EmissionWeight::kAfterDelta, true, false, false, 0.0f, false, -1};
   } else if (t == "direct_mats") {
-    m = {EmissionWeight::kAlways, false, false, true, 1.0f, false, 2};
+    m = {EmissionWeight::kAlways, false, false, true, 1.0f, false, 1};
   } else if (t == "direct_mis") {
-    m = {EmissionWeight::kBalance, true, true, true, 1.0f, false, 2};
+    m = {EmissionWeight::kBalance, true, true, true, 1.0f, false, 1};
   } else if (t == "path_mats") {
     m = {EmissionWeight::kAlways, false, false, true, 1.0f, true, in.maxDepth};
   } else if (t == "path_ems") {

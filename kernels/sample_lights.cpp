@@ -37,13 +37,13 @@ LightPoint SampleAreaEmitterPoint(const SceneTables& t, const EmitterView& e, fl
 
 }  // namespace
 
-void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& slots, uint64_t seed,
-                  ShadowQueue* s) {
+void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& slots, const PathMode& mode,
+                  uint64_t seed, ShadowQueue* s) {
   const size_t nEmitters = t.emitters.size();
   ParallelChunks(q.size, kChunkSize, [&](size_t b, size_t e) {
     for (size_t i = b; i < e; ++i) {
       const uint32_t g = q.geomId[i];
-      if (g == RayTracer::kInvalidId || nEmitters == 0 ||
+      if (g == RayTracer::kInvalidId || nEmitters == 0 || !BouncesLeft(mode, q.depth[i]) ||
           IsDeltaBsdf(t.bsdfs[size_t(t.meshes[g].bsdf)].type)) {
         DeactivateShadowRay(*s, i);
         continue;

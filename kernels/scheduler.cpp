@@ -56,10 +56,10 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       AddEmitterHits(*in.tables, w.rays, plan.mode.emission, &w.slots);
       break;
     case Stage::kClassifyHits:
-      ClassifyHits(*in.tables, w.rays, in.features->hasBsdf, &w.byBsdf);
+      ClassifyHits(*in.tables, w.rays, in.features->hasBsdf, plan.mode, &w.byBsdf);
       break;
     case Stage::kSampleLights:
-      SampleLights(*in.tables, w.rays, w.slots, in.seed, &w.shadows);
+      SampleLights(*in.tables, w.rays, w.slots, plan.mode, in.seed, &w.shadows);
       break;
     case Stage::kBsdf: {
       const size_t t = size_t(step.bsdf);

@@ -109,6 +109,7 @@ Color3 ReferenceSample(const SceneTables& t, const RayTracer& tracer, const Came
         L += beta * e.radiance * w;
       }
     }
+    if (!BouncesLeft(mode, depth)) break;
     const BsdfDesc& bsdf = t.bsdfs[size_t(s.mesh->bsdf)];
     const Frame f = Frame::FromNormal(s.ns);
     const Vec3 wi = f.ToLocal(-d);
@@ -144,7 +145,6 @@ Color3 ReferenceSample(const SceneTables& t, const RayTracer& tracer, const Came
     o = OffsetRayOrigin(s.p, s.ng, s.err, d);
     tnear = 0;
     tfar = std::numeric_limits<float>::infinity();
-    if (mode.maxDepth >= 0 && int(depth) + 1 >= mode.maxDepth) break;
     if (mode.russianRoulette && depth >= kRouletteDepth) {
       const float p = std::min(MaxComponent(beta) * eta * eta, kRouletteMaxProbability);
       if (!(ub[3] < p)) break;
