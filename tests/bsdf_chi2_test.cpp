@@ -24,6 +24,11 @@ namespace {
 using test::CaseName;
 
 constexpr int kDirectionsPerCase = 5;
+// The pdfs of the rough dielectric jump where a chi+ term switches (wo.h = 0 with G1 > 0).
+// Nested adaptive Simpson then never meets its tolerance near the jump, and at the default depth
+// of 16 per axis a single cell can take minutes. Depth 10 (up to 1024 panels per axis and cell)
+// integrates every case here to ~1e-5 of the mass in under half a second.
+constexpr int kIntegrationDepth = 10;
 
 /// One chi-square case: a BSDF and the hemisphere its random wi come from.
 struct Chi2Case {
@@ -76,6 +81,7 @@ TEST_P(BsdfChi2, SampleMatchesPdf) {
     Chi2Options o;
     o.testCount = kChi2TestCount;
     o.seed = 1000 + k;
+    o.integrationMaxDepth = kIntegrationDepth;
     const Chi2Result r = Chi2TestSphere(
         [&](SequenceRng& rng, Vec3& wo) {
           const BsdfSample s = SampleBsdf(c.bsdf, wi, {rng.Next(), rng.Next()});

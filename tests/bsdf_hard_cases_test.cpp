@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,27 @@ const float kHardSamples[] = {0.0f, 0x1p-24f, 0.25f, 0.5f, 0.9f, kOneMinusEps};
 // Is a transmitted pair (wi and wo on opposite sides of the surface)?
 bool Crossed(Vec3 wi, Vec3 wo) { return (wi.z > 0) != (wo.z > 0); }
 
+// Relative tolerance of "Sample equals Eval/Pdf": float rounding for diffuse, 1e-3 for the
+// microfacet lobes (grazing Fresnel and G1 are steep in wi.h) plus the following. Sample evaluates its microfacet lobes at the
+// h it sampled; Eval and Pdf recompute h from the float pair, which fixes h only to ~6e-8 / |H|
+// radians with H = wi + wo (reflection) or (eta_i wi + eta_o wo) / eta_max (refraction). The
+// Beckmann exponent amplifies that by ~2 tan(theta_h) / alpha^2, hence 2e-6 / (alpha |H|), and
+// the Jacobian's wo.h ~ |H| / 2 by 1 / |H|, hence 4e-7 / |H|^2. Grazing, nearly opposite pairs
+// have |H| ~ 1e-4: no float pair pins down their half vector, and the check is skipped (the
+// function returns a negative tolerance).
+float ConsistencyTolerance(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
+  if (b.type != BsdfType::kMicrofacet && b.type != BsdfType::kRoughDielectric) return 1e-5f;
+  wi = Normalize(wi);
+  float etaI = 1, etaO = 1;
+  if (Crossed(wi, wo)) {
+    etaI = wi.z > 0 ? b.extIOR : b.intIOR;
+    etaO = wo.z > 0 ? b.extIOR : b.intIOR;
+  }
+  const float h = Length(wi * etaI + wo * etaO) / std::max(etaI, etaO);
+  const float tol = 1e-3f + 2e-6f / (std::max(b.alpha, 1e-6f) * h) + 4e-7f / (h * h);
+  return tol < 0.05f ? tol : -1.0f;
+}
+
 void ExpectSane(const BsdfSample& s, const std::string& at) {
   ASSERT_TRUE(IsFinite(s.wo) && IsFinite(s.weight) && std::isfinite(s.pdf) && std::isfinite(s.eta))
       << at;
@@ -63,14 +85,15 @@ void ExpectSane(const BsdfSample& s, const std::string& at) {
   EXPECT_GT(s.eta, 0.0f) << at;
   if (!IsBlack(s.weight)) {
     EXPECT_NEAR(Length(s.wo), 1.0f, 2e-4f) << at;
-    if (!s.isDelta) EXPECT_GT(s.pdf, 0.0f) << at;
-  } else {
-    EXPECT_EQ(s.pdf, 0.0f) << at << " (invalid samples have pdf 0)";
+    if (!s.isDelta) {
+      EXPECT_GT(s.pdf, 0.0f) << at;
+    }
   }
 }
 
 // Every hard BSDF x direction x sample pair: sanity, and Sample consistent with Eval and Pdf.
 TEST(BsdfHardCases, SamplesFiniteAndConsistentWithEvalPdf) {
+  int checked = 0, illConditioned = 0;
   for (const BsdfDesc& b : HardBsdfs())
     for (Vec3 wi : HardDirections())
       for (float u1 : kHardSamples)
@@ -80,16 +103,33 @@ TEST(BsdfHardCases, SamplesFiniteAndConsistentWithEvalPdf) {
                                  std::to_string(wi.y) + ", " + std::to_string(wi.z) + ") u=(" +
                                  std::to_string(u1) + ", " + std::to_string(u2) + ")";
           ExpectSane(s, at);
-          if (IsDelta(b.type)) EXPECT_TRUE(s.isDelta) << at;
-          if (s.isDelta || IsBlack(s.weight)) continue;
+          if (IsDelta(b.type)) {
+            EXPECT_TRUE(s.isDelta) << at;
+          }
+          if (s.isDelta) continue;
           const float pdf = PdfBsdf(b, wi, s.wo);
           const Color3 f = EvalBsdf(b, wi, s.wo);
-          EXPECT_NEAR(pdf, s.pdf, 1e-4f * s.pdf) << at;
+          if (IsBlack(s.weight)) {
+            // Invalid samples have pdf 0; a valid one has weight 0 only where f is 0 (e.g. a
+            // black microfacet: kd = 0 and F = 0 at an index-matched interface).
+            EXPECT_TRUE(s.pdf == 0 || IsBlack(f)) << at << " pdf " << s.pdf;
+            continue;
+          }
+          const float tol = ConsistencyTolerance(b, wi, s.wo);
+          if (tol < 0) {
+            ++illConditioned;
+            continue;
+          }
+          ++checked;
+          EXPECT_NEAR(pdf, s.pdf, tol * s.pdf) << at;
           ASSERT_GT(pdf, 0.0f) << at;
           const Color3 w = f * (std::fabs(s.wo.z) / pdf);
           for (int c = 0; c < 3; ++c)
-            EXPECT_NEAR(w[c], s.weight[c], 1e-4f * std::max(1.0f, s.weight[c])) << at << " c" << c;
+            EXPECT_NEAR(w[c], s.weight[c], tol * std::max(1.0f, s.weight[c])) << at << " c" << c;
         }
+  std::printf("consistency checked for %d samples, %d ill-conditioned skipped\n", checked,
+              illConditioned);
+  EXPECT_GT(checked, 5000);  // the grazing directions make up a quarter of the hard cases
 }
 
 // Eval and Pdf for arbitrary pairs, including below-surface, grazing and opposite directions.
@@ -105,10 +145,14 @@ TEST(BsdfHardCases, EvalPdfFiniteNonNegative) {
                                  " wo=(" + std::to_string(o.x) + ", " + std::to_string(o.z) + ")";
           ASSERT_TRUE(IsFinite(f) && std::isfinite(pdf)) << at;
           EXPECT_TRUE(f.r >= 0 && f.g >= 0 && f.b >= 0 && pdf >= 0) << at;
-          if (IsDelta(b.type)) EXPECT_TRUE(IsBlack(f) && pdf == 0) << at;
+          if (IsDelta(b.type)) {
+            EXPECT_TRUE(IsBlack(f) && pdf == 0) << at;
+          }
           // One-sided BSDFs are 0 below the surface; transmissive ones have no density across
           // an index-matched interface other than the Dirac.
-          if (!IsTransmissive(b.type) && (wi.z <= 0 || o.z <= 0)) EXPECT_TRUE(IsBlack(f)) << at;
+          if (!IsTransmissive(b.type) && (wi.z <= 0 || o.z <= 0)) {
+            EXPECT_TRUE(IsBlack(f)) << at;
+          }
         }
 }
 
@@ -172,7 +216,8 @@ TEST(BsdfHardCases, IndexMatchedPassesStraightThrough) {
   for (const BsdfDesc& b : {test::Dielectric(1.0f, 1.0f), test::Dielectric(1.33f, 1.33f),
                             test::RoughDielectric(0.3f, 1.0f, 1.0f),
                             test::RoughDielectric(1.0f, 1.5f, 1.5f)})
-    for (Vec3 wi : {Vec3(0, 0, 1), Vec3(0.6f, 0, 0.8f), Vec3(0.6f, 0, -0.8f), Vec3(0, 0.8f, 1e-6f)})
+    for (Vec3 wi : {Vec3(0, 0, 1), Vec3(0.6f, 0, 0.8f), Vec3(0.6f, 0, -0.8f), Vec3(0.6f, 0.8f, 1e-6f),
+                    Vec3(0, -1, -1e-7f)})
       for (float u : kHardSamples) {
         const BsdfSample s = SampleBsdf(b, wi, {u, u});
         EXPECT_NEAR(s.wo.x, -wi.x, 1e-6f) << CaseName(b);

@@ -1,6 +1,7 @@
 // imgdiff: error metrics between two images (EXR or PNG) of the same size.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -19,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--metric", metric, "metric compared with --threshold: mse rmse relmse mape max")
       ->check(CLI::IsMember({"mse", "rmse", "relmse", "mape", "max"}));
   app.add_option("--threshold", threshold, "exit 1 when the chosen metric exceeds this");
+  std::string sideBySide;
+  app.add_option("--side-by-side", sideBySide, "write a PNG: test | reference | 4x |difference|");
   app.add_option("--blur", blur, "also print the mean |difference| after KxK box filtering")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
@@ -35,6 +38,20 @@ int main(int argc, char** argv) {
     const auto& v = m.all;
     std::printf("%-6s %12.6g %12.6g %12.6g %12.6g %12.6g %9.3f %12.6g %12.6g\n", "all", v.mse, v.rmse, v.relMse, v.mape,
                 v.maxError, v.psnr, v.meanTest, v.meanReference);
+    if (!sideBySide.empty()) {
+      // Three panels with a 4-pixel gap: the two images and their magnified difference.
+      const int w = a.Width(), h = a.Height(), gap = 4;
+      wf::Image out(3 * w + 2 * gap, h, wf::Color3(0.2f));
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const wf::Color3 ta = a.At(x, y), tb = b.At(x, y);
+          out.Set(x, y, ta);
+          out.Set(w + gap + x, y, tb);
+          out.Set(2 * (w + gap) + x, y,
+                  wf::Color3(4 * std::fabs(ta.r - tb.r), 4 * std::fabs(ta.g - tb.g), 4 * std::fabs(ta.b - tb.b)));
+        }
+      wf::WritePng(sideBySide, out);
+    }
     if (blur > 0) std::printf("mean |difference| after %dx%d box filter: %.6g\n", blur, blur, wf::BlurredMeanAbsDifference(a, b, blur));
     const std::map<std::string, double> values = {
         {"mse", v.mse}, {"rmse", v.rmse}, {"relmse", v.relMse}, {"mape", v.mape}, {"max", v.maxError}};
