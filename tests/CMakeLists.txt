@@ -29,3 +29,4 @@ wf_add_test(NAME path_tracer_test SOURCES path_tracer_test.cpp LIBS reference_pa
 wf_add_test(NAME integrator_ttest_test SOURCES integrator_ttest_test.cpp LIBS kernels LABEL stat)
 wf_add_test(NAME hard_case_render_test SOURCES hard_case_render_test.cpp LIBS kernels LABEL image)
 wf_add_test(NAME bsdf_simd_test SOURCES bsdf_simd_test.cpp LIBS scene LABEL fast)
+wf_add_test(NAME regression_test SOURCES regression_test.cpp LIBS kernels LABEL image)

@@ -21,7 +21,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"mse", "rmse", "relmse", "mape", "max"}));
   app.add_option("--threshold", threshold, "exit 1 when the chosen metric exceeds this");
   std::string sideBySide;
+  int shrink = 1;
   app.add_option("--side-by-side", sideBySide, "write a PNG: test | reference | 4x |difference|");
+  app.add_option("--shrink", shrink, "box-filter the side-by-side PNG down by this integer factor")->check(CLI::PositiveNumber);
   app.add_option("--blur", blur, "also print the mean |difference| after KxK box filtering")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
@@ -50,6 +52,17 @@ int main(int argc, char** argv) {
           out.Set(2 * (w + gap) + x, y,
                   wf::Color3(4 * std::fabs(ta.r - tb.r), 4 * std::fabs(ta.g - tb.g), 4 * std::fabs(ta.b - tb.b)));
         }
+      if (shrink > 1) {
+        wf::Image small(out.Width() / shrink, out.Height() / shrink);
+        for (int y = 0; y < small.Height(); ++y)
+          for (int x = 0; x < small.Width(); ++x) {
+            wf::Color3 sum(0.0f);
+            for (int j = 0; j < shrink; ++j)
+              for (int i = 0; i < shrink; ++i) sum += out.At(x * shrink + i, y * shrink + j);
+            small.Set(x, y, sum / float(shrink * shrink));
+          }
+        out = small;
+      }
       wf::WritePng(sideBySide, out);
     }
     if (blur > 0) std::printf("mean |difference| after %dx%d box filter: %.6g\n", blur, blur, wf::BlurredMeanAbsDifference(a, b, blur));
