@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/image_metrics.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
 #include "tests/test_paths.h"
@@ -136,6 +137,34 @@ TEST(Render, AjaxScenesNameTheMissingMesh) {
       EXPECT_NE(m.find("ajax.obj"), std::string::npos) << m;
       EXPECT_NE(m.find(std::string(f).substr(4)), std::string::npos) << m;
     }
+  }
+}
+
+}  // namespace
+}  // namespace wf
+
+namespace wf {
+namespace {
+
+// Nori's pa4/pa5 scenes render unchanged (tiny and at 1 spp here; tools/compare_references.sh
+// renders them at their own settings against Nori's references).
+TEST(Render, NoriPathTracingScenesRenderUnchanged) {
+  WF_REQUIRE_NORI();
+  const char* scenes[] = {"pa4/cbox/cbox-whitted.xml",   "pa4/cbox/cbox-distributed.xml", "pa4/motto/motto-diffuse.xml",
+                          "pa4/motto/motto-dielectric.xml", "pa4/logo/logo-diffuse.xml",   "pa4/logo/logo-dielectric.xml",
+                          "pa5/cbox/cbox_mats.xml",      "pa5/cbox/cbox_ems.xml",         "pa5/cbox/cbox_mis.xml",
+                          "pa5/veach_mi/veach_mats.xml", "pa5/veach_mi/veach_ems.xml",    "pa5/veach_mi/veach_mis.xml",
+                          "pa5/table/table_mats.xml",    "pa5/table/table_ems.xml",       "pa5/table/table_mis.xml"};
+  for (const char* f : scenes) {
+    SCOPED_TRACE(f);
+    const SceneDesc scene = LoadScene(test::NoriDir() + "/scenes/" + f);
+    RenderSettings s;
+    s.width = 40;
+    s.height = 30;
+    s.spp = 2;
+    const RenderResult r = RenderScene(scene, s);
+    EXPECT_EQ(r.rejectedSamples, 0u);
+    EXPECT_GT(MeanValue(r.image), 0.0);
   }
 }
 
