@@ -19,6 +19,7 @@
 #include "core/discrete_pdf.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "core/bsdf.h"
 #include "core/warp.h"
 #include "tools/warptest_plot.h"
 
@@ -89,6 +90,33 @@ bool BeckmannSample(SequenceRng& g, float alpha, Vec3& v) {
 }
 float BeckmannPdf(const Vec3& v, float alpha) { return SquareToBeckmannPdf(v, alpha); }
 
+// BSDF rows sample wo for a fixed wi; the material comes from the --kd, --int-ior, --ext-ior and
+// --theta-i options (set in Run before the test), --param is the roughness alpha.
+struct BsdfSetup {
+  BsdfDesc desc;
+  Vec3 wi{0, 0, 1};
+};
+BsdfSetup& Bsdf() {
+  static BsdfSetup setup;
+  return setup;
+}
+template <BsdfType T>
+bool BsdfSampleRow(SequenceRng& g, float alpha, Vec3& v) {
+  BsdfDesc d = Bsdf().desc;
+  d.type = T;
+  d.alpha = alpha;
+  const BsdfSample s = SampleBsdf(d, Bsdf().wi, Next2(g));
+  v = s.wo;
+  return !IsBlack(s.weight);  // Nori rejects zero-weight samples
+}
+template <BsdfType T>
+float BsdfPdfRow(const Vec3& v, float alpha) {
+  BsdfDesc d = Bsdf().desc;
+  d.type = T;
+  d.alpha = alpha;
+  return PdfBsdf(d, Bsdf().wi, v);
+}
+
 constexpr PlaneBounds kUnit{0, 0, 1, 1}, kSigned{-1, -1, 1, 1};
 
 // clang-format off
@@ -112,6 +140,12 @@ const WarpEntry kWarps[] = {
    SphereSample<SquareToCosineHemisphere>, SpherePdf<SquareToCosineHemispherePdf>},
   {"beckmann",          Domain::kSphere, {},      true,  0.1f,   "ALPHA", -1,
    BeckmannSample, BeckmannPdf},
+  {"diffuse",           Domain::kSphere, {},      false, 0,      "",      -1,
+   BsdfSampleRow<BsdfType::kDiffuse>, BsdfPdfRow<BsdfType::kDiffuse>},
+  {"microfacet",        Domain::kSphere, {},      true,  0.1f,   "ALPHA", -1,
+   BsdfSampleRow<BsdfType::kMicrofacet>, BsdfPdfRow<BsdfType::kMicrofacet>},
+  {"roughdielectric",   Domain::kSphere, {},      true,  0.1f,   "ALPHA", -1,
+   BsdfSampleRow<BsdfType::kRoughDielectric>, BsdfPdfRow<BsdfType::kRoughDielectric>},
 };
 // clang-format on
 
@@ -180,6 +214,12 @@ int Run(int argc, char** argv) {
   app.add_option("--cos-min", cosMinText,
                  "sphere: histogram only cos(theta) in [X, 1], the rest in one cell; X in "
                  "[-1, 0.999999] or 'auto' (zoom on a narrow lobe)");
+  float kd = 0.5f, intIOR = 1.5046f, extIOR = 1.000277f, thetaI = 30.0f;
+  app.add_option("--kd", kd, "BSDF rows: diffuse albedo / microfacet kd (grey, default 0.5)")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--int-ior", intIOR, "BSDF rows: interior IOR (default 1.5046)")->check(CLI::PositiveNumber);
+  app.add_option("--ext-ior", extIOR, "BSDF rows: exterior IOR (default 1.000277)")->check(CLI::PositiveNumber);
+  app.add_option("--theta-i", thetaI, "BSDF rows: incident angle in degrees, > 90 from inside (default 30)")
+      ->check(CLI::Range(0.0, 180.0));
   app.add_option("--png", pngPath, "write observed / expected / residual histograms here");
   app.add_option("--scale", scaleName, "PNG colour scale of the counts: linear, sqrt or log")
       ->check(CLI::IsMember({"linear", "sqrt", "log"}));
@@ -225,6 +265,13 @@ int Run(int argc, char** argv) {
       return 2;
     }
   }
+
+  // The BSDF rows' material and incident direction.
+  Bsdf().desc.albedo = Bsdf().desc.kd = Color3(kd);
+  Bsdf().desc.intIOR = intIOR;
+  Bsdf().desc.extIOR = extIOR;
+  const float t = thetaI * kPi / 180.0f;
+  Bsdf().wi = {std::sin(t), 0.0f, std::cos(t)};
 
   // The test itself.
   Chi2Options o;
