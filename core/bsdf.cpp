@@ -22,6 +22,7 @@ using V1 = hn::Vec<D1>;
 V1 Lane(float v) { return hn::Set(D1(), v); }
 float Get(V1 v) { return hn::GetLane(v); }
 
+// Lane 0 of a sample struct as the scalar BsdfSample.
 BsdfSample ToSample(const wn::BsdfSampleLanes<D1>& s) {
   BsdfSample r;
   r.wo = {Get(s.wox), Get(s.woy), Get(s.woz)};
@@ -32,6 +33,8 @@ BsdfSample ToSample(const wn::BsdfSampleLanes<D1>& s) {
   return r;
 }
 
+// Eval and Pdf share one evaluation (the kernels also get both at once); each API function
+// keeps its half.
 wn::BsdfEvalLanes<D1> EvalLanes(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
   const D1 d;
   const V1 ix = Lane(wi.x), iy = Lane(wi.y), iz = Lane(wi.z);
@@ -40,8 +43,10 @@ wn::BsdfEvalLanes<D1> EvalLanes(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
     case BsdfType::kDiffuse:
       return wn::EvalPdfDiffuse(d, ix, iy, iz, ox, oy, oz, Lane(b.albedo.r), Lane(b.albedo.g),
                                 Lane(b.albedo.b));
-    case BsdfType::kMirror: return wn::EvalPdfMirror(d);
-    case BsdfType::kDielectric: return wn::EvalPdfDielectric(d);
+    case BsdfType::kMirror:
+      return wn::EvalPdfMirror(d);
+    case BsdfType::kDielectric:
+      return wn::EvalPdfDielectric(d);
     case BsdfType::kMicrofacet:
       return wn::EvalPdfMicrofacet(d, ix, iy, iz, ox, oy, oz, Lane(b.alpha), Lane(b.intIOR),
                                    Lane(b.extIOR), Lane(b.kd.r), Lane(b.kd.g), Lane(b.kd.b));
@@ -54,6 +59,8 @@ wn::BsdfEvalLanes<D1> EvalLanes(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
 
 }  // namespace
 
+// The type switch runs per call: a scalar API for tests and tools, where one switch per sample
+// costs nothing next to the maths. The kernels instantiate one loop per type instead.
 BsdfSample SampleBsdf(const BsdfDesc& b, Vec3 wi, Vec2 u) {
   const D1 d;
   const V1 ix = Lane(wi.x), iy = Lane(wi.y), iz = Lane(wi.z);
@@ -62,10 +69,10 @@ BsdfSample SampleBsdf(const BsdfDesc& b, Vec3 wi, Vec2 u) {
     case BsdfType::kDiffuse:
       return ToSample(wn::SampleDiffuse(d, ix, iy, iz, u1, u2, Lane(b.albedo.r), Lane(b.albedo.g),
                                         Lane(b.albedo.b)));
-    case BsdfType::kMirror: return ToSample(wn::SampleMirror(d, ix, iy, iz));
+    case BsdfType::kMirror:
+      return ToSample(wn::SampleMirror(d, ix, iy, iz));
     case BsdfType::kDielectric:
-      return ToSample(
-          wn::SampleDielectric(d, ix, iy, iz, u1, u2, Lane(b.intIOR), Lane(b.extIOR)));
+      return ToSample(wn::SampleDielectric(d, ix, iy, iz, u1, u2, Lane(b.intIOR), Lane(b.extIOR)));
     case BsdfType::kMicrofacet:
       return ToSample(wn::SampleMicrofacet(d, ix, iy, iz, u1, u2, Lane(b.alpha), Lane(b.intIOR),
                                            Lane(b.extIOR), Lane(b.kd.r), Lane(b.kd.g),

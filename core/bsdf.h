@@ -29,11 +29,11 @@ namespace wf {
 
 /// One BSDF sample (local frame); see the convention above.
 struct BsdfSample {
-  Vec3 wo{0, 0, 1};       ///< sampled direction, unit vector, local frame
-  Color3 weight{0.0f};    ///< f |cos theta_o| / pdf, or the Dirac lobe's weight; 0 if invalid
-  float pdf = 0;          ///< solid-angle density (per steradian); 0 for Dirac lobes
-  float eta = 1;          ///< eta_t / eta_i of the interface crossed; 1 for reflection
-  bool isDelta = false;   ///< Dirac lobe (discrete measure)
+  Vec3 wo{0, 0, 1};      ///< sampled direction, unit vector, local frame
+  Color3 weight{0.0f};   ///< f |cos theta_o| / pdf, or the Dirac lobe's weight; 0 if invalid
+  float pdf = 0;         ///< solid-angle density (per steradian); 0 for Dirac lobes
+  float eta = 1;         ///< eta_t / eta_i of the interface crossed; 1 for reflection
+  bool isDelta = false;  ///< Dirac lobe (discrete measure)
 };
 
 /// Samples wo given wi with the two uniform numbers u (sample reuse as Nori where it applies).

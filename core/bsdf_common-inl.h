@@ -57,10 +57,10 @@ struct BsdfEvalLanes {
 /// Exact dielectric Fresnel term and the refraction quantities that come with it.
 template <class D>
 struct FresnelLanes {
-  hn::Vec<D> F;             ///< reflectance for unpolarised light, 1 under total internal reflection
-  hn::Vec<D> cosT;          ///< |cos| of the refracted direction (0 under TIR)
-  hn::Vec<D> etaI, etaT;    ///< IOR on the incident side and on the other side
-  hn::Vec<D> relEta;        ///< etaI / etaT
+  hn::Vec<D> F;           ///< reflectance for unpolarised light, 1 under total internal reflection
+  hn::Vec<D> cosT;        ///< |cos| of the refracted direction (0 under TIR)
+  hn::Vec<D> etaI, etaT;  ///< IOR on the incident side and on the other side
+  hn::Vec<D> relEta;      ///< etaI / etaT
 };
 
 /// num / den where `ok`, else 0; dead lanes divide by 1 so no lane ever computes x/0.
@@ -102,10 +102,13 @@ HWY_INLINE FresnelLanes<D> FresnelDielectric(D d, V cosI, V extIOR, V intIOR) {
   r.etaT = hn::IfThenElse(inside, extIOR, intIOR);
   r.relEta = hn::Div(r.etaI, r.etaT);
   const V c = hn::Abs(c0);
-  // sin^2 theta_t by Snell; (1 - c)(1 + c) keeps precision near normal incidence.
-  const V sin2T = hn::Mul(hn::Mul(r.relEta, r.relEta), hn::Mul(hn::Sub(one, c), hn::Add(one, c)));
-  const auto tir = hn::Ge(sin2T, one);
-  r.cosT = hn::IfThenZeroElse(tir, hn::Sqrt(hn::Max(hn::Sub(one, sin2T), zero)));
+  // cos^2 theta_t = 1 - relEta^2 (1 - c^2) by Snell, written as (1 - relEta^2) + relEta^2 c^2:
+  // exact (= c^2) when the indices match and accurate at grazing c, where 1 - sin^2 rounds.
+  const V eta2 = hn::Mul(r.relEta, r.relEta);
+  const V oneMinusEta2 = hn::Mul(hn::Sub(one, r.relEta), hn::Add(one, r.relEta));
+  const V cos2T = hn::MulAdd(eta2, hn::Mul(c, c), oneMinusEta2);
+  const auto tir = hn::Le(cos2T, zero);
+  r.cosT = hn::IfThenZeroElse(tir, hn::Sqrt(hn::Max(cos2T, zero)));
   // Both denominators vanish only when c = cosT = 0 (grazing, relEta = 1): F = 1 there.
   const V iC = hn::Mul(r.etaI, c), tC = hn::Mul(r.etaT, c);
   const V iT = hn::Mul(r.etaI, r.cosT), tT = hn::Mul(r.etaT, r.cosT);
@@ -184,9 +187,9 @@ template <class D, class M = hn::Mask<D>>
 HWY_INLINE void SanitizeSample(D d, M valid, BsdfSampleLanes<D>& s) {
   const auto finiteWo =
       hn::And(hn::IsFinite(s.wox), hn::And(hn::IsFinite(s.woy), hn::IsFinite(s.woz)));
-  const auto finite = hn::And(
-      finiteWo, hn::And(hn::And(hn::IsFinite(s.weightR), hn::IsFinite(s.weightG)),
-                        hn::And(hn::IsFinite(s.weightB), hn::IsFinite(s.pdf))));
+  const auto finite =
+      hn::And(finiteWo, hn::And(hn::And(hn::IsFinite(s.weightR), hn::IsFinite(s.weightG)),
+                                hn::And(hn::IsFinite(s.weightB), hn::IsFinite(s.pdf))));
   const auto ok = hn::And(valid, hn::And(finite, hn::IsFinite(s.eta)));
   s.wox = hn::IfThenElseZero(finiteWo, s.wox);
   s.woy = hn::IfThenElseZero(finiteWo, s.woy);
@@ -209,14 +212,6 @@ HWY_INLINE void SanitizeEval(D d, M valid, BsdfEvalLanes<D>& e) {
   e.fB = hn::IfThenElseZero(ok, e.fB);
   e.pdf = hn::IfThenElseZero(ok, e.pdf);
   (void)d;
-}
-
-/// A lane struct with every lane invalid (weight 0, pdf 0, eta 1, wo = (0, 0, 1)).
-template <class D>
-HWY_INLINE BsdfSampleLanes<D> EmptySample(D d) {
-  const auto zero = hn::Zero(d);
-  return {zero, zero, hn::Set(d, 1.0f), zero, zero, zero, zero, hn::Set(d, 1.0f),
-          hn::Lt(zero, zero)};
 }
 
 }  // namespace HWY_NAMESPACE

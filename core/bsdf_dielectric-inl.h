@@ -32,8 +32,8 @@ HWY_INLINE BsdfEvalLanes<D> EvalPdfDielectric(D d) {
 /// Samples reflection (probability F(cos theta_i)) or refraction using u1; u2 is not used.
 /// wi.z < 0 means wi is inside (intIOR side). wi is normalised first; wo is a unit vector.
 template <class D, class V = hn::Vec<D>>
-HWY_INLINE BsdfSampleLanes<D> SampleDielectric(D d, V wix, V wiy, V wiz, V u1, V /*u2*/,
-                                               V intIOR, V extIOR) {
+HWY_INLINE BsdfSampleLanes<D> SampleDielectric(D d, V wix, V wiy, V wiz, V u1, V /*u2*/, V intIOR,
+                                               V extIOR) {
   const V one = hn::Set(d, 1.0f);
   const auto valid = Normalize3(d, wix, wiy, wiz);
   const FresnelLanes<D> fr = FresnelDielectric(d, wiz, extIOR, intIOR);

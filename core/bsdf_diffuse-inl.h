@@ -38,8 +38,8 @@ HWY_INLINE BsdfEvalLanes<D> EvalPdfDiffuse(D d, V /*wix*/, V /*wiy*/, V wiz, V /
 /// Cosine-weighted wo (u1, u2 as SquareToCosineHemisphere); weight = albedo exactly, because
 /// f cos / pdf = (albedo / pi) cos / (cos / pi). wi.z <= 0 gives weight 0 and pdf 0.
 template <class D, class V = hn::Vec<D>>
-HWY_INLINE BsdfSampleLanes<D> SampleDiffuse(D d, V /*wix*/, V /*wiy*/, V wiz, V u1, V u2,
-                                            V albedoR, V albedoG, V albedoB) {
+HWY_INLINE BsdfSampleLanes<D> SampleDiffuse(D d, V /*wix*/, V /*wiy*/, V wiz, V u1, V u2, V albedoR,
+                                            V albedoG, V albedoB) {
   BsdfSampleLanes<D> s;
   SquareToCosineHemisphere(d, u1, u2, s.wox, s.woy, s.woz);
   s.pdf = SquareToCosineHemispherePdf(d, s.wox, s.woy, s.woz);

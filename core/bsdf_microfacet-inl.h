@@ -30,19 +30,15 @@ HWY_INLINE V MicrofacetKs(D d, V kdR, V kdG, V kdB) {
   return hn::Min(hn::Max(ks, hn::Zero(d)), hn::Set(d, 1.0f));
 }
 
-/// f (without the cosine) and the solid-angle pdf of SampleMicrofacet. wi and wo are
-/// normalised first.
+/// f and pdf for unit wi, wo and the unit half vector h of the pair. Sample passes the h it
+/// sampled: recomputing it from wi + wo loses the tilt of h when wi and wo are nearly opposite
+/// (grazing, alpha ~ 1e-4: 1 + wo.x rounds to 0), which inflated grazing weights to ~1.8.
 template <class D, class V = hn::Vec<D>>
-HWY_INLINE BsdfEvalLanes<D> EvalPdfMicrofacet(D d, V wix, V wiy, V wiz, V wox, V woy, V woz,
-                                              V alpha, V intIOR, V extIOR, V kdR, V kdG, V kdB) {
+HWY_INLINE BsdfEvalLanes<D> MicrofacetTerms(D d, V wix, V wiy, V wiz, V wox, V woy, V woz, V hx,
+                                            V hy, V hz, V alpha, V intIOR, V extIOR, V kdR, V kdG,
+                                            V kdB) {
   const V zero = hn::Zero(d), invPi = hn::Set(d, kBsdfInvPi);
-  auto valid = hn::And(Normalize3(d, wix, wiy, wiz), Normalize3(d, wox, woy, woz));
-  valid = hn::And(valid, hn::And(hn::Gt(wiz, zero), hn::Gt(woz, zero)));
-
-  // Half vector. Opposite grazing directions have |wi + wo| -> 0; Normalize3 then returns
-  // the normal itself, which is the limit of wh.
-  V hx = hn::Add(wix, wox), hy = hn::Add(wiy, woy), hz = hn::Add(wiz, woz);
-  Normalize3(d, hx, hy, hz);
+  const auto valid = hn::And(hn::Gt(wiz, zero), hn::Gt(woz, zero));
   const V iDotH = Dot3(d, wix, wiy, wiz, hx, hy, hz);
   const V oDotH = Dot3(d, wox, woy, woz, hx, hy, hz);
 
@@ -68,10 +64,27 @@ HWY_INLINE BsdfEvalLanes<D> EvalPdfMicrofacet(D d, V wix, V wiy, V wiz, V wox, V
   return e;
 }
 
+/// f (without the cosine) and the solid-angle pdf of SampleMicrofacet. wi and wo are
+/// normalised first.
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE BsdfEvalLanes<D> EvalPdfMicrofacet(D d, V wix, V wiy, V wiz, V wox, V woy, V woz,
+                                              V alpha, V intIOR, V extIOR, V kdR, V kdG, V kdB) {
+  const auto valid = hn::And(Normalize3(d, wix, wiy, wiz), Normalize3(d, wox, woy, woz));
+  // Half vector. Opposite grazing directions have |wi + wo| -> 0; Normalize3 then returns
+  // the normal itself, which is the limit of wh.
+  V hx = hn::Add(wix, wox), hy = hn::Add(wiy, woy), hz = hn::Add(wiz, woz);
+  Normalize3(d, hx, hy, hz);
+  BsdfEvalLanes<D> e = MicrofacetTerms(d, wix, wiy, wiz, wox, woy, woz, hx, hy, hz, alpha, intIOR,
+                                       extIOR, kdR, kdG, kdB);
+  SanitizeEval(d, valid, e);
+  return e;
+}
+
 /// Nori's sampling with sample reuse: u1 < ks picks the specular lobe and (u1 / ks, u2) samples
 /// wh ~ D cos_h, wo = reflect(wi, wh); otherwise ((u1 - ks) / (1 - ks), u2) samples a cosine-
-/// weighted wo. weight = f cos_o / pdf with the mixture pdf above. Samples below the surface
-/// (a reflection through a tilted wh) are invalid: weight 0, pdf 0.
+/// weighted wo. weight = f cos_o / pdf with the mixture pdf above, both evaluated with the
+/// sampled wh for the specular lobe (see MicrofacetTerms). Samples below the surface (a
+/// reflection through a tilted wh) are invalid: weight 0, pdf 0.
 template <class D, class V = hn::Vec<D>>
 HWY_INLINE BsdfSampleLanes<D> SampleMicrofacet(D d, V wix, V wiy, V wiz, V u1, V u2, V alpha,
                                                V intIOR, V extIOR, V kdR, V kdG, V kdB) {
@@ -98,10 +111,17 @@ HWY_INLINE BsdfSampleLanes<D> SampleMicrofacet(D d, V wix, V wiy, V wiz, V u1, V
   s.wox = hn::IfThenElse(specular, rx, cx);
   s.woy = hn::IfThenElse(specular, ry, cy);
   s.woz = hn::IfThenElse(specular, rz, cz);
+  valid = hn::And(valid, Normalize3(d, s.wox, s.woy, s.woz));
   valid = hn::And(valid, hn::Gt(s.woz, zero));
 
-  const BsdfEvalLanes<D> e =
-      EvalPdfMicrofacet(d, wix, wiy, wiz, s.wox, s.woy, s.woz, alpha, intIOR, extIOR, kdR, kdG, kdB);
+  // The diffuse lobe's wo has no sampled wh: use the half vector of the pair.
+  V px = hn::Add(wix, s.wox), py = hn::Add(wiy, s.woy), pz = hn::Add(wiz, s.woz);
+  Normalize3(d, px, py, pz);
+  hx = hn::IfThenElse(specular, hx, px);
+  hy = hn::IfThenElse(specular, hy, py);
+  hz = hn::IfThenElse(specular, hz, pz);
+  const BsdfEvalLanes<D> e = MicrofacetTerms(d, wix, wiy, wiz, s.wox, s.woy, s.woz, hx, hy, hz,
+                                             alpha, intIOR, extIOR, kdR, kdG, kdB);
   valid = hn::And(valid, hn::Gt(e.pdf, zero));
   const V cosOverPdf = DivOrZero(d, valid, s.woz, e.pdf);
   s.weightR = hn::Mul(e.fR, cosOverPdf);

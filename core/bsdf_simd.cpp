@@ -5,7 +5,6 @@
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "core/bsdf_simd.cpp"
 #include <hwy/foreach_target.h>  // must come before highway.h
-
 #include <hwy/highway.h>
 
 #include "core/bsdf_dielectric-inl.h"
@@ -33,9 +32,12 @@ template <class D>
 struct ParamLanes {
   hn::Vec<D> r, g, b, alpha, intIOR, extIOR;
   ParamLanes(D d, const BsdfParamColumns& p, size_t i)
-      : r(LoadOr(d, p.colorR, i, 0.5f)), g(LoadOr(d, p.colorG, i, 0.5f)),
-        b(LoadOr(d, p.colorB, i, 0.5f)), alpha(LoadOr(d, p.alpha, i, 0.1f)),
-        intIOR(LoadOr(d, p.intIOR, i, 1.5046f)), extIOR(LoadOr(d, p.extIOR, i, 1.000277f)) {}
+      : r(LoadOr(d, p.colorR, i, 0.5f)),
+        g(LoadOr(d, p.colorG, i, 0.5f)),
+        b(LoadOr(d, p.colorB, i, 0.5f)),
+        alpha(LoadOr(d, p.alpha, i, 0.1f)),
+        intIOR(LoadOr(d, p.intIOR, i, 1.5046f)),
+        extIOR(LoadOr(d, p.extIOR, i, 1.000277f)) {}
 };
 
 // One vector (or one lane) of type T starting at lane i.
@@ -74,9 +76,11 @@ HWY_INLINE void SampleChunk(D d, const BsdfParamColumns& params, const float* wi
   for (size_t k = 0; k < hn::Lanes(d); ++k) out.isDelta[i + k] = flags[k] != 0.0f ? 1 : 0;
 }
 
+// Eval and Pdf of one vector (or one lane) of type T starting at lane i; dirs holds the six
+// direction columns wi x, y, z, wo x, y, z.
 template <BsdfType T, class D>
-HWY_INLINE void EvalChunk(D d, const BsdfParamColumns& params, const float* const* dirs,
-                          float* fR, float* fG, float* fB, float* pdf, size_t i) {
+HWY_INLINE void EvalChunk(D d, const BsdfParamColumns& params, const float* const* dirs, float* fR,
+                          float* fG, float* fB, float* pdf, size_t i) {
   using V = hn::Vec<D>;
   const ParamLanes<D> p(d, params, i);
   const V ix = hn::LoadU(d, dirs[0] + i), iy = hn::LoadU(d, dirs[1] + i);
@@ -127,6 +131,8 @@ void EvalLoop(const BsdfParamColumns& params, const float* const* dirs, float* f
 
 }  // namespace
 
+// ---- Per-target entry points: the runtime type picks one compile-time loop.
+
 void SampleBsdfBatchImpl(BsdfType type, const BsdfParamColumns& params, const float* wix,
                          const float* wiy, const float* wiz, const float* u1, const float* u2,
                          const BsdfSampleColumns& out, size_t n) {
@@ -147,8 +153,10 @@ void SampleBsdfBatchImpl(BsdfType type, const BsdfParamColumns& params, const fl
 void EvalBsdfBatchImpl(BsdfType type, const BsdfParamColumns& params, const float* const* dirs,
                        float* fR, float* fG, float* fB, float* pdf, size_t n) {
   switch (type) {
-    case BsdfType::kDiffuse: return EvalLoop<BsdfType::kDiffuse>(params, dirs, fR, fG, fB, pdf, n);
-    case BsdfType::kMirror: return EvalLoop<BsdfType::kMirror>(params, dirs, fR, fG, fB, pdf, n);
+    case BsdfType::kDiffuse:
+      return EvalLoop<BsdfType::kDiffuse>(params, dirs, fR, fG, fB, pdf, n);
+    case BsdfType::kMirror:
+      return EvalLoop<BsdfType::kMirror>(params, dirs, fR, fG, fB, pdf, n);
     case BsdfType::kDielectric:
       return EvalLoop<BsdfType::kDielectric>(params, dirs, fR, fG, fB, pdf, n);
     case BsdfType::kMicrofacet:

@@ -52,9 +52,14 @@ inline std::string CaseName(const BsdfDesc& b) {
   const auto num = [](float v) { return std::to_string(int(std::lround(v * 100))); };
   std::string s = BsdfTypeName(b.type);
   switch (b.type) {
-    case BsdfType::kDiffuse: s += "_alb" + num(MaxComponent(b.albedo)); break;
-    case BsdfType::kMirror: break;
-    case BsdfType::kDielectric: s += "_i" + num(b.intIOR) + "_e" + num(b.extIOR); break;
+    case BsdfType::kDiffuse:
+      s += "_alb" + num(MaxComponent(b.albedo));
+      break;
+    case BsdfType::kMirror:
+      break;
+    case BsdfType::kDielectric:
+      s += "_i" + num(b.intIOR) + "_e" + num(b.extIOR);
+      break;
     case BsdfType::kMicrofacet:
       s += "_a" + num(b.alpha) + "_i" + num(b.intIOR) + "_e" + num(b.extIOR) + "_kd" +
            num(MaxComponent(b.kd));

@@ -1,6 +1,7 @@
 // Chi-square goodness of fit of every non-Dirac BSDF's Sample against its Pdf (Nori's
 // procedure: 10 x 20 cells over the whole sphere, 10^6 samples, zero-weight samples dropped,
-// pooled cells, Sidak-corrected significance), 5 random incident directions per case; and the
+// pooled cells, Sidak-corrected significance; expected counts by the graded quadrature of
+// tools/stat_quadrature.h), 5 random incident directions per case, plus grazing ones; and the
 // discrete checks of the Dirac BSDFs: the reflected fraction of the dielectric equals the exact
 // Fresnel term within binomial noise, and the directions are exact.
 
@@ -17,6 +18,7 @@
 #include "core/rng.h"
 #include "core/t_test.h"
 #include "tests/bsdf_cases.h"
+#include "tools/stat_runner.h"
 
 namespace wf {
 namespace {
@@ -24,11 +26,6 @@ namespace {
 using test::CaseName;
 
 constexpr int kDirectionsPerCase = 5;
-// The pdfs of the rough dielectric jump where a chi+ term switches (wo.h = 0 with G1 > 0).
-// Nested adaptive Simpson then never meets its tolerance near the jump, and at the default depth
-// of 16 per axis a single cell can take minutes. Depth 10 (up to 1024 panels per axis and cell)
-// integrates every case here to ~1e-5 of the mass in under half a second.
-constexpr int kIntegrationDepth = 10;
 
 /// One chi-square case: a BSDF and the hemisphere its random wi come from.
 struct Chi2Case {
@@ -57,11 +54,39 @@ std::vector<Chi2Case> AllCases() {
   };
   for (float alpha : {0.1f, 0.3f, 0.6f})
     for (float ior : {1.5f, 1.33f})
-      for (bool inside : {false, true}) c.push_back(Case(test::RoughDielectric(alpha, ior, 1.0f), inside));
+      for (bool inside : {false, true})
+        c.push_back(Case(test::RoughDielectric(alpha, ior, 1.0f), inside));
   return c;
 }
 
-const int kChi2TestCount = int(AllCases().size()) * kDirectionsPerCase;
+// Grazing incidence, where lobes pile up at the horizon (a cell border).
+std::vector<Chi2Case> GrazingCases() {
+  return {Case(test::Microfacet(0.1f, 1.5f, 1.0f, Color3(0.0f))),
+          Case(test::Microfacet(0.3f, 1.5f, 1.0f, Color3(0.5f))),
+          Case(test::RoughDielectric(0.1f, 1.5f, 1.0f)),
+          Case(test::RoughDielectric(0.1f, 1.5f, 1.0f), true),
+          Case(test::RoughDielectric(0.3f, 1.33f, 1.0f), true)};
+}
+constexpr float kGrazingCos[] = {0.01f, 0.002f};
+
+const int kChi2TestCount =
+    int(AllCases().size()) * kDirectionsPerCase + int(GrazingCases().size()) * 2;
+
+Chi2Result RunAndReport(const Chi2Case& c, Vec3 wi, uint64_t seed) {
+  Chi2Options o;
+  o.testCount = kChi2TestCount;
+  o.seed = seed;
+  const Chi2Result r = Chi2TestBsdf(c.bsdf, wi, o);
+  std::printf("%s wi=(%.3f, %.3f, %.4f): %s\n", c.name.c_str(), wi.x, wi.y, wi.z,
+              r.summary.c_str());
+  EXPECT_TRUE(r.pass) << c.name << " wi=(" << wi.x << ", " << wi.y << ", " << wi.z
+                      << "): " << r.summary;
+  // The pdf integrates to the accepted fraction (mass is lost to samples below the surface
+  // and to backfacing microfacets); 2e-3 covers binomial noise and quadrature error.
+  const double accepted = double(r.sampleCount - r.rejected) / double(r.sampleCount);
+  EXPECT_NEAR(r.pdfMass, accepted, 2e-3) << c.name;
+  return r;
+}
 
 // Nori's random incident direction: cos theta uniform (here on the chosen side), phi uniform.
 Vec3 RandomIncident(SequenceRng& rng, bool inside) {
@@ -76,29 +101,22 @@ class BsdfChi2 : public testing::TestWithParam<Chi2Case> {};
 TEST_P(BsdfChi2, SampleMatchesPdf) {
   const Chi2Case& c = GetParam();
   SequenceRng directions(std::hash<std::string>()(c.name) & 0xffff, 1);
-  for (int k = 0; k < kDirectionsPerCase; ++k) {
-    const Vec3 wi = RandomIncident(directions, c.inside);
-    Chi2Options o;
-    o.testCount = kChi2TestCount;
-    o.seed = 1000 + k;
-    o.integrationMaxDepth = kIntegrationDepth;
-    const Chi2Result r = Chi2TestSphere(
-        [&](SequenceRng& rng, Vec3& wo) {
-          const BsdfSample s = SampleBsdf(c.bsdf, wi, {rng.Next(), rng.Next()});
-          wo = s.wo;
-          return !IsBlack(s.weight);  // Nori drops zero-weight samples
-        },
-        [&](const Vec3& wo) { return PdfBsdf(c.bsdf, wi, wo); }, o);
-    std::printf("%s wi=(%.3f, %.3f, %.3f): %s\n", c.name.c_str(), wi.x, wi.y, wi.z,
-                r.summary.c_str());
-    EXPECT_TRUE(r.pass) << c.name << " wi=(" << wi.x << ", " << wi.y << ", " << wi.z
-                        << "): " << r.summary;
-    // The pdf integrates to the accepted fraction (mass is lost to samples below the surface
-    // and to backfacing microfacets); 2e-3 covers binomial noise and quadrature error.
-    const double accepted = double(r.sampleCount - r.rejected) / double(r.sampleCount);
-    EXPECT_NEAR(r.pdfMass, accepted, 2e-3) << c.name;
+  for (int k = 0; k < kDirectionsPerCase; ++k)
+    RunAndReport(c, RandomIncident(directions, c.inside), 1000 + k);
+}
+
+class BsdfChi2Grazing : public testing::TestWithParam<Chi2Case> {};
+
+TEST_P(BsdfChi2Grazing, SampleMatchesPdf) {
+  const Chi2Case& c = GetParam();
+  for (float z : kGrazingCos) {
+    const float s = std::sqrt(1 - z * z);
+    RunAndReport(c, Vec3(0.6f * s, 0.8f * s, c.inside ? -z : z), 77);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Grazing, BsdfChi2Grazing, testing::ValuesIn(GrazingCases()),
+                         [](const auto& info) { return info.param.name; });
 
 INSTANTIATE_TEST_SUITE_P(AllBsdfs, BsdfChi2, testing::ValuesIn(AllCases()),
                          [](const auto& info) { return info.param.name; });
@@ -137,8 +155,8 @@ TEST(BsdfDiscrete, MirrorDirectionIsExact) {
 // Reflected fraction against F within binomial noise (Sidak over all directions), plus the
 // deterministic version: u1 just below F reflects, just above refracts.
 TEST(BsdfDiscrete, DielectricReflectsWithFresnelProbability) {
-  const BsdfDesc glassCases[] = {test::Dielectric(1.5046f, 1.000277f), test::Dielectric(1.33f, 1.0f),
-                                 test::Dielectric(1.0f, 1.5f)};
+  const BsdfDesc glassCases[] = {test::Dielectric(1.5046f, 1.000277f),
+                                 test::Dielectric(1.33f, 1.0f), test::Dielectric(1.0f, 1.5f)};
   const int kAngles = 7, kSamples = 100'000;
   // Four standard deviations: two-sided p = 6.3e-5, below the Sidak level of the 42 checks.
   ASSERT_LT(6.4e-5, SidakSignificance(0.01, 3 * 2 * kAngles));
@@ -160,7 +178,8 @@ TEST(BsdfDiscrete, DielectricReflectsWithFresnelProbability) {
         const double sd = std::sqrt(kSamples * F * (1 - F));
         const std::string at = CaseName(b) + " theta=" + std::to_string(theta) +
                                (side ? " inside" : " outside") + " F=" + std::to_string(F);
-        EXPECT_LE(std::fabs(reflected - kSamples * F), 4 * sd + 1) << at << " reflected " << reflected;
+        EXPECT_LE(std::fabs(reflected - kSamples * F), 4 * sd + 1)
+            << at << " reflected " << reflected;
         if (F > 1e-4 && F < 1 - 1e-4) {
           EXPECT_GT(SampleBsdf(b, wi, {float(F - 1e-4), 0.5f}).wo.z * wi.z, 0) << at;
           EXPECT_LT(SampleBsdf(b, wi, {float(F + 1e-4), 0.5f}).wo.z * wi.z, 0) << at;

@@ -57,13 +57,13 @@ const float kHardSamples[] = {0.0f, 0x1p-24f, 0.25f, 0.5f, 0.9f, kOneMinusEps};
 bool Crossed(Vec3 wi, Vec3 wo) { return (wi.z > 0) != (wo.z > 0); }
 
 // Relative tolerance of "Sample equals Eval/Pdf": float rounding for diffuse, 1e-3 for the
-// microfacet lobes (grazing Fresnel and G1 are steep in wi.h) plus the following. Sample evaluates its microfacet lobes at the
-// h it sampled; Eval and Pdf recompute h from the float pair, which fixes h only to ~6e-8 / |H|
-// radians with H = wi + wo (reflection) or (eta_i wi + eta_o wo) / eta_max (refraction). The
-// Beckmann exponent amplifies that by ~2 tan(theta_h) / alpha^2, hence 2e-6 / (alpha |H|), and
-// the Jacobian's wo.h ~ |H| / 2 by 1 / |H|, hence 4e-7 / |H|^2. Grazing, nearly opposite pairs
-// have |H| ~ 1e-4: no float pair pins down their half vector, and the check is skipped (the
-// function returns a negative tolerance).
+// microfacet lobes (grazing Fresnel and G1 are steep in wi.h) plus the following. Sample evaluates
+// its microfacet lobes at the h it sampled; Eval and Pdf recompute h from the float pair, which
+// fixes h only to ~6e-8 / |H| radians with H = wi + wo (reflection) or (eta_i wi + eta_o wo) /
+// eta_max (refraction). The Beckmann exponent amplifies that by ~2 tan(theta_h) / alpha^2, hence
+// 2e-6 / (alpha |H|), and the Jacobian's wo.h ~ |H| / 2 by 1 / |H|, hence 4e-7 / |H|^2. Grazing,
+// nearly opposite pairs have |H| ~ 1e-4: no float pair pins down their half vector, and the check
+// is skipped (the function returns a negative tolerance).
 float ConsistencyTolerance(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
   if (b.type != BsdfType::kMicrofacet && b.type != BsdfType::kRoughDielectric) return 1e-5f;
   wi = Normalize(wi);
@@ -141,8 +141,8 @@ TEST(BsdfHardCases, EvalPdfFiniteNonNegative) {
         for (Vec3 o : {wo, -wo, Vec3(-wi.x, -wi.y, wi.z), -wi}) {
           const Color3 f = EvalBsdf(b, wi, o);
           const float pdf = PdfBsdf(b, wi, o);
-          const std::string at = CaseName(b) + " wi.z=" + std::to_string(wi.z) +
-                                 " wo=(" + std::to_string(o.x) + ", " + std::to_string(o.z) + ")";
+          const std::string at = CaseName(b) + " wi.z=" + std::to_string(wi.z) + " wo=(" +
+                                 std::to_string(o.x) + ", " + std::to_string(o.z) + ")";
           ASSERT_TRUE(IsFinite(f) && std::isfinite(pdf)) << at;
           EXPECT_TRUE(f.r >= 0 && f.g >= 0 && f.b >= 0 && pdf >= 0) << at;
           if (IsDelta(b.type)) {
@@ -213,11 +213,11 @@ TEST(BsdfHardCases, EnergyBounded) {
 
 // Index matched (intIOR = extIOR): both dielectrics let the ray pass straight on.
 TEST(BsdfHardCases, IndexMatchedPassesStraightThrough) {
-  for (const BsdfDesc& b : {test::Dielectric(1.0f, 1.0f), test::Dielectric(1.33f, 1.33f),
-                            test::RoughDielectric(0.3f, 1.0f, 1.0f),
-                            test::RoughDielectric(1.0f, 1.5f, 1.5f)})
-    for (Vec3 wi : {Vec3(0, 0, 1), Vec3(0.6f, 0, 0.8f), Vec3(0.6f, 0, -0.8f), Vec3(0.6f, 0.8f, 1e-6f),
-                    Vec3(0, -1, -1e-7f)})
+  for (const BsdfDesc& b :
+       {test::Dielectric(1.0f, 1.0f), test::Dielectric(1.33f, 1.33f),
+        test::RoughDielectric(0.3f, 1.0f, 1.0f), test::RoughDielectric(1.0f, 1.5f, 1.5f)})
+    for (Vec3 wi : {Vec3(0, 0, 1), Vec3(0.6f, 0, 0.8f), Vec3(0.6f, 0, -0.8f),
+                    Vec3(0.6f, 0.8f, 1e-6f), Vec3(0, -1, -1e-7f)})
       for (float u : kHardSamples) {
         const BsdfSample s = SampleBsdf(b, wi, {u, u});
         EXPECT_NEAR(s.wo.x, -wi.x, 1e-6f) << CaseName(b);
@@ -242,12 +242,14 @@ TEST(BsdfHardCases, TotalInternalReflection) {
     EXPECT_EQ(s.eta, 1.0f);
   }
   // Outside with extIOR > intIOR is the same situation seen from the other side.
-  const BsdfSample out = SampleBsdf(test::Dielectric(1.0f, 1.5f), test::DirectionAt(0.9), {0.99f, 0.5f});
+  const BsdfSample out =
+      SampleBsdf(test::Dielectric(1.0f, 1.5f), test::DirectionAt(0.9), {0.99f, 0.5f});
   EXPECT_GT(out.wo.z, 0.0f);
   SequenceRng rng(8);
   int reflected = 0;
   for (int i = 0; i < 10000; ++i) {
-    const BsdfSample s = SampleBsdf(test::RoughDielectric(1e-4f, 1.5f, 1.0f), wi, {rng.Next(), rng.Next()});
+    const BsdfSample s =
+        SampleBsdf(test::RoughDielectric(1e-4f, 1.5f, 1.0f), wi, {rng.Next(), rng.Next()});
     reflected += s.wo.z < 0 && !IsBlack(s.weight);
   }
   EXPECT_EQ(reflected, 10000);

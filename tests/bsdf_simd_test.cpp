@@ -27,7 +27,8 @@ std::vector<BsdfDesc> Materials(BsdfType type) {
   switch (type) {
     case BsdfType::kDiffuse:
       return {test::Diffuse(Color3(0.5f)), test::Diffuse(Color3(0.1f, 0.7f, 1.0f))};
-    case BsdfType::kMirror: return {test::Mirror()};
+    case BsdfType::kMirror:
+      return {test::Mirror()};
     case BsdfType::kDielectric:
       return {test::Dielectric(1.5046f, 1.000277f), test::Dielectric(1.0f, 1.5f),
               test::Dielectric(1.33f, 1.33f)};
@@ -65,16 +66,18 @@ Columns MakeColumns(const std::vector<BsdfDesc>& m, size_t n) {
   return c;
 }
 
-bool Near(float a, float b, float rel) { return std::fabs(a - b) <= rel * std::max(1.0f, std::fabs(b)); }
+bool Near(float a, float b, float rel) {
+  return std::fabs(a - b) <= rel * std::max(1.0f, std::fabs(b));
+}
 
 constexpr BsdfType kTypes[] = {BsdfType::kDiffuse, BsdfType::kMirror, BsdfType::kDielectric,
                                BsdfType::kMicrofacet, BsdfType::kRoughDielectric};
 
 // Targets with and without FMA round differently, so results cannot be bitwise equal: weights
 // and pdfs agree to 1e-4 relative (exp() amplifies the Beckmann exponent's rounding; measured:
-// 1.6e-5 on AVX2 and AVX3, 0 on the targets without FMA), directions to 1e-5. A sample whose u1 lies within rounding of a lobe boundary
-// (u1 vs F or ks) or whose wo grazes the surface can take the other branch on another target;
-// at most 1 in 1000 lanes may do so.
+// 1.6e-5 on AVX2 and AVX3, 0 on the targets without FMA), directions to 1e-5. A sample whose u1
+// lies within rounding of a lobe boundary (u1 vs F or ks) or whose wo grazes the surface can take
+// the other branch on another target; at most 1 in 1000 lanes may do so.
 TEST(BsdfSimd, BatchMatchesScalarOnEveryTarget) {
   SequenceRng rng(17);
   const size_t n = 4099;  // not a multiple of any vector length: the tail runs one lane
@@ -92,7 +95,7 @@ TEST(BsdfSimd, BatchMatchesScalarOnEveryTarget) {
   }
   std::vector<float> wx(n), wy(n), wz(n), wr(n), wg(n), wb(n), pdf(n), eta(n);
   std::vector<uint8_t> delta(n);
-  const BsdfSampleColumns out{wx.data(), wy.data(), wz.data(), wr.data(), wg.data(),
+  const BsdfSampleColumns out{wx.data(), wy.data(),  wz.data(),  wr.data(),   wg.data(),
                               wb.data(), pdf.data(), eta.data(), delta.data()};
   std::vector<float> fr(n), fg(n), fb(n), ep(n);
 
@@ -104,8 +107,8 @@ TEST(BsdfSimd, BatchMatchesScalarOnEveryTarget) {
     for (BsdfType type : kTypes) {
       const std::vector<BsdfDesc> materials = Materials(type);
       const Columns cols = MakeColumns(materials, n);
-      SampleBsdfBatch(type, cols.View(), ix.data(), iy.data(), iz.data(), u1.data(), u2.data(),
-                      out, n);
+      SampleBsdfBatch(type, cols.View(), ix.data(), iy.data(), iz.data(), u1.data(), u2.data(), out,
+                      n);
       EvalBsdfBatch(type, cols.View(), ix.data(), iy.data(), iz.data(), ox.data(), oy.data(),
                     oz.data(), fr.data(), fg.data(), fb.data(), ep.data(), n);
       size_t branchFlips = 0, failures = 0;
@@ -125,19 +128,20 @@ TEST(BsdfSimd, BatchMatchesScalarOnEveryTarget) {
                         eta[i] == s.eta && (delta[i] != 0) == s.isDelta;
         const Vec3 wo(ox[i], oy[i], oz[i]);
         const Color3 f = EvalBsdf(b, wi, wo);
-        const auto rel = [](float a, float r) { return std::fabs(a - r) / std::max(1.0f, std::fabs(r)); };
+        const auto rel = [](float a, float r) {
+          return std::fabs(a - r) / std::max(1.0f, std::fabs(r));
+        };
         maxRel = std::max({maxRel, rel(wr[i], s.weight.r), rel(pdf[i], s.pdf), rel(fr[i], f.r),
                            rel(ep[i], PdfBsdf(b, wi, wo))});
         const bool evalOk = Near(fr[i], f.r, 1e-4f) && Near(fg[i], f.g, 1e-4f) &&
                             Near(fb[i], f.b, 1e-4f) && Near(ep[i], PdfBsdf(b, wi, wo), 1e-4f);
         if (!ok || !evalOk) {
           ++failures;
-          ADD_FAILURE() << hwy::TargetName(target) << " " << CaseName(b) << " lane " << i
-                        << " wi=(" << wi.x << ", " << wi.y << ", " << wi.z << ") u=(" << u1[i]
-                        << ", " << u2[i] << "): batch weight " << wr[i] << " pdf " << pdf[i]
-                        << " eta " << eta[i] << " f " << fr[i] << " epdf " << ep[i]
-                        << " vs scalar " << s.weight.r << " " << s.pdf << " " << s.eta << " f "
-                        << f.r << " epdf " << PdfBsdf(b, wi, wo);
+          ADD_FAILURE() << hwy::TargetName(target) << " " << CaseName(b) << " lane " << i << " wi=("
+                        << wi.x << ", " << wi.y << ", " << wi.z << ") u=(" << u1[i] << ", " << u2[i]
+                        << "): batch weight " << wr[i] << " pdf " << pdf[i] << " eta " << eta[i]
+                        << " f " << fr[i] << " epdf " << ep[i] << " vs scalar " << s.weight.r << " "
+                        << s.pdf << " " << s.eta << " f " << f.r << " epdf " << PdfBsdf(b, wi, wo);
         }
       }
       std::printf("%-8s %-16s max relative difference %.2g, branch flips %zu of %zu\n",

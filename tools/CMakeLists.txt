@@ -13,3 +13,7 @@ target_link_libraries(warptest PRIVATE core CLI11::CLI11 project_warnings)
 
 add_executable(imgdiff imgdiff.cpp)
 target_link_libraries(imgdiff PRIVATE core CLI11::CLI11 project_warnings)
+add_library(stat_runner STATIC stat_runner.cpp stat_references.cpp stat_quadrature.cpp)
+target_link_libraries(stat_runner PUBLIC scene core PRIVATE fmt::fmt project_warnings)
+add_executable(stattest stattest.cpp)
+target_link_libraries(stattest PRIVATE stat_runner kernels scene core CLI11::CLI11 fmt::fmt project_warnings)

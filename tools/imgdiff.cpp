@@ -1,6 +1,7 @@
 // imgdiff: error metrics between two images (EXR or PNG) of the same size.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -22,12 +23,17 @@ int main(int argc, char** argv) {
   app.add_option("--threshold", threshold, "exit 1 when the chosen metric exceeds this");
   std::string sideBySide;
   int shrink = 1;
+  bool clamp = false;
+  app.add_flag("--clamp", clamp, "clamp both images to [0, 1] first (for 8-bit references)");
   app.add_option("--side-by-side", sideBySide, "write a PNG: test | reference | 4x |difference|");
   app.add_option("--shrink", shrink, "box-filter the side-by-side PNG down by this integer factor")->check(CLI::PositiveNumber);
   app.add_option("--blur", blur, "also print the mean |difference| after KxK box filtering")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
-    const wf::Image a = wf::ReadImage(test), b = wf::ReadImage(reference);
+    wf::Image a = wf::ReadImage(test), b = wf::ReadImage(reference);
+    if (clamp)
+      for (wf::Image* im : {&a, &b})
+        for (size_t i = 0; i < im->PixelCount() * 3; ++i) im->Data()[i] = std::min(std::max(im->Data()[i], 0.0f), 1.0f);
     const wf::ImageMetrics m = wf::CompareImages(a, b);
     std::printf("%-6s %12s %12s %12s %12s %12s %9s %12s %12s\n", "", "MSE", "RMSE", "relMSE", "MAPE", "max", "PSNR",
                 "mean", "mean(ref)");

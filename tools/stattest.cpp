@@ -1,0 +1,92 @@
+// stattest: runs Nori's statistical test files and prints every case with its verdict.
+//
+//   stattest ../shared/nori/scenes/pa5/tests/chi2test-microfacet.xml data/tests/*.xml
+//   stattest --compute-references data/tests/ttest-microfacet.xml
+//
+// Exit status: 0 when every case passed (SKIP does not fail), 1 when any case failed, 2 for a
+// malformed file or bad arguments (one line "file:line:col: problem" on stderr). Scene-mode
+// ttest cases run on the wavefront renderer (kernels/sample_statistics.h).
+// --compute-references prints the exact references of a BSDF-mode ttest by quadrature, in the
+// form of the file's references property, so that new cases need no guessed values.
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "kernels/sample_statistics.h"
+#include "scene/scene_loader.h"
+#include "tools/stat_runner.h"
+
+namespace {
+
+// Prints the references of one BSDF-mode ttest file (throws wf::Error for other files).
+void PrintReferences(const std::string& path) {
+  const wf::SceneFile file = wf::LoadSceneFile(path);
+  if (!file.test) throw wf::Error(path + ": not a statistical test file (root is <scene>)");
+  const std::vector<double> refs = wf::ComputeTTestReferences(*file.test);
+  std::string list;
+  size_t k = 0;
+  for (const wf::BsdfDesc& b : file.test->bsdfs)
+    for (float angle : file.test->angles) {
+      fmt::print("{} angle={:g}: {:.9g}\n", wf::DescribeBsdf(b), angle, refs[k]);
+      list += fmt::format("{}{:.9g}", k ? ", " : "", refs[k]);
+      ++k;
+    }
+  fmt::print("<string name=\"references\" value=\"{}\"/>\n", list);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run Nori statistical test files (chi2test, ttest) against the renderer's BSDFs."};
+  std::vector<std::string> files;
+  bool computeReferences = false;
+  uint64_t seed = 1;
+  app.add_option("files", files, "test files (Nori XML, root <test>)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_flag("--compute-references", computeReferences,
+               "print the exact references of BSDF-mode ttests by quadrature instead of testing");
+  app.add_option("--seed", seed, "base seed of the random numbers (fixed by default)");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (computeReferences) {
+      for (const std::string& f : files) PrintReferences(f);
+      return 0;
+    }
+    wf::StatRunOptions options;
+    options.log = &std::cout;
+    options.seed = seed;
+    // Scene-mode cases: the wavefront renderer's raw per-sample radiance, as Nori's ttest.
+    options.estimateSceneCase = [seed](const wf::SceneDesc& scene, uint64_t samples) {
+      return std::optional<wf::RunningStats>(wf::SceneLuminanceStats(scene, samples, seed));
+    };
+    int failedFiles = 0;
+    for (const std::string& f : files) {
+      fmt::print("== {}\n", f);
+      std::fflush(stdout);
+      const wf::StatFileResult r = wf::RunStatTestFile(f, options);
+      fmt::print("{}\n", r.Summary());
+      failedFiles += r.Pass() ? 0 : 1;
+    }
+    if (files.size() > 1)
+      fmt::print("{} of {} files passed\n", files.size() - failedFiles, files.size());
+    return failedFiles ? 1 : 0;
+  } catch (const wf::Error& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "stattest: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "stattest: unexpected error: {}\n", e.what());
+    return 2;
+  }
+}
