@@ -91,7 +91,7 @@ Color3 EvalBsdf(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
 
 float PdfBsdf(const BsdfDesc& b, Vec3 wi, Vec3 wo) { return Get(EvalLanes(b, wi, wo).pdf); }
 
-bool IsDelta(BsdfType type) { return type == BsdfType::kMirror || type == BsdfType::kDielectric; }
+bool IsDelta(BsdfType type) { return IsDeltaBsdf(type); }
 
 bool IsTransmissive(BsdfType type) {
   return type == BsdfType::kDielectric || type == BsdfType::kRoughDielectric;
