@@ -34,13 +34,16 @@ bool BitwiseEqual(const Image& a, const Image& b) {
 SceneDesc CornellBox(const std::string& integrator) {
   SceneDesc s = LoadScene(test::DataDir() + "/scenes/cbox/cbox.xml");
   s.integrator.type = integrator;
+  // The simple integrator's own point light, just below the area light.
+  s.integrator.position = {278, 540, 279.5f};
+  s.integrator.energy = Color3(3e6f);
   return s;
 }
 
 // The image must not depend on how the work is cut: thread count, or wavefront size (which
 // changes which samples share a queue and the order of kernel chunks).
 TEST(Render, BitwiseIdenticalForAnyThreadCountAndWavefrontSize) {
-  for (const char* integrator : {"normals", "ao", "simple"}) {
+  for (const char* integrator : {"normals", "ao", "simple", "path_mis"}) {
     SCOPED_TRACE(integrator);
     const SceneDesc scene = CornellBox(integrator);
     const RenderResult ref = RenderWith(scene, 1, 1 << 18, 48, 6);

@@ -1,12 +1,8 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!-- The Cornell box with its classic measured geometry (units of mm) and one area light.
-     The README's default scene: small enough to render in seconds. The `simple` integrator puts
-     its own point light just below the area light; path tracers use the area light itself. -->
+     The README's default scene: small enough to render in seconds. -->
 <scene>
-	<integrator type="simple">
-		<point name="position" value="278, 540, 279.5"/>
-		<color name="energy" value="3e6, 3e6, 3e6"/>
-	</integrator>
+	<integrator type="path_mis"/>
 
 	<sampler type="independent">
 		<integer name="sampleCount" value="64"/>
