@@ -8,10 +8,11 @@ function(wf_add_test)
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main project_warnings)
   target_compile_definitions(${T_NAME} PRIVATE
     NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  # A per-test timeout keeps a hung case from eating the CI budget.
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# Tests are listed here one line each (keep alphabetical within a block).
+# Tests are listed here, one line each.
 wf_add_test(NAME film_test SOURCES film_test.cpp LIBS core LABEL fast)
 wf_add_test(NAME image_test SOURCES image_test.cpp LIBS core LABEL fast)
 wf_add_test(NAME rng_test SOURCES rng_test.cpp LIBS core LABEL fast)
