@@ -107,13 +107,16 @@ Image ReadExr(const std::string& path) {
 }  // namespace
 
 void WriteExr(const std::string& path, const Image& image,
-              const std::map<std::string, std::string>& headerAttributes) {
+              const std::map<std::string, std::string>& headerAttributes, const std::vector<float>* weights) {
+  if (weights && weights->size() != image.PixelCount())
+    throw Error(fmt::format("cannot write '{}': {} weights for {} pixels", path, weights->size(), image.PixelCount()));
   if (image.Empty()) throw Error(fmt::format("cannot write '{}': the image is empty", path));
   WriteFileAtomically(path, [&](const std::string& tempPath) {
     try {
       Imf::Header header(image.Width(), image.Height());
       header.compression() = Imf::ZIP_COMPRESSION;
       for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+      if (weights) header.channels().insert("W", Imf::Channel(Imf::FLOAT));
       for (const auto& [name, value] : headerAttributes) {
         // Overwriting "channels" or "dataWindow" with a string would make an unreadable file.
         if (name.empty() || header.find(name) != header.end())
@@ -128,6 +131,9 @@ void WriteExr(const std::string& path, const Image& image,
       frameBuffer.insert("R", Imf::Slice(Imf::FLOAT, base, xStride, yStride));
       frameBuffer.insert("G", Imf::Slice(Imf::FLOAT, base + sizeof(float), xStride, yStride));
       frameBuffer.insert("B", Imf::Slice(Imf::FLOAT, base + 2 * sizeof(float), xStride, yStride));
+      if (weights)
+        frameBuffer.insert("W", Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(weights->data())),
+                                           sizeof(float), sizeof(float) * image.Width()));
       file.setFrameBuffer(frameBuffer);
       file.writePixels(image.Height());
     } catch (const Error&) {
@@ -136,6 +142,29 @@ void WriteExr(const std::string& path, const Image& image,
       throw Error(fmt::format("cannot write '{}': {}", path, FirstLine(e.what())));
     }
   });
+}
+
+std::vector<float> ReadExrWeights(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw ReadError(path, "file not found");
+  try {
+    Imf::InputFile file(path.c_str());
+    if (!file.header().channels().findChannel("W")) throw ReadError(path, "EXR has no W (weight) channel");
+    const Imath::Box2i dw = file.header().dataWindow();
+    const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
+    std::vector<float> weights(size_t(w) * size_t(h));
+    // The slice addresses pixel (x, y) of the data window at base + x * xStride + y * yStride.
+    char* base = reinterpret_cast<char*>(weights.data()) -
+                 (ptrdiff_t(dw.min.x) + ptrdiff_t(dw.min.y) * w) * ptrdiff_t(sizeof(float));
+    Imf::FrameBuffer frameBuffer;
+    frameBuffer.insert("W", Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * size_t(w)));
+    file.setFrameBuffer(frameBuffer);
+    file.readPixels(dw.min.y, dw.max.y);
+    return weights;
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ReadError(path, FirstLine(e.what()));
+  }
 }
 
 std::map<std::string, std::string> ReadExrAttributes(const std::string& path) {

@@ -64,9 +64,15 @@ Image ReadImage(const std::string& path);
 /// Writes a 32-bit float RGB EXR (ZIP compression) with each entry of `headerAttributes` as a
 /// string attribute of the header (e.g. sample counts of a partial render). Atomic: an existing
 /// file at `path` is replaced only by a completely written one. Throws wf::Error on failure,
-/// including an attribute name that the EXR header already uses ("channels", ...).
+/// including an attribute name that the EXR header already uses ("channels", ...). `weights`,
+/// one per pixel, adds a float channel "W": a partial render's filter-weight sums, which merging
+/// partial renders needs.
 void WriteExr(const std::string& path, const Image& image,
-              const std::map<std::string, std::string>& headerAttributes = {});
+              const std::map<std::string, std::string>& headerAttributes = {},
+              const std::vector<float>* weights = nullptr);
+/// The per-pixel filter-weight sums of a partial render (channel "W"), row-major. Throws
+/// wf::Error when the file has none.
+std::vector<float> ReadExrWeights(const std::string& path);
 
 /// Every string attribute in the header of the EXR at `path` (others are skipped).
 /// Throws wf::Error if the file cannot be read as EXR.

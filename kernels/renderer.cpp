@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.h"
 #include "core/film.h"
+#include "core/filter.h"
 #include "kernels/plan.h"
 #include "kernels/scheduler.h"
 #include "scene/scene_features.h"
@@ -44,7 +49,29 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   r.width = in.camera.width;
   r.height = in.camera.height;
   r.spp = settings.spp > 0 ? settings.spp : scene.sampler.sampleCount;
-  in.work = {r.width, r.height, 0, 0, r.width, r.height, 0, uint32_t(r.spp)};
+  // The crop window, and the samples it needs: those of its pixels and of the pixels within the
+  // filter radius around it, whose filter footprints reach into it. With them a crop's pixels
+  // equal the same pixels of a whole render.
+  CropWindow crop{0, 0, r.width, r.height};
+  if (settings.cropX1 > 0 || settings.cropY1 > 0) crop = {settings.cropX0, settings.cropY0, settings.cropX1, settings.cropY1};
+  if (crop.x0 < 0 || crop.y0 < 0 || crop.x1 > r.width || crop.y1 > r.height || crop.x0 >= crop.x1 || crop.y0 >= crop.y1)
+    throw Error(fmt::format("crop {} {} {} {} is not a non-empty window of the {}x{} image", crop.x0, crop.y0, crop.x1,
+                            crop.y1, r.width, r.height));
+  r.sampleBegin = settings.sampleBegin;
+  r.sampleEnd = settings.sampleEnd > 0 ? settings.sampleEnd : uint32_t(r.spp);
+  if (r.sampleBegin >= r.sampleEnd)
+    throw Error(fmt::format("sample range [{}, {}) is empty", r.sampleBegin, r.sampleEnd));
+  const int margin = int(std::ceil(FilterRadius(scene.camera.filter)));
+  in.work = {r.width,
+             r.height,
+             std::max(0, crop.x0 - margin),
+             std::max(0, crop.y0 - margin),
+             std::min(r.width, crop.x1 + margin),
+             std::min(r.height, crop.y1 + margin),
+             r.sampleBegin,
+             r.sampleEnd};
+  r.cropX0 = crop.x0;
+  r.cropY0 = crop.y0;
 
   const uint64_t total = in.work.SampleCount();
   const size_t capacity = size_t(std::max<uint64_t>(1, std::min<uint64_t>(settings.wavefrontSize, total)));
@@ -53,7 +80,7 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   tracer.ReserveConstants(RoundUpToLanes(capacity));
   r.queueBytes = capacity * WavefrontQueues::BytesPerPath();
 
-  Film film(r.width, r.height, scene.camera.filter);
+  Film film(r.width, r.height, crop, scene.camera.filter);
   TraceCounters counters;
   const auto t1 = std::chrono::steady_clock::now();
   for (uint64_t first = 0; first < total; first += capacity) {
@@ -63,6 +90,8 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   }
   r.renderSeconds = SecondsSince(t1);
   r.image = film.Develop();
+  const std::vector<double> w = film.WeightSum();
+  r.weights.assign(w.begin(), w.end());
   r.samples = total;
   r.closestRays = counters.closestRays;
   r.shadowRays = counters.shadowRays;

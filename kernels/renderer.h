@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/image.h"
 #include "kernels/intersect.h"
@@ -17,6 +18,10 @@ namespace wf {
 struct RenderSettings {
   int spp = 0;
   int width = 0, height = 0;      ///< resolution override (keeps the horizontal fov)
+  /// Part of the image to render, [x0,x1) x [y0,y1) in pixels (all zero: the whole image).
+  int cropX0 = 0, cropY0 = 0, cropX1 = 0, cropY1 = 0;
+  /// Sample indices [sampleBegin, sampleEnd) of every pixel (sampleEnd 0: [0, spp)).
+  uint32_t sampleBegin = 0, sampleEnd = 0;
   uint64_t seed = 0;
   size_t wavefrontSize = size_t(1) << 18;  ///< paths in flight: bounds the queues' memory
   AccelOptions accel;
@@ -27,9 +32,12 @@ struct RenderSettings {
   std::function<void(const SampleSlots& samples)> onSamples;
 };
 
-/// The developed image and what it cost.
+/// The developed image (the crop window's pixels) and what it cost.
 struct RenderResult {
   Image image;
+  std::vector<float> weights;  ///< per pixel of `image`: the sum of filter weights (for merging)
+  int cropX0 = 0, cropY0 = 0;  ///< where `image` sits in the full width x height image
+  uint32_t sampleBegin = 0, sampleEnd = 0;
   int width = 0, height = 0, spp = 0;
   uint64_t samples = 0, closestRays = 0, shadowRays = 0, rejectedSamples = 0;
   double buildSeconds = 0, renderSeconds = 0;
