@@ -17,3 +17,6 @@ add_library(stat_runner STATIC stat_runner.cpp stat_references.cpp stat_quadratu
 target_link_libraries(stat_runner PUBLIC scene core PRIVATE fmt::fmt project_warnings)
 add_executable(stattest stattest.cpp)
 target_link_libraries(stattest PRIVATE stat_runner kernels scene core CLI11::CLI11 fmt::fmt project_warnings)
+
+add_executable(merge merge.cpp)
+target_link_libraries(merge PRIVATE core CLI11::CLI11 fmt::fmt project_warnings)

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +55,8 @@ int main(int argc, char** argv) {
   size_t wavefront = size_t(1) << 18;
   std::string output, resolution;
   bool planOnly = false, quiet = false, packets = false;
+  std::vector<int> crop;
+  std::string pass;
   app.add_option("scenes", scenes, "scene files (Nori XML)")->required()->check(CLI::ExistingFile);
   app.add_option("--spp", spp, "samples per pixel (default: the scene's sampler)")->check(CLI::PositiveNumber);
   app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
@@ -61,6 +64,8 @@ int main(int argc, char** argv) {
   app.add_option("--output", output, "output EXR path (one scene only); the PNG goes beside it");
   app.add_option("--resolution", resolution, "override the camera's WxH, keeping its field of view");
   app.add_option("--wavefront", wavefront, "paths in flight per wavefront (bounds memory)")->check(CLI::PositiveNumber);
+  app.add_option("--crop", crop, "render only pixels [x0,x1) x [y0,y1) (for merge)")->expected(4);
+  app.add_option("--pass", pass, "render the i-th of n equal sample ranges, 1-based: i/n (for merge)");
   app.add_flag("--plan", planOnly, "print the stages each scene would run, and exit");
   app.add_flag("--packets", packets, "trace with rtcIntersect16 packets instead of the stream API");
   app.add_flag("-q,--quiet", quiet, "no progress display");
@@ -77,8 +82,28 @@ int main(int argc, char** argv) {
     settings.wavefrontSize = wavefront;
     settings.accel.api = packets ? wf::TraceApi::kPacket16 : wf::TraceApi::kStream;
     if (!resolution.empty()) ParseResolution(resolution, settings.width, settings.height);
+    if (!crop.empty()) {
+      settings.cropX0 = crop[0];
+      settings.cropY0 = crop[1];
+      settings.cropX1 = crop[2];
+      settings.cropY1 = crop[3];
+    }
+    int passIndex = 0, passCount = 0;
+    if (!pass.empty()) {
+      char slash = 0, tail = 0;
+      if (std::sscanf(pass.c_str(), "%d%c%d%c", &passIndex, &slash, &passCount, &tail) != 3 || slash != '/' ||
+          passCount < 1 || passIndex < 1 || passIndex > passCount)
+        throw wf::Error(fmt::format("--pass: expected i/n with 1 <= i <= n, got '{}'", pass));
+    }
+    const bool partial = !crop.empty() || passCount > 0;
     for (const std::string& path : scenes) {
       const wf::SceneDesc scene = wf::LoadScene(path);
+      if (passCount > 0) {
+        // The i-th of n equal ranges of the sample indices [0, spp).
+        const uint64_t spp = uint64_t(settings.spp > 0 ? settings.spp : scene.sampler.sampleCount);
+        settings.sampleBegin = uint32_t(spp * uint64_t(passIndex - 1) / uint64_t(passCount));
+        settings.sampleEnd = uint32_t(spp * uint64_t(passIndex) / uint64_t(passCount));
+      }
       if (planOnly) {
         std::printf("%s", wf::DescribeScenePlan(scene).c_str());
         continue;
@@ -90,7 +115,15 @@ int main(int argc, char** argv) {
       if (!quiet) settings.progress = [&](uint64_t d, uint64_t t) { progress.Update(d, t); };
       const wf::RenderResult r = wf::RenderScene(scene, settings);
       progress.Finish();
-      wf::WriteExr(exr, r.image);
+      // What merge needs to put the parts together, and to refuse parts of different renders.
+      const std::map<std::string, std::string> header = {
+          {"wf.scene", std::filesystem::absolute(path).string()},
+          {"wf.integrator", scene.integrator.type},
+          {"wf.seed", std::to_string(seed)},
+          {"wf.fullSize", fmt::format("{} {}", r.width, r.height)},
+          {"wf.crop", fmt::format("{} {} {} {}", r.cropX0, r.cropY0, r.cropX0 + r.image.Width(), r.cropY0 + r.image.Height())},
+          {"wf.samples", fmt::format("{} {}", r.sampleBegin, r.sampleEnd)}};
+      wf::WriteExr(exr, r.image, header, partial ? &r.weights : nullptr);
       wf::WritePng(png, r.image);
       const double rays = double(r.closestRays + r.shadowRays);
       std::printf("%s: %dx%d, %d spp, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s%s -> %s\n",
