@@ -9,7 +9,7 @@ add_executable(bench bench.cpp bench_queues.cpp)
 target_link_libraries(bench PRIVATE kernels benchmark::benchmark TBB::tbb project_warnings)
 target_compile_definitions(bench PRIVATE NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")
 add_executable(warptest warptest.cpp warptest_plot.cpp)
-target_link_libraries(warptest PRIVATE core CLI11::CLI11 project_warnings)
+target_link_libraries(warptest PRIVATE stat_runner core CLI11::CLI11 project_warnings)
 
 add_executable(imgdiff imgdiff.cpp)
 target_link_libraries(imgdiff PRIVATE core CLI11::CLI11 project_warnings)

@@ -21,6 +21,7 @@
 #include "core/image.h"
 #include "core/bsdf.h"
 #include "core/warp.h"
+#include "tools/stat_runner.h"
 #include "tools/warptest_plot.h"
 
 namespace wf {
@@ -115,6 +116,14 @@ float BsdfPdfRow(const Vec3& v, float alpha) {
   d.type = T;
   d.alpha = alpha;
   return PdfBsdf(d, Bsdf().wi, v);
+}
+
+// The BsdfType of a BSDF row, or -1 for a plain warp.
+int BsdfRowType(const std::string& name) {
+  if (name == "diffuse") return int(BsdfType::kDiffuse);
+  if (name == "microfacet") return int(BsdfType::kMicrofacet);
+  if (name == "roughdielectric") return int(BsdfType::kRoughDielectric);
+  return -1;
 }
 
 constexpr PlaneBounds kUnit{0, 0, 1, 1}, kSigned{-1, -1, 1, 1};
@@ -291,6 +300,13 @@ int Run(int argc, char** argv) {
           return ok;
         },
         [&](const Vec2& p) { return pdf(Vec3(p.x, p.y, 0)); }, warp->bounds, o);
+  } else if (const int type = BsdfRowType(warp->name); type >= 0 && cosThetaMin == -1) {
+    // BSDF rows on Nori's grid: stattest's own binning and graded quadrature, which also gets
+    // narrow lobes at cell borders right (nested adaptive Simpson can miss them).
+    BsdfDesc d = Bsdf().desc;
+    d.type = BsdfType(type);
+    d.alpha = param;
+    r = Chi2TestBsdf(d, Bsdf().wi, o);
   } else {
     r = Chi2TestSphere(sample, pdf, o);
   }
