@@ -83,16 +83,24 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   Film film(r.width, r.height, crop, scene.camera.filter);
   TraceCounters counters;
   const auto t1 = std::chrono::steady_clock::now();
+  uint64_t done = 0;
   for (uint64_t first = 0; first < total; first += capacity) {
+    // At least one wavefront always runs, so a stopped render never leaves an empty image.
+    if (first > 0 && settings.shouldStop && settings.shouldStop()) {
+      r.stoppedEarly = true;
+      break;
+    }
     const size_t count = size_t(std::min<uint64_t>(capacity, total - first));
     RunWavefront(plan, in, first, count, &queues, &film, &counters);
-    if (settings.progress) settings.progress(first + count, total);
+    done = first + count;
+    if (settings.progress) settings.progress(done, total);
   }
   r.renderSeconds = SecondsSince(t1);
   r.image = film.Develop();
   const std::vector<double> w = film.WeightSum();
   r.weights.assign(w.begin(), w.end());
-  r.samples = total;
+  r.samples = done;
+  r.plannedSamples = total;
   r.closestRays = counters.closestRays;
   r.shadowRays = counters.shadowRays;
   r.rejectedSamples = film.RejectedSamples();

@@ -27,6 +27,10 @@ struct RenderSettings {
   AccelOptions accel;
   /// Called after each wavefront with samples done and total (from the calling thread).
   std::function<void(uint64_t done, uint64_t total)> progress;
+  /// Asked before each wavefront; returning true stops the render cleanly there (Ctrl-C, time
+  /// limit). The image then holds the samples done: whole passes over the image first, so the
+  /// last pass may cover only part of it (still an unbiased image, noisier there).
+  std::function<bool()> shouldStop;
   /// Called after each wavefront, before splatting, with its samples in canonical order
   /// (statistical tests read the raw per-sample radiance here).
   std::function<void(const SampleSlots& samples)> onSamples;
@@ -40,6 +44,8 @@ struct RenderResult {
   uint32_t sampleBegin = 0, sampleEnd = 0;
   int width = 0, height = 0, spp = 0;
   uint64_t samples = 0, closestRays = 0, shadowRays = 0, rejectedSamples = 0;
+  uint64_t plannedSamples = 0;  ///< samples asked for; more than `samples` when stopped early
+  bool stoppedEarly = false;
   double buildSeconds = 0, renderSeconds = 0;
   size_t queueBytes = 0;  ///< memory of the wavefront queues
   std::string plan;       ///< DescribePlan of the stages that ran

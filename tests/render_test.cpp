@@ -173,3 +173,26 @@ TEST(Render, NoriPathTracingScenesRenderUnchanged) {
 
 }  // namespace
 }  // namespace wf
+
+namespace wf {
+namespace {
+
+// Ctrl-C and --time-limit: the render stops between wavefronts and keeps the samples done.
+TEST(Render, StopsCleanlyWhenAsked) {
+  const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/cbox/cbox.xml");
+  RenderSettings s;
+  s.width = s.height = 32;
+  s.spp = 16;
+  s.wavefrontSize = 1000;
+  int asked = 0;
+  s.shouldStop = [&] { return ++asked >= 3; };
+  const RenderResult r = RenderScene(scene, s);
+  EXPECT_TRUE(r.stoppedEarly);
+  EXPECT_EQ(r.samples, 3000u);  // the first wavefront always runs, then two more asks
+  EXPECT_EQ(r.plannedSamples, 32u * 32u * 16u);
+  EXPECT_GT(MeanValue(r.image), 0.0);
+  for (size_t i = 0; i < r.image.PixelCount() * 3; ++i) ASSERT_TRUE(std::isfinite(r.image.Data()[i]));
+}
+
+}  // namespace
+}  // namespace wf

@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -19,6 +21,10 @@
 #include "tools/progress.h"
 
 namespace {
+
+// Set by SIGINT: the render stops after the wavefront in flight and writes what it has.
+volatile std::sig_atomic_t gInterrupted = 0;
+void OnInterrupt(int) { gInterrupted = 1; }
 
 // "WxH" -> width, height; throws wf::Error on anything else.
 void ParseResolution(const std::string& s, int& w, int& h) {
@@ -66,11 +72,15 @@ int main(int argc, char** argv) {
   app.add_option("--wavefront", wavefront, "paths in flight per wavefront (bounds memory)")->check(CLI::PositiveNumber);
   app.add_option("--crop", crop, "render only pixels [x0,x1) x [y0,y1) (for merge)")->expected(4);
   app.add_option("--pass", pass, "render the i-th of n equal sample ranges, 1-based: i/n (for merge)");
+  double timeLimit = 0;
+  app.add_option("--time-limit", timeLimit, "seconds per scene: stop cleanly when reached, keeping the samples done")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--plan", planOnly, "print the stages each scene would run, and exit");
   app.add_flag("--packets", packets, "trace with rtcIntersect16 packets instead of the stream API");
   app.add_flag("-q,--quiet", quiet, "no progress display");
   CLI11_PARSE(app, argc, argv);
 
+  std::signal(SIGINT, OnInterrupt);
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(threads));
@@ -111,6 +121,11 @@ int main(int argc, char** argv) {
       const std::string exr = OutputExrPath(path, output);
       const std::string png = std::filesystem::path(exr).replace_extension(".png").string();
       CheckWritableDirectory(exr);
+      const auto start = std::chrono::steady_clock::now();
+      settings.shouldStop = [&] {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return gInterrupted != 0 || (timeLimit > 0 && elapsed >= timeLimit);
+      };
       wf::Progress progress(std::filesystem::path(path).filename().string());
       if (!quiet) settings.progress = [&](uint64_t d, uint64_t t) { progress.Update(d, t); };
       const wf::RenderResult r = wf::RenderScene(scene, settings);
@@ -125,12 +140,17 @@ int main(int argc, char** argv) {
           {"wf.samples", fmt::format("{} {}", r.sampleBegin, r.sampleEnd)}};
       wf::WriteExr(exr, r.image, header, partial ? &r.weights : nullptr);
       wf::WritePng(png, r.image);
+      if (r.stoppedEarly)
+        std::fprintf(stderr, "render: %s: stopped early (%s) after %llu of %llu samples; the image holds those\n",
+                     path.c_str(), gInterrupted ? "interrupted" : "time limit", (unsigned long long)r.samples,
+                     (unsigned long long)r.plannedSamples);
       const double rays = double(r.closestRays + r.shadowRays);
       std::printf("%s: %dx%d, %d spp, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s%s -> %s\n",
                   path.c_str(), r.width, r.height, r.spp, scene.integrator.type.c_str(), r.renderSeconds,
                   r.buildSeconds, r.samples / r.renderSeconds * 1e-6, rays / r.renderSeconds * 1e-6,
                   r.rejectedSamples ? fmt::format(", {} non-finite/negative samples dropped", r.rejectedSamples).c_str() : "",
                   exr.c_str());
+      if (gInterrupted) break;  // Ctrl-C ends the batch after writing this scene's image
     }
   } catch (const wf::Error& e) {
     std::fprintf(stderr, "render: error: %s\n", e.what());
@@ -139,5 +159,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "render: internal error: %s\n", e.what());
     return 2;
   }
-  return 0;
+  // Interrupted: the images written are good but incomplete; say so to scripts (128 + SIGINT).
+  return gInterrupted ? 130 : 0;
 }
