@@ -11,16 +11,14 @@
 #include "core/bsdf_mirror-inl.h"
 #include "core/bsdf_roughdielectric-inl.h"
 
+#include "core/one_lane.h"
+
 namespace wf {
 namespace {
 
 namespace hn = hwy::HWY_NAMESPACE;
 namespace wn = wf::HWY_NAMESPACE;
-using D1 = hn::CappedTag<float, 1>;
-using V1 = hn::Vec<D1>;
-
-V1 Lane(float v) { return hn::Set(D1(), v); }
-float Get(V1 v) { return hn::GetLane(v); }
+using namespace one_lane;  // D1, V1, Lane, Get
 
 // Lane 0 of a sample struct as the scalar BsdfSample.
 BsdfSample ToSample(const wn::BsdfSampleLanes<D1>& s) {

@@ -30,7 +30,7 @@ void Gather(const SceneTables& t, uint64_t seed, const uint32_t* entries, size_t
     b.wix[j] = wi.x;
     b.wiy[j] = wi.y;
     b.wiz[j] = wi.z;
-    const Vec3 wl = shadows ? f.ToLocal({shadows->dirX[i], shadows->dirY[i], shadows->dirZ[i]}) : Vec3{0, 0, 1};
+    const Vec3 wl = shadows ? f.ToLocal(ShadowDirection(*shadows, i)) : Vec3{0, 0, 1};
     b.wlx[j] = wl.x;
     b.wly[j] = wl.y;
     b.wlz[j] = wl.z;

@@ -90,19 +90,19 @@ void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, uint64_t 
 // The one-lane version for tests and scalar code, on the static target (the namespace
 // HWY_NAMESPACE names in the HWY_ONCE pass).
 #if HWY_ONCE
+#include "core/one_lane.h"
+
 namespace wf {
 CameraRay GenerateCameraRay(const CameraModel& cam, Vec2 film, Vec2 lens) {
-  namespace hn = hwy::HWY_NAMESPACE;
-  const hn::CappedTag<float, 1> d;
-  hn::Vec<decltype(d)> ox, oy, oz, dx, dy, dz, tn, tf;
-  wf::HWY_NAMESPACE::CameraRayLanes(d, cam, hn::Set(d, film.x), hn::Set(d, film.y),
-                                    hn::Set(d, lens.x), hn::Set(d, lens.y), ox, oy, oz, dx, dy,
-                                    dz, tn, tf);
+  using namespace one_lane;
+  V1 ox, oy, oz, dx, dy, dz, tn, tf;
+  wf::HWY_NAMESPACE::CameraRayLanes(D1(), cam, Lane(film.x), Lane(film.y), Lane(lens.x), Lane(lens.y), ox,
+                                    oy, oz, dx, dy, dz, tn, tf);
   CameraRay r;
-  r.origin = {hn::GetLane(ox), hn::GetLane(oy), hn::GetLane(oz)};
-  r.direction = {hn::GetLane(dx), hn::GetLane(dy), hn::GetLane(dz)};
-  r.tnear = hn::GetLane(tn);
-  r.tfar = hn::GetLane(tf);
+  r.origin = {Get(ox), Get(oy), Get(oz)};
+  r.direction = {Get(dx), Get(dy), Get(dz)};
+  r.tnear = Get(tn);
+  r.tfar = Get(tf);
   return r;
 }
 }  // namespace wf

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/compaction.h"
+#include "core/parallel.h"
 #include "core/rng.h"
 #include "kernels/intersect.h"
 #include "kernels/sample_dims.h"
@@ -20,18 +21,32 @@ float SurvivalProbability(const RayQueue& q, size_t i, const PathMode& mode) {
 
 }  // namespace
 
-void ContinuePaths(const RayQueue& cur, const SampleSlots& slots, const PathMode& mode, uint64_t seed,
-                   RayQueue* next) {
-  auto survives = [&](size_t i) {
-    if (cur.geomId[i] == RayTracer::kInvalidId || !(cur.tfar[i] > 0)) return false;
-    if (!BouncesLeft(mode, cur.depth[i])) return false;
-    const float p = SurvivalProbability(cur, i, mode);
-    if (p >= 1.0f) return true;
-    const uint32_t k = cur.slot[i];
-    return Uniform4(seed, slots.pixel[k], slots.sample[k], BsdfGroup(cur.depth[i]))[3] < p;
-  };
+void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, uint64_t seed, RayQueue* next) {
+  RayQueue& cur = *q;
+  // Decide each path once (compaction asks twice): the bounce cap and russian roulette end a
+  // path by tfar = -1; survivors of roulette carry throughput / p.
+  ParallelChunks(cur.size, kChunkSize, [&](size_t b, size_t e) {
+    for (size_t i = b; i < e; ++i) {
+      if (cur.geomId[i] == RayTracer::kInvalidId || !(cur.tfar[i] > 0)) continue;
+      if (!BouncesLeft(mode, cur.depth[i])) {
+        cur.tfar[i] = -1.0f;
+        continue;
+      }
+      const float p = SurvivalProbability(cur, i, mode);
+      if (p >= 1.0f) continue;
+      const uint32_t k = cur.slot[i];
+      if (!(Uniform4(seed, slots.pixel[k], slots.sample[k], BsdfGroup(cur.depth[i]))[3] < p)) {
+        cur.tfar[i] = -1.0f;
+        continue;
+      }
+      const float inv = 1.0f / p;
+      cur.betaR[i] *= inv;
+      cur.betaG[i] *= inv;
+      cur.betaB[i] *= inv;
+    }
+  });
+  auto survives = [&](size_t i) { return cur.geomId[i] != RayTracer::kInvalidId && cur.tfar[i] > 0; };
   next->size = CompactStable(cur.size, survives, [&](size_t i, size_t j) {
-    const float inv = 1.0f / SurvivalProbability(cur, i, mode);
     next->orgX[j] = cur.orgX[i];
     next->orgY[j] = cur.orgY[i];
     next->orgZ[j] = cur.orgZ[i];
@@ -42,9 +57,9 @@ void ContinuePaths(const RayQueue& cur, const SampleSlots& slots, const PathMode
     next->tfar[j] = std::numeric_limits<float>::infinity();
     next->slot[j] = cur.slot[i];
     next->depth[j] = cur.depth[i] + 1;
-    next->betaR[j] = cur.betaR[i] * inv;
-    next->betaG[j] = cur.betaG[i] * inv;
-    next->betaB[j] = cur.betaB[i] * inv;
+    next->betaR[j] = cur.betaR[i];
+    next->betaG[j] = cur.betaG[i];
+    next->betaB[j] = cur.betaB[i];
     next->eta[j] = cur.eta[i];
     next->prevPdf[j] = cur.prevPdf[i];
     next->prevFlags[j] = cur.prevFlags[i];

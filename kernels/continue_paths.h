@@ -11,9 +11,10 @@
 
 namespace wf {
 
-/// Moves the surviving paths of `cur` to `next` (next->size set). Random numbers: the
-/// roulette dimension of BsdfGroup(depth).
-void ContinuePaths(const RayQueue& cur, const SampleSlots& slots, const PathMode& mode, uint64_t seed,
+/// Moves the surviving paths of `cur` to `next` (next->size set); `cur` keeps the decisions
+/// (tfar = -1 for ended paths, throughput divided by the survival probability). Random
+/// numbers: the roulette dimension of BsdfGroup(depth).
+void ContinuePaths(RayQueue* cur, const SampleSlots& slots, const PathMode& mode, uint64_t seed,
                    RayQueue* next);
 
 }  // namespace wf

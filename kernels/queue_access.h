@@ -11,6 +11,8 @@ inline Vec3 RayDirection(const RayQueue& q, size_t i) { return {q.dirX[i], q.dir
 inline Vec3 GeometricNormal(const RayQueue& q, size_t i) { return {q.ngX[i], q.ngY[i], q.ngZ[i]}; }
 inline Vec3 ShadingNormal(const RayQueue& q, size_t i) { return {q.nsX[i], q.nsY[i], q.nsZ[i]}; }
 
+inline Vec3 ShadowDirection(const ShadowQueue& s, size_t j) { return {s.dirX[j], s.dirY[j], s.dirZ[j]}; }
+
 /// Writes shadow ray j: origin, unit direction, [tnear, tfar], the sample it serves and the
 /// contribution it adds when unoccluded.
 inline void PutShadowRay(ShadowQueue& s, size_t j, Vec3 o, Vec3 d, float tnear, float tfar,

@@ -54,28 +54,25 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
       const Vec3 x = HitPoint(q, i);
       Vec3 y;
       Color3 leOverPdf;
-      float pdf = 0;
+      float pdf = 0, dist = 0;
       if (em.type == EmitterType::kPoint) {
         y = em.position;
-        const float d2 = Dot(y - x, y - x);
-        leOverPdf = em.intensity * (1.0f / (d2 * t.emitterPickPdf));
+        dist = Length(y - x);
+        leOverPdf = em.intensity * (1.0f / (dist * dist * t.emitterPickPdf));
       } else {
         const LightPoint lp = SampleAreaEmitterPoint(t, em, u[1], u[2]);
         y = lp.p;
-        const Vec3 toLight = y - x;
-        const float dist = Length(toLight);
-        const float cosLight = dist > 0 ? -Dot(lp.n, toLight) / dist : 0.0f;
+        dist = Length(y - x);
+        const float cosLight = dist > 0 ? -Dot(lp.n, y - x) / dist : 0.0f;
         pdf = AreaLightPdf(t, em, dist, cosLight);
         // One-sided emitters: a point whose normal faces away sends nothing towards x.
         leOverPdf = pdf > 0 && std::isfinite(pdf) ? em.radiance * (1.0f / pdf) : Color3(0.0f);
       }
-      const Vec3 toLight = y - x;
-      const float dist = Length(toLight);
       if (!(dist > 0) || IsBlack(leOverPdf) || !IsFinite(leOverPdf)) {
         DeactivateShadowRay(*s, i);
         continue;
       }
-      const Vec3 d = toLight / dist;
+      const Vec3 d = (y - x) / dist;
       const Vec3 o = OffsetRayOrigin(x, GeometricNormal(q, i), q.pError[i], d);
       // Stop just short of the light point so its own triangle never counts as a blocker.
       const float tfar = Length(y - o) * (1.0f - 0x1p-12f);

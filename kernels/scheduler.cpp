@@ -68,7 +68,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       break;
     }
     case Stage::kContinuePaths:
-      ContinuePaths(w.rays, w.slots, plan.mode, in.seed, &w.next);
+      ContinuePaths(&w.rays, w.slots, plan.mode, in.seed, &w.next);
       break;
     case Stage::kSplat:
       if (in.onSamples && *in.onSamples) (*in.onSamples)(w.slots);

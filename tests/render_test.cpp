@@ -72,7 +72,7 @@ TEST(Render, SeedChangesTheNoiseNotTheMean) {
   EXPECT_NEAR(ma / mb, 1.0, 0.02);
 }
 
-TEST(Render, AmbientOcclusionIsOneOnAnOpenFloorAndFinite) {
+TEST(Render, AmbientOcclusionIsAVisibilityFraction) {
   // AO is a visibility fraction: every pixel lies in [0, 1], and no sample is rejected.
   const RenderResult r = RenderWith(CornellBox("ao"), 2, 1 << 18, 32, 8);
   EXPECT_EQ(r.rejectedSamples, 0u);
@@ -103,25 +103,12 @@ TEST(Render, BunnyNormalsMatchNoriReference) {
   const Image ref = ReadImage(test::NoriDir() + "/references/bunny.exr");
   ASSERT_EQ(r.image.Width(), ref.Width());
   ASSERT_EQ(r.image.Height(), ref.Height());
-  const int w = ref.Width(), h = ref.Height();
   double mad = 0;
   for (size_t i = 0; i < ref.PixelCount() * 3; ++i) mad += std::fabs(r.image.Data()[i] - ref.Data()[i]);
   mad /= double(ref.PixelCount() * 3);
   EXPECT_LT(mad, 0.01);
   // 8x8 box-filtered difference: sampling noise at edges averages out.
-  double madBlur = 0;
-  int blocks = 0;
-  for (int by = 0; by + 8 <= h; by += 8)
-    for (int bx = 0; bx + 8 <= w; bx += 8) {
-      for (int c = 0; c < 3; ++c) {
-        double d = 0;
-        for (int y = by; y < by + 8; ++y)
-          for (int x = bx; x < bx + 8; ++x) d += r.image.At(x, y)[c] - ref.At(x, y)[c];
-        madBlur += std::fabs(d / 64);
-      }
-      ++blocks;
-    }
-  madBlur /= 3.0 * blocks;
+  const double madBlur = BlurredMeanAbsDifference(r.image, ref, 8);
   EXPECT_LT(madBlur, 0.002);
   RecordProperty("mean_abs_diff", std::to_string(mad));
   RecordProperty("mean_abs_diff_8x8", std::to_string(madBlur));
