@@ -32,19 +32,22 @@ namespace {
 bool PathModeFor(const IntegratorDesc& in, PathMode& m) {
   const std::string& t = in.type;
   if (t == "whitted") {
-    m = {EmissionWeight::kAfterDelta, true, false, false, 0.95f, false, -1};
+    m = {.emission = EmissionWeight::kAfterDelta, .nextEvent = true, .continueNonDelta = false,
+         .deltaContinueProbability = 0.95f, .russianRoulette = false};
   } else if (t == "direct_ems") {
-    m = {EmissionWeight::kAfterDelta, true, false, false, 0.0f, false, -1};
+    m = {.emission = EmissionWeight::kAfterDelta, .nextEvent = true, .continueNonDelta = false,
+         .deltaContinueProbability = 0.0f, .russianRoulette = false};
   } else if (t == "direct_mats") {
-    m = {EmissionWeight::kAlways, false, false, true, 1.0f, false, 1};
+    m = {.emission = EmissionWeight::kAlways, .russianRoulette = false, .maxDepth = 1};
   } else if (t == "direct_mis") {
-    m = {EmissionWeight::kBalance, true, true, true, 1.0f, false, 1};
+    m = {.emission = EmissionWeight::kBalance, .nextEvent = true, .misNextEvent = true, .russianRoulette = false,
+         .maxDepth = 1};
   } else if (t == "path_mats") {
-    m = {EmissionWeight::kAlways, false, false, true, 1.0f, true, in.maxDepth};
+    m = {.emission = EmissionWeight::kAlways, .maxDepth = in.maxDepth};
   } else if (t == "path_ems") {
-    m = {EmissionWeight::kAfterDelta, true, false, true, 1.0f, true, in.maxDepth};
+    m = {.emission = EmissionWeight::kAfterDelta, .nextEvent = true, .maxDepth = in.maxDepth};
   } else if (t == "path_mis") {
-    m = {EmissionWeight::kBalance, true, true, true, 1.0f, true, in.maxDepth};
+    m = {.emission = EmissionWeight::kBalance, .nextEvent = true, .misNextEvent = true, .maxDepth = in.maxDepth};
   } else {
     return false;
   }
