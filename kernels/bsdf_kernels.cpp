@@ -7,7 +7,7 @@
 
 #include "core/frame.h"
 #include "core/parallel.h"
-#include "core/rng.h"
+#include "core/rng_simd.h"
 #include "kernels/bsdf_lanes.h"
 #include "kernels/queue_access.h"
 #include "kernels/ray_offset.h"
@@ -22,6 +22,16 @@ namespace {
 void Gather(const SceneTables& t, uint64_t seed, const uint32_t* entries, size_t m, size_t padded,
             const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, Frame* frames,
             float* u3, BsdfLaneBuffers& b) {
+  // Random numbers first, for the whole chunk in one SIMD call.
+  uint32_t pixel[kBsdfChunk], sample[kBsdfChunk], group[kBsdfChunk];
+  for (size_t j = 0; j < padded; ++j) {
+    const uint32_t i = entries[j < m ? j : 0];
+    const uint32_t k = q.slot[i];
+    pixel[j] = slots.pixel[k];
+    sample[j] = slots.sample[k];
+    group[j] = BsdfGroup(q.depth[i]);
+  }
+  Uniform4Batch(seed, pixel, sample, group, padded, b.u1, b.u2, u3, nullptr);
   for (size_t j = 0; j < padded; ++j) {
     const uint32_t i = entries[j < m ? j : 0];
     const Frame f = Frame::FromNormal(ShadingNormal(q, i));
@@ -34,11 +44,6 @@ void Gather(const SceneTables& t, uint64_t seed, const uint32_t* entries, size_t
     b.wlx[j] = wl.x;
     b.wly[j] = wl.y;
     b.wlz[j] = wl.z;
-    const uint32_t k = q.slot[i];
-    const auto u = Uniform4(seed, slots.pixel[k], slots.sample[k], BsdfGroup(q.depth[i]));
-    b.u1[j] = u[0];
-    b.u2[j] = u[1];
-    u3[j] = u[2];
     const BsdfDesc& bsdf = t.bsdfs[size_t(t.meshes[q.geomId[i]].bsdf)];
     const Color3 c = bsdf.type == BsdfType::kMicrofacet ? bsdf.kd : bsdf.albedo;
     b.colR[j] = c.r;

@@ -39,7 +39,7 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include "core/parallel.h"
-#include "core/rng.h"
+#include "core/rng_simd.h"
 #include "kernels/sample_dims.h"
 
 namespace wf {
@@ -52,18 +52,32 @@ void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, uint64_t 
   float* lensU = q->u.data();
   float* lensV = q->v.data();
   ParallelChunks(count, kChunkSize, [&](size_t b, size_t e) {
+    // The chunk's pixels and sample indices, stepping through the canonical order (one
+    // division per chunk, not per sample).
+    int px, py;
+    uint32_t s;
+    work.Item(first + b, px, py, s);
     for (size_t i = b; i < e; ++i) {
-      int px, py;
-      uint32_t s;
-      work.Item(first + i, px, py, s);
-      const uint32_t pixel = work.PixelKey(px, py);
-      const auto u = Uniform4(seed, pixel, s, kCameraGroup);
-      slots->pixel[i] = pixel;
+      slots->pixel[i] = work.PixelKey(px, py);
       slots->sample[i] = s;
-      slots->filmX[i] = float(px) + u[0];
-      slots->filmY[i] = float(py) + u[1];
-      lensU[i] = u[2];
-      lensV[i] = u[3];
+      if (++px == work.x1) {
+        px = work.x0;
+        if (++py == work.y1) {
+          py = work.y0;
+          ++s;
+        }
+      }
+    }
+    // Their random numbers in one SIMD call; film positions need the pixel coordinates back.
+    uint32_t group[kChunkSize];
+    float u0[kChunkSize], u1[kChunkSize];
+    for (size_t j = 0; j < e - b; ++j) group[j] = kCameraGroup;
+    Uniform4Batch(seed, slots->pixel.data() + b, slots->sample.data() + b, group, e - b, u0, u1, lensU + b, lensV + b);
+    const uint32_t w = uint32_t(work.width);
+    for (size_t i = b; i < e; ++i) {
+      const uint32_t pixel = slots->pixel[i];
+      slots->filmX[i] = float(pixel % w) + u0[i - b];
+      slots->filmY[i] = float(pixel / w) + u1[i - b];
       slots->radianceR[i] = slots->radianceG[i] = slots->radianceB[i] = 0.0f;
       q->slot[i] = uint32_t(i);
       q->depth[i] = 0;

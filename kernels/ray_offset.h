@@ -4,7 +4,9 @@
 // offset), so the ray cannot re-hit its own triangle and no fixed epsilon has to suit every
 // scene scale.
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "core/vec.h"
 
@@ -20,6 +22,25 @@ inline float HitPointError(Vec3 p0, Vec3 p1, Vec3 p2, float b0, float b1, float 
   return 2.0f * Dot(Abs(n), e);
 }
 
+/// The next float above v (std::nextafter(v, +inf) without the library call, which showed in
+/// profiles: same results for every finite v, +inf stays).
+inline float NextFloatUp(float v) {
+  if (v == INFINITY) return v;
+  if (v == 0.0f) v = 0.0f;  // -0 -> +0, so both step to the smallest positive float
+  uint32_t bits = std::bit_cast<uint32_t>(v);
+  bits = v >= 0 ? bits + 1 : bits - 1;
+  return std::bit_cast<float>(bits);
+}
+
+/// The next float below v (std::nextafter(v, -inf)).
+inline float NextFloatDown(float v) {
+  if (v == -INFINITY) return v;
+  if (v == 0.0f) v = -0.0f;
+  uint32_t bits = std::bit_cast<uint32_t>(v);
+  bits = v <= 0 ? bits + 1 : bits - 1;
+  return std::bit_cast<float>(bits);
+}
+
 /// The origin of a ray leaving point p (error bound `err` along unit geometric normal ng) in
 /// direction dir.
 inline Vec3 OffsetRayOrigin(Vec3 p, Vec3 ng, float err, Vec3 dir) {
@@ -28,8 +49,8 @@ inline Vec3 OffsetRayOrigin(Vec3 p, Vec3 ng, float err, Vec3 dir) {
   // Round away from p so the offset survives the float addition.
   for (int i = 0; i < 3; ++i) {
     const float delta = ng[i] * d;
-    if (delta > 0) o[i] = std::nextafter(o[i], INFINITY);
-    else if (delta < 0) o[i] = std::nextafter(o[i], -INFINITY);
+    if (delta > 0) o[i] = NextFloatUp(o[i]);
+    else if (delta < 0) o[i] = NextFloatDown(o[i]);
   }
   return o;
 }

@@ -75,10 +75,11 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
 
   const uint64_t total = in.work.SampleCount();
   const size_t capacity = size_t(std::max<uint64_t>(1, std::min<uint64_t>(settings.wavefrontSize, total)));
-  WavefrontQueues queues;
-  queues.Reserve(capacity);
-  tracer.ReserveConstants(RoundUpToLanes(capacity));
-  r.queueBytes = capacity * WavefrontQueues::BytesPerPath();
+  const size_t streamSize = std::max<size_t>(1, std::min(settings.streamSize, capacity));
+  StreamQueuePool pool(streamSize);
+  SampleSlots slots;
+  slots.Reserve(capacity);
+  tracer.ReserveConstants(RoundUpToLanes(streamSize));
 
   Film film(r.width, r.height, crop, scene.camera.filter);
   TraceCounters counters;
@@ -91,11 +92,12 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
       break;
     }
     const size_t count = size_t(std::min<uint64_t>(capacity, total - first));
-    RunWavefront(plan, in, first, count, &queues, &film, &counters);
+    RunWavefront(plan, in, first, count, &pool, &slots, &film, &counters);
     done = first + count;
     if (settings.progress) settings.progress(done, total);
   }
   r.renderSeconds = SecondsSince(t1);
+  r.queueBytes = pool.Sets() * streamSize * WavefrontQueues::BytesPerPath() + capacity * SampleSlots::BytesPerEntry();
   r.image = film.Develop();
   const std::vector<double> w = film.WeightSum();
   r.weights.assign(w.begin(), w.end());

@@ -23,7 +23,12 @@ struct RenderSettings {
   /// Sample indices [sampleBegin, sampleEnd) of every pixel (sampleEnd 0: [0, spp)).
   uint32_t sampleBegin = 0, sampleEnd = 0;
   uint64_t seed = 0;
-  size_t wavefrontSize = size_t(1) << 18;  ///< paths in flight: bounds the queues' memory
+  /// Samples per wavefront: each is traced to the end, then splatted in canonical order; its
+  /// per-sample results cost SampleSlots::BytesPerEntry() each.
+  size_t wavefrontSize = size_t(1) << 18;
+  /// Paths one thread carries through all bounces at a time (a stream); the queues in flight
+  /// are threads x streamSize x WavefrontQueues::BytesPerPath() bytes.
+  size_t streamSize = size_t(1) << 13;
   AccelOptions accel;
   /// Called after each wavefront with samples done and total (from the calling thread).
   std::function<void(uint64_t done, uint64_t total)> progress;
@@ -47,7 +52,7 @@ struct RenderResult {
   uint64_t plannedSamples = 0;  ///< samples asked for; more than `samples` when stopped early
   bool stoppedEarly = false;
   double buildSeconds = 0, renderSeconds = 0;
-  size_t queueBytes = 0;  ///< memory of the wavefront queues
+  size_t queueBytes = 0;  ///< memory of the stream queues in flight and the wavefront's results
   std::string plan;       ///< DescribePlan of the stages that ran
 };
 

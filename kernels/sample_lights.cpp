@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/parallel.h"
-#include "core/rng.h"
+#include "core/rng_simd.h"
 #include "core/warp.h"
 #include "kernels/intersect.h"
 #include "kernels/queue_access.h"
@@ -41,6 +41,16 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
                   uint64_t seed, ShadowQueue* s) {
   const size_t nEmitters = t.emitters.size();
   ParallelChunks(q.size, kChunkSize, [&](size_t b, size_t e) {
+    // The chunk's random numbers in one SIMD call (entries that need none draw them too).
+    uint32_t pixel[kChunkSize], sample[kChunkSize], group[kChunkSize];
+    float u0[kChunkSize], u1[kChunkSize], u2[kChunkSize];
+    for (size_t i = b; i < e; ++i) {
+      const uint32_t k = q.slot[i];
+      pixel[i - b] = slots.pixel[k];
+      sample[i - b] = slots.sample[k];
+      group[i - b] = LightGroup(q.depth[i]);
+    }
+    Uniform4Batch(seed, pixel, sample, group, e - b, u0, u1, u2, nullptr);
     for (size_t i = b; i < e; ++i) {
       const uint32_t g = q.geomId[i];
       if (g == RayTracer::kInvalidId || nEmitters == 0 || !BouncesLeft(mode, q.depth[i]) ||
@@ -49,8 +59,8 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
         continue;
       }
       const uint32_t k = q.slot[i];
-      const auto u = Uniform4(seed, slots.pixel[k], slots.sample[k], LightGroup(q.depth[i]));
-      const EmitterView& em = t.emitters[std::min(size_t(u[0] * float(nEmitters)), nEmitters - 1)];
+      const size_t j = i - b;
+      const EmitterView& em = t.emitters[std::min(size_t(u0[j] * float(nEmitters)), nEmitters - 1)];
       const Vec3 x = HitPoint(q, i);
       Vec3 y;
       Color3 leOverPdf;
@@ -60,7 +70,7 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
         dist = Length(y - x);
         leOverPdf = em.intensity * (1.0f / (dist * dist * t.emitterPickPdf));
       } else {
-        const LightPoint lp = SampleAreaEmitterPoint(t, em, u[1], u[2]);
+        const LightPoint lp = SampleAreaEmitterPoint(t, em, u1[j], u2[j]);
         y = lp.p;
         dist = Length(y - x);
         const float cosLight = dist > 0 ? -Dot(lp.n, y - x) / dist : 0.0f;

@@ -1,8 +1,14 @@
 #include "kernels/scheduler.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cstring>
 #include <utility>
 
 #include "core/film.h"
+#include "core/parallel.h"
 #include "kernels/ambient_occlusion.h"
 #include "kernels/bsdf_kernels.h"
 #include "kernels/camera_rays.h"
@@ -70,27 +76,88 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
     case Stage::kContinuePaths:
       ContinuePaths(&w.rays, w.slots, plan.mode, in.seed, &w.next);
       break;
-    case Stage::kSplat:
-      if (in.onSamples && *in.onSamples) (*in.onSamples)(w.slots);
-      film.SplatBatch(w.slots.filmX.data(), w.slots.filmY.data(), w.slots.radianceR.data(),
-                      w.slots.radianceG.data(), w.slots.radianceB.data(), w.slots.size);
+    case Stage::kSplat:  // RunWavefront splats the whole wavefront in canonical order
       break;
   }
 }
 
+// Camera rays, bounces and the finishing stages for one stream of samples, on this thread.
+void RunStream(const Plan& plan, const StageInputs& in, uint64_t first, size_t count, WavefrontQueues& w,
+               Film& film, TraceCounters& counters) {
+  for (const PlanStep& s : plan.camera) RunStage(s, plan, 0, in, first, count, w, film, counters);
+  // Each bounce's last stage (continue-paths) moves the survivors to w.next; plans without it
+  // end every path after one bounce.
+  for (int bounce = 0; bounce < plan.maxBounces && w.rays.size > 0; ++bounce) {
+    w.next.size = 0;
+    for (const PlanStep& s : plan.bounce) RunStage(s, plan, bounce, in, first, count, w, film, counters);
+    std::swap(w.rays, w.next);
+  }
+  for (const PlanStep& s : plan.finish)
+    if (s.stage != Stage::kSplat) RunStage(s, plan, 0, in, first, count, w, film, counters);
+}
+
+// Copies a stream's per-sample results to their place in the wavefront's slots.
+void CopySlots(const SampleSlots& from, size_t n, size_t offset, SampleSlots* to) {
+  auto copy = [&](const auto& src, auto& dst) { std::memcpy(dst.data() + offset, src.data(), n * sizeof(src[0])); };
+  copy(from.pixel, to->pixel);
+  copy(from.sample, to->sample);
+  copy(from.filmX, to->filmX);
+  copy(from.filmY, to->filmY);
+  copy(from.radianceR, to->radianceR);
+  copy(from.radianceG, to->radianceG);
+  copy(from.radianceB, to->radianceB);
+}
+
 }  // namespace
 
-void RunWavefront(const Plan& plan, const StageInputs& in, uint64_t first, size_t count,
-                  WavefrontQueues* w, Film* film, TraceCounters* counters) {
-  for (const PlanStep& s : plan.camera) RunStage(s, plan, 0, in, first, count, *w, *film, *counters);
-  // Each bounce's last stage (continue-paths) moves the survivors to w->next; plans without it
-  // end every path after one bounce.
-  for (int bounce = 0; bounce < plan.maxBounces && w->rays.size > 0; ++bounce) {
-    w->next.size = 0;
-    for (const PlanStep& s : plan.bounce) RunStage(s, plan, bounce, in, first, count, *w, *film, *counters);
-    std::swap(w->rays, w->next);
+WavefrontQueues* StreamQueuePool::Acquire() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (free_.empty()) {
+    all_.push_back(std::make_unique<WavefrontQueues>());
+    all_.back()->Reserve(capacity_);
+    return all_.back().get();
   }
-  for (const PlanStep& s : plan.finish) RunStage(s, plan, 0, in, first, count, *w, *film, *counters);
+  WavefrontQueues* q = free_.back();
+  free_.pop_back();
+  return q;
+}
+
+void StreamQueuePool::Release(WavefrontQueues* q) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  free_.push_back(q);
+}
+
+size_t StreamQueuePool::Sets() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return all_.size();
+}
+
+void RunWavefront(const Plan& plan, const StageInputs& in, uint64_t first, size_t count, StreamQueuePool* pool,
+                  SampleSlots* slots, Film* film, TraceCounters* counters) {
+  const size_t streamSize = pool->Capacity();
+  const size_t streams = (count + streamSize - 1) / streamSize;
+  // Streams are independent (every random number is keyed by pixel and sample), so which
+  // thread runs which does not change any value.
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, streams, 1), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k != r.end(); ++k) {
+      const size_t offset = k * streamSize, n = std::min(streamSize, count - offset);
+      WavefrontQueues* w = pool->Acquire();
+      {
+        SerialRegion serial;
+        RunStream(plan, in, first + offset, n, *w, *film, *counters);
+      }
+      CopySlots(w->slots, n, offset, slots);
+      pool->Release(w);
+    }
+  }, tbb::simple_partitioner());
+  slots->size = count;
+  // Splatting follows the canonical order of the whole wavefront.
+  for (const PlanStep& s : plan.finish)
+    if (s.stage == Stage::kSplat) {
+      if (in.onSamples && *in.onSamples) (*in.onSamples)(*slots);
+      film->SplatBatch(slots->filmX.data(), slots->filmY.data(), slots->radianceR.data(), slots->radianceG.data(),
+                       slots->radianceB.data(), slots->size);
+    }
 }
 
 }  // namespace wf

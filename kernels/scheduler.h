@@ -5,6 +5,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <mutex>
+#include <vector>
 
 #include "kernels/classify_hits.h"
 #include "kernels/intersect.h"
@@ -31,8 +34,9 @@ struct StageInputs {
   uint64_t seed = 0;
 };
 
-/// The queues of one wavefront, allocated once for the wavefront size. `rays` holds this
-/// bounce's paths, `next` the survivors for the next bounce (swapped after each bounce).
+/// The queues of one stream: the paths one thread carries through all their bounces while
+/// the queues stay in its cache. `rays` holds this bounce's paths, `next` the survivors for
+/// the next bounce (swapped after each bounce); `slots` the stream's per-sample results.
 struct WavefrontQueues {
   RayQueue rays, next;
   ShadowQueue shadows;
@@ -46,13 +50,33 @@ struct WavefrontQueues {
   }
 };
 
+/// Stream queues for the threads of a render, made on first use and reused: at most one set
+/// per thread that ever ran a stream at once.
+class StreamQueuePool {
+ public:
+  explicit StreamQueuePool(size_t streamCapacity) : capacity_(streamCapacity) {}
+  WavefrontQueues* Acquire();
+  void Release(WavefrontQueues* q);
+  size_t Capacity() const { return capacity_; }
+  /// Sets made so far (the memory is Sets() * Capacity() * BytesPerPath()).
+  size_t Sets() const;
+
+ private:
+  size_t capacity_;
+  mutable std::mutex mutex_;
+  std::vector<std::unique_ptr<WavefrontQueues>> all_;
+  std::vector<WavefrontQueues*> free_;
+};
+
 /// Counts of work done, summed over wavefronts.
 struct TraceCounters {
   std::atomic<uint64_t> closestRays{0}, shadowRays{0};
 };
 
-/// Runs samples [first, first + count) of inputs.work through `plan`, splatting into `film`.
+/// Runs samples [first, first + count) of inputs.work through `plan`: streams of at most
+/// pool->Capacity() paths, in parallel, each on one thread through all its bounces; then the
+/// wavefront's samples (gathered into `slots`, in canonical order) are splatted into `film`.
 void RunWavefront(const Plan& plan, const StageInputs& inputs, uint64_t first, size_t count,
-                  WavefrontQueues* queues, Film* film, TraceCounters* counters);
+                  StreamQueuePool* pool, SampleSlots* slots, Film* film, TraceCounters* counters);
 
 }  // namespace wf

@@ -130,7 +130,13 @@ const Plugin<FilterDesc> kFilters[] = {
 };
 
 void NoProperties(PropertyList&, IntegratorDesc&) {}
-void ReadMaxDepth(PropertyList& p, IntegratorDesc& d) { d.maxDepth = OptionalAtLeast(p, "maxDepth", 1); }
+// Path tracers: optional bounce cap and roulette switch (Embree's tutorial: 8 bounces, no roulette).
+void ReadPathOptions(PropertyList& p, IntegratorDesc& d) {
+  d.maxDepth = OptionalAtLeast(p, "maxDepth", 1);
+  d.russianRoulette = p.GetBoolean("russianRoulette", true);
+  if (!d.russianRoulette && d.maxDepth < 0)
+    p.Fail("russianRoulette", "false needs a maxDepth (paths would never end)");
+}
 
 const Plugin<IntegratorDesc> kIntegrators[] = {
     {"normals", NoProperties},
@@ -143,9 +149,9 @@ const Plugin<IntegratorDesc> kIntegrators[] = {
     {"direct_ems", NoProperties},
     {"direct_mats", NoProperties},
     {"direct_mis", NoProperties},
-    {"path_mats", ReadMaxDepth},
-    {"path_ems", ReadMaxDepth},
-    {"path_mis", ReadMaxDepth},
+    {"path_mats", ReadPathOptions},
+    {"path_ems", ReadPathOptions},
+    {"path_mis", ReadPathOptions},
 };
 
 const Plugin<SamplerDesc> kSamplers[] = {

@@ -102,7 +102,7 @@ struct IntegratorDesc {
   Vec3 position;             ///< simple: point light position
   Color3 energy;             ///< simple: point light energy
   int maxDepth = -1;         ///< path tracers: bounce cap (-1: unlimited, russian roulette only)
-  bool russianRoulette = true;
+  bool russianRoulette = true;  ///< path tracers: roulette from depth 3 (false needs maxDepth)
   SourceLocation where;
 };
 

@@ -33,3 +33,4 @@ wf_add_test(NAME bsdf_simd_test SOURCES bsdf_simd_test.cpp LIBS scene LABEL fast
 wf_add_test(NAME regression_test SOURCES regression_test.cpp LIBS kernels LABEL image)
 wf_add_test(NAME stattest_files_test SOURCES stattest_files_test.cpp LIBS stat_runner LABEL stat)
 wf_add_test(NAME merge_test SOURCES merge_test.cpp LIBS kernels LABEL image)
+wf_add_test(NAME ray_offset_test SOURCES ray_offset_test.cpp LIBS kernels LABEL fast)

@@ -5,7 +5,10 @@
 #include <set>
 #include <vector>
 
+#include <hwy/targets.h>
+
 #include "core/rng.h"
+#include "core/rng_simd.h"
 
 namespace wf {
 namespace {
@@ -82,6 +85,34 @@ TEST(SequenceRng, ReproducibleAndSeedDependent) {
     EXPECT_LT(x, 1.0f);
   }
   EXPECT_NE(SequenceRng(3).Next(), c.Next());
+}
+
+// The SIMD generator must give the scalar one's values bit for bit on every compiled target
+// (rendering draws through it, statistical tests and the oracle through the scalar one).
+TEST(Philox, BatchEqualsScalarOnEveryTarget) {
+  const size_t n = 1000;  // not a multiple of any vector width: the tail path runs too
+  std::vector<uint32_t> pixel(n), sample(n), group(n);
+  SequenceRng rng(3);
+  for (size_t j = 0; j < n; ++j) {
+    pixel[j] = uint32_t(rng.Next() * 4294967296.0);
+    sample[j] = j < 10 ? 0xFFFFFFFFu : uint32_t(rng.Next() * 65536);
+    group[j] = uint32_t(j % 7);
+  }
+  for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    for (uint64_t seed : {uint64_t(0), uint64_t(0x123456789ABCDEFull)}) {
+      std::vector<float> out[4];
+      for (auto& o : out) o.assign(n, -1.0f);
+      Uniform4Batch(seed, pixel.data(), sample.data(), group.data(), n, out[0].data(), out[1].data(), out[2].data(),
+                    out[3].data());
+      for (size_t j = 0; j < n; ++j) {
+        const auto u = Uniform4(seed, pixel[j], sample[j], group[j]);
+        for (size_t k = 0; k < 4; ++k)
+          ASSERT_EQ(out[k][j], u[k]) << hwy::TargetName(target) << " entry " << j << " dim " << k;
+      }
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
 }
 
 }  // namespace
