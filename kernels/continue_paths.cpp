@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <limits>
 
-#include "core/compaction.h"
-#include "core/parallel.h"
 #include "core/rng.h"
 #include "kernels/intersect.h"
 #include "kernels/sample_dims.h"
@@ -21,49 +19,39 @@ float SurvivalProbability(const RayQueue& q, size_t i, const PathMode& mode) {
 
 }  // namespace
 
-void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, uint64_t seed, RayQueue* next) {
-  RayQueue& cur = *q;
-  // Decide each path once (compaction asks twice): the bounce cap and russian roulette end a
-  // path by tfar = -1; survivors of roulette carry throughput / p.
-  ParallelChunks(cur.size, kChunkSize, [&](size_t b, size_t e) {
-    for (size_t i = b; i < e; ++i) {
-      if (cur.geomId[i] == RayTracer::kInvalidId || !(cur.tfar[i] > 0)) continue;
-      if (!BouncesLeft(mode, cur.depth[i])) {
-        cur.tfar[i] = -1.0f;
-        continue;
-      }
-      const float p = SurvivalProbability(cur, i, mode);
-      if (p >= 1.0f) continue;
-      const uint32_t k = cur.slot[i];
-      if (!(Uniform4(seed, slots.pixel[k], slots.sample[k], BsdfGroup(cur.depth[i]))[3] < p)) {
-        cur.tfar[i] = -1.0f;
-        continue;
-      }
-      const float inv = 1.0f / p;
-      cur.betaR[i] *= inv;
-      cur.betaG[i] *= inv;
-      cur.betaB[i] *= inv;
+void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, uint64_t seed) {
+  RayQueue& r = *q;
+  size_t j = 0;
+  for (size_t i = 0; i < r.size; ++i) {
+    // The bounce cap and russian roulette end a path; survivors of roulette carry beta / p.
+    if (r.geomId[i] == RayTracer::kInvalidId || !(r.tfar[i] > 0) || !BouncesLeft(mode, r.depth[i])) continue;
+    const float p = SurvivalProbability(r, i, mode);
+    float inv = 1.0f;
+    if (p < 1.0f) {
+      const uint32_t k = r.slot[i];
+      if (!(Uniform4(seed, slots.pixel[k], slots.sample[k], BsdfGroup(r.depth[i]))[3] < p)) continue;
+      inv = 1.0f / p;
     }
-  });
-  auto survives = [&](size_t i) { return cur.geomId[i] != RayTracer::kInvalidId && cur.tfar[i] > 0; };
-  next->size = CompactStable(cur.size, survives, [&](size_t i, size_t j) {
-    next->orgX[j] = cur.orgX[i];
-    next->orgY[j] = cur.orgY[i];
-    next->orgZ[j] = cur.orgZ[i];
-    next->dirX[j] = cur.dirX[i];
-    next->dirY[j] = cur.dirY[i];
-    next->dirZ[j] = cur.dirZ[i];
-    next->tnear[j] = 0.0f;
-    next->tfar[j] = std::numeric_limits<float>::infinity();
-    next->slot[j] = cur.slot[i];
-    next->depth[j] = cur.depth[i] + 1;
-    next->betaR[j] = cur.betaR[i];
-    next->betaG[j] = cur.betaG[i];
-    next->betaB[j] = cur.betaB[i];
-    next->eta[j] = cur.eta[i];
-    next->prevPdf[j] = cur.prevPdf[i];
-    next->prevFlags[j] = cur.prevFlags[i];
-  });
+    // j <= i: moving entries down in order never overwrites one not yet read.
+    r.orgX[j] = r.orgX[i];
+    r.orgY[j] = r.orgY[i];
+    r.orgZ[j] = r.orgZ[i];
+    r.dirX[j] = r.dirX[i];
+    r.dirY[j] = r.dirY[i];
+    r.dirZ[j] = r.dirZ[i];
+    r.tnear[j] = 0.0f;
+    r.tfar[j] = std::numeric_limits<float>::infinity();
+    r.slot[j] = r.slot[i];
+    r.depth[j] = r.depth[i] + 1;
+    r.betaR[j] = r.betaR[i] * inv;
+    r.betaG[j] = r.betaG[i] * inv;
+    r.betaB[j] = r.betaB[i] * inv;
+    r.eta[j] = r.eta[i];
+    r.prevPdf[j] = r.prevPdf[i];
+    r.prevFlags[j] = r.prevFlags[i];
+    ++j;
+  }
+  r.size = j;
 }
 
 }  // namespace wf

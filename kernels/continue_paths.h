@@ -11,10 +11,11 @@
 
 namespace wf {
 
-/// Moves the surviving paths of `cur` to `next` (next->size set); `cur` keeps the decisions
-/// (tfar = -1 for ended paths, throughput divided by the survival probability). Random
-/// numbers: the roulette dimension of BsdfGroup(depth).
-void ContinuePaths(RayQueue* cur, const SampleSlots& slots, const PathMode& mode, uint64_t seed,
-                   RayQueue* next);
+/// Compacts the surviving paths of q to its front, in entry order (q->size set): their rays
+/// and path state, ready for the next bounce's intersection. Runs on the calling thread (the
+/// scheduler runs one stream per thread), which makes the in-place compaction stable and
+/// saves the second queue a parallel compaction would need. Random numbers: the roulette
+/// dimension of BsdfGroup(depth).
+void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, uint64_t seed);
 
 }  // namespace wf

@@ -24,7 +24,6 @@ namespace wf {
 
 void WavefrontQueues::Reserve(size_t capacity) {
   rays.Reserve(capacity);
-  next.Reserve(capacity);
   byBsdf.Reserve(capacity);
   shadows.Reserve(capacity);
   slots.Reserve(capacity);
@@ -74,7 +73,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       break;
     }
     case Stage::kContinuePaths:
-      ContinuePaths(&w.rays, w.slots, plan.mode, in.seed, &w.next);
+      ContinuePaths(&w.rays, w.slots, plan.mode, in.seed);
       break;
     case Stage::kSplat:  // RunWavefront splats the whole wavefront in canonical order
       break;
@@ -85,12 +84,13 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
 void RunStream(const Plan& plan, const StageInputs& in, uint64_t first, size_t count, WavefrontQueues& w,
                Film& film, TraceCounters& counters) {
   for (const PlanStep& s : plan.camera) RunStage(s, plan, 0, in, first, count, w, film, counters);
-  // Each bounce's last stage (continue-paths) moves the survivors to w.next; plans without it
-  // end every path after one bounce.
+  // Each bounce's last stage (continue-paths) compacts the survivors for the next bounce;
+  // plans without it end every path after one bounce.
+  const bool continues = std::any_of(plan.bounce.begin(), plan.bounce.end(),
+                                     [](const PlanStep& s) { return s.stage == Stage::kContinuePaths; });
   for (int bounce = 0; bounce < plan.maxBounces && w.rays.size > 0; ++bounce) {
-    w.next.size = 0;
     for (const PlanStep& s : plan.bounce) RunStage(s, plan, bounce, in, first, count, w, film, counters);
-    std::swap(w.rays, w.next);
+    if (!continues) w.rays.size = 0;
   }
   for (const PlanStep& s : plan.finish)
     if (s.stage != Stage::kSplat) RunStage(s, plan, 0, in, first, count, w, film, counters);

@@ -35,17 +35,17 @@ struct StageInputs {
 };
 
 /// The queues of one stream: the paths one thread carries through all their bounces while
-/// the queues stay in its cache. `rays` holds this bounce's paths, `next` the survivors for
-/// the next bounce (swapped after each bounce); `slots` the stream's per-sample results.
+/// the queues stay in its cache. `rays` holds this bounce's paths (compacted in place after
+/// each bounce); `slots` the stream's per-sample results.
 struct WavefrontQueues {
-  RayQueue rays, next;
+  RayQueue rays;
   ShadowQueue shadows;
   BsdfQueues byBsdf;
   SampleSlots slots;
   void Reserve(size_t capacity);
   /// Bytes per in-flight path, all queues together.
   static constexpr size_t BytesPerPath() {
-    return 2 * RayQueue::BytesPerEntry() + ShadowQueue::BytesPerEntry() + SampleSlots::BytesPerEntry() +
+    return RayQueue::BytesPerEntry() + ShadowQueue::BytesPerEntry() + SampleSlots::BytesPerEntry() +
            kBsdfTypeCount * sizeof(uint32_t);
   }
 };

@@ -34,3 +34,7 @@ wf_add_test(NAME regression_test SOURCES regression_test.cpp LIBS kernels LABEL 
 wf_add_test(NAME stattest_files_test SOURCES stattest_files_test.cpp LIBS stat_runner LABEL stat)
 wf_add_test(NAME merge_test SOURCES merge_test.cpp LIBS kernels LABEL image)
 wf_add_test(NAME ray_offset_test SOURCES ray_offset_test.cpp LIBS kernels LABEL fast)
+wf_add_test(NAME batch_report_test SOURCES batch_report_test.cpp LIBS render_batch tool_support LABEL fast)
+add_test(NAME render_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh
+         $<TARGET_FILE:render> ${PROJECT_DATA_DIR})
+set_tests_properties(render_cli_test PROPERTIES LABELS image TIMEOUT 60)

@@ -1,9 +1,12 @@
 # Command-line programs. Each is a thin main over the libraries.
 add_library(tool_support STATIC progress.cpp)
-target_link_libraries(tool_support PUBLIC core PRIVATE project_warnings)
+target_link_libraries(tool_support PUBLIC core PRIVATE fmt::fmt project_warnings)
+# render's batches: inputs (directories, lists) and the summary table / CSV / JSON report.
+add_library(render_batch STATIC batch_inputs.cpp batch_report.cpp)
+target_link_libraries(render_batch PUBLIC scene core PRIVATE fmt::fmt project_warnings)
 
 add_executable(render render.cpp)
-target_link_libraries(render PRIVATE kernels tool_support CLI11::CLI11 TBB::tbb fmt::fmt project_warnings)
+target_link_libraries(render PRIVATE kernels render_batch tool_support CLI11::CLI11 TBB::tbb fmt::fmt project_warnings)
 
 add_executable(bench bench.cpp bench_queues.cpp)
 target_link_libraries(bench PRIVATE kernels benchmark::benchmark TBB::tbb project_warnings)
@@ -20,3 +23,4 @@ target_link_libraries(stattest PRIVATE stat_runner kernels scene core CLI11::CLI
 
 add_executable(merge merge.cpp)
 target_link_libraries(merge PRIVATE core CLI11::CLI11 fmt::fmt project_warnings)
+

@@ -1,16 +1,20 @@
 // render: renders Nori XML scenes with the wavefront engine and writes EXR + PNG.
+// A batch (several scenes, directories, list files) renders one scene after another with one
+// progress display, keeps going past a scene that fails, and ends with a summary table.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,13 +22,47 @@
 #include "core/image.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
+#include "tools/batch_inputs.h"
+#include "tools/batch_report.h"
 #include "tools/progress.h"
+
+namespace fs = std::filesystem;
 
 namespace {
 
 // Set by SIGINT: the render stops after the wavefront in flight and writes what it has.
 volatile std::sig_atomic_t gInterrupted = 0;
 void OnInterrupt(int) { gInterrupted = 1; }
+
+// Exit statuses: a script can tell a failed scene from a wrong command line.
+constexpr int kExitSceneFailed = 1, kExitUsage = 2, kExitInterrupted = 130;
+
+// Loaded scenes are kept from the checking pass to their render while their meshes fit in this
+// much memory together; beyond it each is loaded again just before it renders.
+constexpr size_t kKeepLoadedBytes = size_t(512) << 20;
+
+struct Options {
+  std::vector<std::string> inputs;
+  int spp = 0, threads = 0;
+  uint64_t seed = 0;
+  size_t wavefront = size_t(1) << 18;
+  std::string output, outputDir, resolution, pass, integrator, report;
+  std::vector<int> crop;
+  double timeLimit = 0;
+  bool planOnly = false, quiet = false, packets = false;
+  // Derived from the above in main, once the command line is parsed.
+  int passIndex = 0, passCount = 0;                   ///< --pass i/n (0: not given)
+  std::optional<wf::IntegratorDesc> integratorDesc;  ///< --integrator
+};
+
+// One scene of the batch, from the checking pass to the summary row.
+struct BatchItem {
+  wf::BatchEntry entry;
+  std::optional<wf::SceneDesc> scene;  ///< loaded (kept within kKeepLoadedBytes)
+  wf::RenderSettings settings;         ///< with this scene's sample range
+  std::string exr;
+  wf::BatchRow row;
+};
 
 // "WxH" -> width, height; throws wf::Error on anything else.
 void ParseResolution(const std::string& s, int& w, int& h) {
@@ -34,131 +72,334 @@ void ParseResolution(const std::string& s, int& w, int& h) {
     throw wf::Error(fmt::format("--resolution: expected WxH with positive integers, got '{}'", s));
 }
 
-// Where the images of `scene` go: --output if given, else beside the scene (as Nori does).
-std::string OutputExrPath(const std::string& scene, const std::string& output) {
-  if (!output.empty()) return output;
-  return std::filesystem::path(scene).replace_extension(".exr").string();
+// "i/n" -> 1 <= i <= n; throws wf::Error on anything else.
+void ParsePass(const std::string& s, int& index, int& count) {
+  char slash = 0, tail = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &index, &slash, &count, &tail) != 3 || slash != '/' || count < 1 ||
+      index < 1 || index > count)
+    throw wf::Error(fmt::format("--pass: expected i/n with 1 <= i <= n, got '{}'", s));
 }
 
 // Fails before a long render when its images could not be written afterwards.
 void CheckWritableDirectory(const std::string& file) {
-  std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  fs::path dir = fs::path(file).parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
+  if (!fs::is_directory(dir, ec))
     throw wf::Error(fmt::format("cannot write '{}': directory '{}' does not exist", file, dir.string()));
   if (access(dir.c_str(), W_OK) != 0)
     throw wf::Error(fmt::format("cannot write '{}': directory '{}' is not writable", file, dir.string()));
 }
 
+// The output EXR of an entry: --output, else under --output-dir, else beside the scene (as Nori).
+std::string OutputExrPath(const wf::BatchEntry& e, const Options& o) {
+  if (!o.output.empty()) return o.output;
+  if (!o.outputDir.empty()) return (fs::path(o.outputDir) / (e.outputName + ".exr")).string();
+  return fs::path(e.scene).replace_extension(".exr").string();
+}
+
+// The settings every scene shares, from the options.
+wf::RenderSettings BaseSettings(const Options& o) {
+  wf::RenderSettings s;
+  s.spp = o.spp;
+  s.seed = o.seed;
+  s.wavefrontSize = o.wavefront;
+  s.accel.api = o.packets ? wf::TraceApi::kPacket16 : wf::TraceApi::kStream;
+  if (!o.resolution.empty()) ParseResolution(o.resolution, s.width, s.height);
+  if (!o.crop.empty()) {
+    s.cropX0 = o.crop[0];
+    s.cropY0 = o.crop[1];
+    s.cropX1 = o.crop[2];
+    s.cropY1 = o.crop[3];
+  }
+  return s;
+}
+
+// This scene's settings: --pass takes the i-th of n equal ranges of its sample indices [0, spp).
+wf::RenderSettings SceneSettings(const wf::SceneDesc& scene, const Options& o, wf::RenderSettings s) {
+  if (o.passCount > 0) {
+    const uint64_t spp = uint64_t(s.spp > 0 ? s.spp : scene.sampler.sampleCount);
+    s.sampleBegin = uint32_t(spp * uint64_t(o.passIndex - 1) / uint64_t(o.passCount));
+    s.sampleEnd = uint32_t(spp * uint64_t(o.passIndex) / uint64_t(o.passCount));
+  }
+  return s;
+}
+
+// Samples a render of `scene` with `s` will take (crop margins aside), for the batch display.
+uint64_t PlannedSamples(const wf::SceneDesc& scene, const wf::RenderSettings& s) {
+  const uint64_t w = uint64_t(s.width > 0 ? s.width : scene.camera.width);
+  const uint64_t h = uint64_t(s.height > 0 ? s.height : scene.camera.height);
+  const uint64_t pixels = s.cropX1 > s.cropX0 ? uint64_t(s.cropX1 - s.cropX0) * uint64_t(s.cropY1 - s.cropY0) : w * h;
+  const uint64_t spp = uint64_t(s.spp > 0 ? s.spp : scene.sampler.sampleCount);
+  const uint64_t range = s.sampleEnd > s.sampleBegin ? uint64_t(s.sampleEnd - s.sampleBegin) : spp;
+  return pixels * range;
+}
+
+size_t MeshBytes(const wf::SceneDesc& scene) {
+  size_t bytes = 0;
+  for (const wf::MeshDesc& m : scene.meshes)
+    bytes += m.positions.size() * sizeof(wf::Vec3) + m.normals.size() * sizeof(wf::Vec3) +
+             m.uvs.size() * sizeof(wf::Vec2) + m.indices.size() * (sizeof(uint32_t) + sizeof(float));
+  return bytes;
+}
+
+void PrintError(const std::string& message) { std::fprintf(stderr, "render: error: %s\n", message.c_str()); }
+
+void Fail(BatchItem& item, const std::string& message) {
+  item.row.status = wf::BatchStatus::kFailed;
+  item.row.note = message;
+  PrintError(message);
+}
+
+// Loads an entry's scene (applying --integrator) into `item`, or marks it failed or skipped.
+// A <test> file found in a directory is skipped; named directly, it is an error.
+void LoadItem(BatchItem& item, const Options& o) {
+  try {
+    wf::SceneFile file = wf::LoadSceneFile(item.entry.scene);
+    if (file.test) {
+      const std::string what = fmt::format("a <test type=\"{}\"> file, not a scene (stattest runs it)", file.test->type);
+      if (!item.entry.fromDirectory) return Fail(item, file.test->where.ToString() + ": " + what);
+      item.row.status = wf::BatchStatus::kSkipped;
+      item.row.note = what;
+      std::fprintf(stderr, "render: %s: skipped, %s\n", item.entry.scene.c_str(), what.c_str());
+      return;
+    }
+    item.scene = std::move(*file.scene);
+    if (o.integratorDesc) item.scene->integrator = *o.integratorDesc;
+    for (const std::string& w : item.scene->warnings) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
+  } catch (const wf::Error& e) {
+    Fail(item, e.what());  // scene errors read "file:line:col: problem"
+  } catch (const std::exception& e) {
+    Fail(item, fmt::format("{}: {}", item.entry.scene, e.what()));
+  }
+}
+
+// The checking pass: every entry loaded (failures recorded and reported at once, before any
+// render), outputs resolved and checked. Throws wf::Error for a usage error.
+std::vector<BatchItem> PrepareBatch(const Options& o) {
+  const std::vector<wf::BatchEntry> entries = wf::ExpandSceneInputs(o.inputs);
+  const wf::RenderSettings base = BaseSettings(o);
+  std::vector<BatchItem> items;
+  size_t keptBytes = 0;
+  for (const wf::BatchEntry& entry : entries) {
+    BatchItem& item = items.emplace_back();
+    item.entry = entry;
+    item.row.scene = entry.scene;
+    if (!entry.error.empty()) {
+      Fail(item, entry.error);
+      continue;
+    }
+    LoadItem(item, o);
+    if (!item.scene) continue;
+    item.settings = SceneSettings(*item.scene, o, base);
+    item.row.integrator = item.scene->integrator.type;
+    item.row.plannedSamples = PlannedSamples(*item.scene, item.settings);
+    keptBytes += MeshBytes(*item.scene);
+    if (keptBytes > kKeepLoadedBytes) item.scene.reset();  // loaded again just before it renders
+  }
+  // Outputs: --output is for one scene; no two scenes may write the same file.
+  std::map<std::string, const BatchItem*> writers;
+  for (BatchItem& item : items) {
+    if (item.row.status != wf::BatchStatus::kOk || o.planOnly) continue;
+    if (!o.output.empty() && !writers.empty())
+      throw wf::Error("--output needs exactly one scene; use --output-dir for a batch");
+    item.exr = OutputExrPath(item.entry, o);
+    const auto [at, fresh] = writers.emplace(fs::absolute(item.exr).lexically_normal().string(), &item);
+    if (!fresh)
+      throw wf::Error(fmt::format("scenes '{}' and '{}' would both write '{}'", at->second->entry.scene,
+                                  item.entry.scene, item.exr));
+  }
+  return items;
+}
+
+// The summary row of a finished render.
+void FillRow(wf::BatchRow& row, const wf::RenderResult& r, const std::string& exr) {
+  row.spp = r.spp;
+  row.width = r.width;
+  row.height = r.height;
+  row.renderSeconds = r.renderSeconds;
+  row.buildSeconds = r.buildSeconds;
+  row.samples = r.samples;
+  row.plannedSamples = r.plannedSamples;
+  row.rays = r.closestRays + r.shadowRays;
+  row.rejectedSamples = r.rejectedSamples;
+  row.output = exr;
+  if (r.rejectedSamples) row.note = fmt::format("{} non-finite/negative samples dropped", r.rejectedSamples);
+  if (r.stoppedEarly) row.status = gInterrupted ? wf::BatchStatus::kInterrupted : wf::BatchStatus::kStoppedEarly;
+}
+
+// Renders one prepared scene and writes its images; fills its summary row.
+void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgress& progress) {
+  wf::BatchRow& row = item.row;
+  if (!item.scene) LoadItem(item, o);  // not kept from the checking pass
+  if (!item.scene) return;
+  const wf::SceneDesc scene = std::move(*item.scene);
+  item.scene.reset();
+  try {
+    if (!o.outputDir.empty()) fs::create_directories(fs::path(item.exr).parent_path());
+    CheckWritableDirectory(item.exr);
+  } catch (const std::exception& e) {
+    return Fail(item, fmt::format("{}: {}", item.entry.scene, e.what()));
+  }
+  wf::RenderSettings settings = item.settings;
+  progress.BeginScene(index, fs::path(item.entry.scene).filename().string());
+  const auto start = std::chrono::steady_clock::now();
+  settings.shouldStop = [&] {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return gInterrupted != 0 || (o.timeLimit > 0 && elapsed >= o.timeLimit);
+  };
+  if (!o.quiet) settings.progress = [&](uint64_t d, uint64_t t) { progress.Update(d, t); };
+  wf::RenderResult r;
+  try {
+    r = wf::RenderScene(scene, settings);
+  } catch (const std::exception& e) {
+    progress.EndScene(0);
+    const bool ours = dynamic_cast<const wf::Error*>(&e) != nullptr;
+    return Fail(item, fmt::format("{}: {}{}", item.entry.scene, ours ? "" : "internal error: ", e.what()));
+  }
+  progress.EndScene(r.samples);
+  try {
+    // What merge needs to put the parts together, and to refuse parts of different renders.
+    const std::map<std::string, std::string> header = {
+        {"wf.scene", fs::absolute(item.entry.scene).string()},
+        {"wf.integrator", scene.integrator.type},
+        {"wf.seed", std::to_string(o.seed)},
+        {"wf.fullSize", fmt::format("{} {}", r.width, r.height)},
+        {"wf.crop", fmt::format("{} {} {} {}", r.cropX0, r.cropY0, r.cropX0 + r.image.Width(), r.cropY0 + r.image.Height())},
+        {"wf.samples", fmt::format("{} {}", r.sampleBegin, r.sampleEnd)},
+        {"wf.samplesDone", std::to_string(r.samples)}};  // fewer than planned when stopped early
+    const bool partial = !o.crop.empty() || !o.pass.empty();
+    wf::WriteExr(item.exr, r.image, header, partial ? &r.weights : nullptr);
+    wf::WritePng(fs::path(item.exr).replace_extension(".png").string(), r.image);
+  } catch (const std::exception& e) {
+    return Fail(item, fmt::format("{}: {}", item.entry.scene, e.what()));
+  }
+  FillRow(row, r, item.exr);
+  if (r.stoppedEarly) {
+    std::fprintf(stderr, "render: %s: stopped early (%s) after %llu of %llu samples; the image holds those\n",
+                 item.entry.scene.c_str(), gInterrupted ? "interrupted" : "time limit", (unsigned long long)r.samples,
+                 (unsigned long long)r.plannedSamples);
+  }
+  // One line per scene on stdout (scripts such as tools/path_tracer_report.sh read it).
+  std::printf("%s: %dx%d, %d spp, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s%s -> %s\n",
+              item.entry.scene.c_str(), r.width, r.height, r.spp, scene.integrator.type.c_str(), r.renderSeconds,
+              r.buildSeconds, row.SamplesPerSecond() * 1e-6, row.RaysPerSecond() * 1e-6,
+              r.rejectedSamples ? (", " + row.note).c_str() : "", item.exr.c_str());
+  std::fflush(stdout);
+}
+
+void AddOptions(CLI::App& app, Options& o) {
+  app.add_option("scenes", o.inputs,
+                 "scene files (Nori XML), directories (every *.xml below, sorted; <test> files skipped) "
+                 "or scene lists (@FILE or FILE.txt: one path per line, relative to the list, # comments)")
+      ->required();
+  app.add_option("--spp", o.spp, "samples per pixel (default: the scene's sampler)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", o.seed, "random seed (same seed, same image)");
+  app.add_option("--output", o.output, "output EXR path (one scene only); the PNG goes beside it");
+  app.add_option("--output-dir", o.outputDir,
+                 "write each scene's EXR and PNG here (created if missing), named after the scene; "
+                 "scenes found in a directory keep their path below it");
+  app.add_option("--resolution", o.resolution, "override the camera's WxH, keeping its field of view");
+  app.add_option("--integrator", o.integrator, "render with this integrator (its default properties) instead of the scene's");
+  app.add_option("--wavefront", o.wavefront, "paths in flight per wavefront (bounds memory)")->check(CLI::PositiveNumber);
+  app.add_option("--crop", o.crop, "render only pixels [x0,x1) x [y0,y1) (for merge)")->expected(4);
+  app.add_option("--pass", o.pass, "render the i-th of n equal sample ranges, 1-based: i/n (for merge)");
+  app.add_option("--time-limit", o.timeLimit, "seconds per scene: stop cleanly when reached, keeping the samples done")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--report", o.report, "write the batch summary to FILE.csv or FILE.json (format by extension)");
+  app.add_flag("--plan", o.planOnly, "print the stages each scene would run, and exit");
+  app.add_flag("--packets", o.packets, "trace with rtcIntersect16 packets instead of the stream API");
+  app.add_flag("-q,--quiet", o.quiet, "no progress display");
+}
+
+// Renders (or, with --plan, describes) the prepared batch; returns the exit status.
+int RunBatch(std::vector<BatchItem>& items, const Options& o, std::chrono::steady_clock::time_point wallStart) {
+  bool failed = false;
+  if (o.planOnly) {
+    for (BatchItem& item : items) {
+      if (item.row.status == wf::BatchStatus::kOk && !item.scene) LoadItem(item, o);
+      try {
+        if (item.scene) std::printf("%s", wf::DescribeScenePlan(*item.scene).c_str());
+      } catch (const wf::Error& e) {
+        Fail(item, e.what());
+      }
+      failed |= item.row.status == wf::BatchStatus::kFailed;
+    }
+    return failed ? kExitSceneFailed : 0;
+  }
+  // The display counts the scenes that will render (failed and skipped ones are reported already).
+  std::vector<uint64_t> planned;
+  for (const BatchItem& item : items)
+    if (item.row.status == wf::BatchStatus::kOk) planned.push_back(item.row.plannedSamples);
+  wf::BatchProgress progress(planned, o.timeLimit);
+  size_t index = 0;
+  for (BatchItem& item : items) {
+    if (item.row.status != wf::BatchStatus::kOk) continue;
+    if (gInterrupted) {
+      item.row.status = wf::BatchStatus::kNotRun;  // Ctrl-C ends the batch after the scene in flight
+      continue;
+    }
+    RenderItem(item, index++, o, progress);
+  }
+  std::vector<wf::BatchRow> rows;
+  for (const BatchItem& item : items) {
+    rows.push_back(item.row);
+    failed |= item.row.status == wf::BatchStatus::kFailed;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  // One scene: its line above says it all (and scripts parse stdout); a batch gets the table.
+  if (items.size() > 1) std::printf("\n%s", wf::FormatBatchTable(rows, wall).c_str());
+  if (!o.report.empty()) {
+    try {
+      wf::WriteBatchReport(o.report, rows, wall);
+    } catch (const wf::Error& e) {
+      PrintError(e.what());
+      failed = true;
+    }
+  }
+  if (failed && items.size() > 1)
+    std::fprintf(stderr, "render: %d of %zu scenes failed (exit status 1); the others were rendered\n",
+                 wf::CountBatch(rows, wall).failed, items.size());
+  // Interrupted: the images written are good but incomplete; say so to scripts (128 + SIGINT).
+  if (gInterrupted) return kExitInterrupted;
+  return failed ? kExitSceneFailed : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Render Nori XML scenes with the wavefront path tracer; writes FILE.exr and a FILE.png preview."};
-  std::vector<std::string> scenes;
-  int spp = 0, threads = 0;
-  uint64_t seed = 0;
-  size_t wavefront = size_t(1) << 18;
-  std::string output, resolution;
-  bool planOnly = false, quiet = false, packets = false;
-  std::vector<int> crop;
-  std::string pass;
-  app.add_option("scenes", scenes, "scene files (Nori XML)")->required()->check(CLI::ExistingFile);
-  app.add_option("--spp", spp, "samples per pixel (default: the scene's sampler)")->check(CLI::PositiveNumber);
-  app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  app.add_option("--seed", seed, "random seed (same seed, same image)");
-  app.add_option("--output", output, "output EXR path (one scene only); the PNG goes beside it");
-  app.add_option("--resolution", resolution, "override the camera's WxH, keeping its field of view");
-  app.add_option("--wavefront", wavefront, "paths in flight per wavefront (bounds memory)")->check(CLI::PositiveNumber);
-  app.add_option("--crop", crop, "render only pixels [x0,x1) x [y0,y1) (for merge)")->expected(4);
-  app.add_option("--pass", pass, "render the i-th of n equal sample ranges, 1-based: i/n (for merge)");
-  double timeLimit = 0;
-  app.add_option("--time-limit", timeLimit, "seconds per scene: stop cleanly when reached, keeping the samples done")
-      ->check(CLI::PositiveNumber);
-  app.add_flag("--plan", planOnly, "print the stages each scene would run, and exit");
-  app.add_flag("--packets", packets, "trace with rtcIntersect16 packets instead of the stream API");
-  app.add_flag("-q,--quiet", quiet, "no progress display");
-  CLI11_PARSE(app, argc, argv);
-
+  const auto wallStart = std::chrono::steady_clock::now();
+  CLI::App app{"Render Nori XML scenes with the wavefront path tracer; writes FILE.exr and a FILE.png preview.\n"
+               "Exit status: 0 all rendered, 1 a scene failed (the others still render), 2 bad usage, "
+               "130 interrupted."};
+  Options o;
+  AddOptions(app, o);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "render: %s (see --help)\n", e.what());
+    return kExitUsage;
+  }
   std::signal(SIGINT, OnInterrupt);
   std::unique_ptr<tbb::global_control> limit;
-  if (threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  if (o.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(o.threads));
+  std::vector<BatchItem> items;
   try {
-    if (!output.empty() && scenes.size() > 1) throw wf::Error("--output needs exactly one scene");
-    wf::RenderSettings settings;
-    settings.spp = spp;
-    settings.seed = seed;
-    settings.wavefrontSize = wavefront;
-    settings.accel.api = packets ? wf::TraceApi::kPacket16 : wf::TraceApi::kStream;
-    if (!resolution.empty()) ParseResolution(resolution, settings.width, settings.height);
-    if (!crop.empty()) {
-      settings.cropX0 = crop[0];
-      settings.cropY0 = crop[1];
-      settings.cropX1 = crop[2];
-      settings.cropY1 = crop[3];
+    if (!o.outputDir.empty()) fs::create_directories(o.outputDir);  // a report may go in it
+    if (!o.report.empty()) {
+      wf::ReportFormatFor(o.report);
+      CheckWritableDirectory(o.report);
     }
-    int passIndex = 0, passCount = 0;
-    if (!pass.empty()) {
-      char slash = 0, tail = 0;
-      if (std::sscanf(pass.c_str(), "%d%c%d%c", &passIndex, &slash, &passCount, &tail) != 3 || slash != '/' ||
-          passCount < 1 || passIndex < 1 || passIndex > passCount)
-        throw wf::Error(fmt::format("--pass: expected i/n with 1 <= i <= n, got '{}'", pass));
-    }
-    const bool partial = !crop.empty() || passCount > 0;
-    for (const std::string& path : scenes) {
-      const wf::SceneDesc scene = wf::LoadScene(path);
-      if (passCount > 0) {
-        // The i-th of n equal ranges of the sample indices [0, spp).
-        const uint64_t spp = uint64_t(settings.spp > 0 ? settings.spp : scene.sampler.sampleCount);
-        settings.sampleBegin = uint32_t(spp * uint64_t(passIndex - 1) / uint64_t(passCount));
-        settings.sampleEnd = uint32_t(spp * uint64_t(passIndex) / uint64_t(passCount));
-      }
-      if (planOnly) {
-        std::printf("%s", wf::DescribeScenePlan(scene).c_str());
-        continue;
-      }
-      const std::string exr = OutputExrPath(path, output);
-      const std::string png = std::filesystem::path(exr).replace_extension(".png").string();
-      CheckWritableDirectory(exr);
-      const auto start = std::chrono::steady_clock::now();
-      settings.shouldStop = [&] {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return gInterrupted != 0 || (timeLimit > 0 && elapsed >= timeLimit);
-      };
-      wf::Progress progress(std::filesystem::path(path).filename().string());
-      if (!quiet) settings.progress = [&](uint64_t d, uint64_t t) { progress.Update(d, t); };
-      const wf::RenderResult r = wf::RenderScene(scene, settings);
-      progress.Finish();
-      // What merge needs to put the parts together, and to refuse parts of different renders.
-      const std::map<std::string, std::string> header = {
-          {"wf.scene", std::filesystem::absolute(path).string()},
-          {"wf.integrator", scene.integrator.type},
-          {"wf.seed", std::to_string(seed)},
-          {"wf.fullSize", fmt::format("{} {}", r.width, r.height)},
-          {"wf.crop", fmt::format("{} {} {} {}", r.cropX0, r.cropY0, r.cropX0 + r.image.Width(), r.cropY0 + r.image.Height())},
-          {"wf.samples", fmt::format("{} {}", r.sampleBegin, r.sampleEnd)}};
-      wf::WriteExr(exr, r.image, header, partial ? &r.weights : nullptr);
-      wf::WritePng(png, r.image);
-      if (r.stoppedEarly)
-        std::fprintf(stderr, "render: %s: stopped early (%s) after %llu of %llu samples; the image holds those\n",
-                     path.c_str(), gInterrupted ? "interrupted" : "time limit", (unsigned long long)r.samples,
-                     (unsigned long long)r.plannedSamples);
-      const double rays = double(r.closestRays + r.shadowRays);
-      std::printf("%s: %dx%d, %d spp, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s%s -> %s\n",
-                  path.c_str(), r.width, r.height, r.spp, scene.integrator.type.c_str(), r.renderSeconds,
-                  r.buildSeconds, r.samples / r.renderSeconds * 1e-6, rays / r.renderSeconds * 1e-6,
-                  r.rejectedSamples ? fmt::format(", {} non-finite/negative samples dropped", r.rejectedSamples).c_str() : "",
-                  exr.c_str());
-      if (gInterrupted) break;  // Ctrl-C ends the batch after writing this scene's image
-    }
-  } catch (const wf::Error& e) {
-    std::fprintf(stderr, "render: error: %s\n", e.what());
-    return 1;
+    if (!o.output.empty() && !o.outputDir.empty()) throw wf::Error("--output and --output-dir exclude each other");
+    if (!o.pass.empty()) ParsePass(o.pass, o.passIndex, o.passCount);
+    if (!o.integrator.empty()) o.integratorDesc = wf::MakeIntegratorOverride(o.integrator);
+    items = PrepareBatch(o);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "render: internal error: %s\n", e.what());
-    return 2;
+    PrintError(e.what());
+    return kExitUsage;
   }
-  // Interrupted: the images written are good but incomplete; say so to scripts (128 + SIGINT).
-  return gInterrupted ? 130 : 0;
+  return RunBatch(items, o, wallStart);
 }
