@@ -12,6 +12,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <utility>
 
 #include "core/soa.h"
 
@@ -156,6 +158,37 @@ struct ConstantColumns {
   }
 };
 
+#define WF_COPY_COLUMN(type, name) \
+  std::memcpy(dst->name.data(), src.name.data(), RoundUpToLanes(src.size) * sizeof(type));
+
+/// Copies src's entries [0, size) (whole lanes) into dst, reserving dst to src's capacity:
+/// snapshots of realistic queues for the bench and the tests.
+inline void CopyQueue(const RayQueue& src, RayQueue* dst) {
+  dst->Reserve(src.Capacity());
+  WF_RAY_COLUMNS(WF_COPY_COLUMN)
+  WF_HIT_COLUMNS(WF_COPY_COLUMN)
+  WF_SURFACE_COLUMNS(WF_COPY_COLUMN)
+  WF_PATH_COLUMNS(WF_COPY_COLUMN)
+  dst->size = src.size;
+}
+inline void CopyQueue(const ShadowQueue& src, ShadowQueue* dst) {
+  dst->Reserve(src.Capacity());
+  WF_RAY_COLUMNS(WF_COPY_COLUMN)
+  WF_SHADOW_COLUMNS(WF_COPY_COLUMN)
+  dst->size = src.size;
+}
+inline void CopyQueue(const SampleSlots& src, SampleSlots* dst) {
+  dst->Reserve(src.pixel.Capacity());
+  for (auto [from, to] : {std::pair{&src.pixel, &dst->pixel}, std::pair{&src.sample, &dst->sample}})
+    std::memcpy(to->data(), from->data(), RoundUpToLanes(src.size) * sizeof(uint32_t));
+  for (auto [from, to] : {std::pair{&src.filmX, &dst->filmX}, std::pair{&src.filmY, &dst->filmY},
+                          std::pair{&src.radianceR, &dst->radianceR}, std::pair{&src.radianceG, &dst->radianceG},
+                          std::pair{&src.radianceB, &dst->radianceB}})
+    std::memcpy(to->data(), from->data(), RoundUpToLanes(src.size) * sizeof(float));
+  dst->size = src.size;
+}
+
+#undef WF_COPY_COLUMN
 #undef WF_DECLARE_COLUMN
 #undef WF_RESERVE_COLUMN
 #undef WF_COUNT_BYTES

@@ -9,9 +9,7 @@
 #include "core/error.h"
 #include "core/film.h"
 #include "core/filter.h"
-#include "kernels/plan.h"
-#include "kernels/scheduler.h"
-#include "scene/scene_features.h"
+#include "kernels/render_context.h"
 
 namespace wf {
 namespace {
@@ -28,50 +26,20 @@ std::string DescribeScenePlan(const SceneDesc& scene) {
 }
 
 RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings) {
-  // Everything that can fail on bad input fails before any work.
-  const SceneFeatures features = ComputeSceneFeatures(scene);
-  const Plan plan = MakePlan(scene.integrator, features);
-
-  const auto t0 = std::chrono::steady_clock::now();
+  RenderContext ctx(scene, settings);
+  const Plan& plan = ctx.plan;
+  const StageInputs& in = ctx.inputs;
   RenderResult r;
-  const SceneTables tables = MakeSceneTables(scene);
-  RayTracer tracer(scene, settings.accel);
-  r.buildSeconds = SecondsSince(t0);
-
-  StageInputs in;
-  in.tables = &tables;
-  in.tracer = &tracer;
-  in.integrator = &scene.integrator;
-  in.features = &features;
-  in.camera = MakeCameraModel(scene.camera, settings.width, settings.height);
-  in.seed = settings.seed;
-  in.onSamples = &settings.onSamples;
+  r.buildSeconds = ctx.buildSeconds;
   r.width = in.camera.width;
   r.height = in.camera.height;
-  r.spp = settings.spp > 0 ? settings.spp : scene.sampler.sampleCount;
-  // The crop window, and the samples it needs: those of its pixels and of the pixels within the
-  // filter radius around it, whose filter footprints reach into it. With them a crop's pixels
-  // equal the same pixels of a whole render.
-  CropWindow crop{0, 0, r.width, r.height};
-  if (settings.cropX1 > 0 || settings.cropY1 > 0) crop = {settings.cropX0, settings.cropY0, settings.cropX1, settings.cropY1};
-  if (crop.x0 < 0 || crop.y0 < 0 || crop.x1 > r.width || crop.y1 > r.height || crop.x0 >= crop.x1 || crop.y0 >= crop.y1)
-    throw Error(fmt::format("crop {} {} {} {} is not a non-empty window of the {}x{} image", crop.x0, crop.y0, crop.x1,
-                            crop.y1, r.width, r.height));
-  r.sampleBegin = settings.sampleBegin;
-  r.sampleEnd = settings.sampleEnd > 0 ? settings.sampleEnd : uint32_t(r.spp);
-  if (r.sampleBegin >= r.sampleEnd)
-    throw Error(fmt::format("sample range [{}, {}) is empty", r.sampleBegin, r.sampleEnd));
-  const int margin = int(std::ceil(FilterRadius(scene.camera.filter)));
-  in.work = {r.width,
-             r.height,
-             std::max(0, crop.x0 - margin),
-             std::max(0, crop.y0 - margin),
-             std::min(r.width, crop.x1 + margin),
-             std::min(r.height, crop.y1 + margin),
-             r.sampleBegin,
-             r.sampleEnd};
-  r.cropX0 = crop.x0;
-  r.cropY0 = crop.y0;
+  r.spp = ctx.spp;
+  r.sampleBegin = ctx.sampleBegin;
+  r.sampleEnd = ctx.sampleEnd;
+  r.cropX0 = ctx.crop.x0;
+  r.cropY0 = ctx.crop.y0;
+  const CropWindow crop = ctx.crop;
+  RayTracer& tracer = *ctx.tracer;
 
   const uint64_t total = in.work.SampleCount();
   const size_t capacity = size_t(std::max<uint64_t>(1, std::min<uint64_t>(settings.wavefrontSize, total)));

@@ -29,10 +29,9 @@ void WavefrontQueues::Reserve(size_t capacity) {
   slots.Reserve(capacity);
 }
 
-namespace {
-
 void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInputs& in, uint64_t first,
-              size_t count, WavefrontQueues& w, Film& film, TraceCounters& counters) {
+              size_t count, WavefrontQueues& w, TraceCounters& counters) {
+  if (in.beforeStage) (*in.beforeStage)(step, bounce, w);
   const Coherence coherence = bounce == 0 ? step.coherence : Coherence::kIncoherent;
   switch (step.stage) {
     case Stage::kCameraRays:
@@ -80,20 +79,34 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
   }
 }
 
+void WavefrontQueues::CopyTo(WavefrontQueues* dst) const {
+  CopyQueue(rays, &dst->rays);
+  CopyQueue(shadows, &dst->shadows);
+  CopyQueue(slots, &dst->slots);
+  dst->byBsdf.Reserve(rays.Capacity());
+  for (size_t t = 0; t < byBsdf.entries.size(); ++t) {
+    dst->byBsdf.size[t] = byBsdf.size[t];
+    if (byBsdf.size[t] > 0)
+      std::memcpy(dst->byBsdf.entries[t].data(), byBsdf.entries[t].data(), byBsdf.size[t] * sizeof(uint32_t));
+  }
+}
+
+namespace {
+
 // Camera rays, bounces and the finishing stages for one stream of samples, on this thread.
 void RunStream(const Plan& plan, const StageInputs& in, uint64_t first, size_t count, WavefrontQueues& w,
-               Film& film, TraceCounters& counters) {
-  for (const PlanStep& s : plan.camera) RunStage(s, plan, 0, in, first, count, w, film, counters);
+               TraceCounters& counters) {
+  for (const PlanStep& s : plan.camera) RunStage(s, plan, 0, in, first, count, w, counters);
   // Each bounce's last stage (continue-paths) compacts the survivors for the next bounce;
   // plans without it end every path after one bounce.
   const bool continues = std::any_of(plan.bounce.begin(), plan.bounce.end(),
                                      [](const PlanStep& s) { return s.stage == Stage::kContinuePaths; });
   for (int bounce = 0; bounce < plan.maxBounces && w.rays.size > 0; ++bounce) {
-    for (const PlanStep& s : plan.bounce) RunStage(s, plan, bounce, in, first, count, w, film, counters);
+    for (const PlanStep& s : plan.bounce) RunStage(s, plan, bounce, in, first, count, w, counters);
     if (!continues) w.rays.size = 0;
   }
   for (const PlanStep& s : plan.finish)
-    if (s.stage != Stage::kSplat) RunStage(s, plan, 0, in, first, count, w, film, counters);
+    if (s.stage != Stage::kSplat) RunStage(s, plan, 0, in, first, count, w, counters);
 }
 
 // Copies a stream's per-sample results to their place in the wavefront's slots.
@@ -144,7 +157,7 @@ void RunWavefront(const Plan& plan, const StageInputs& in, uint64_t first, size_
       WavefrontQueues* w = pool->Acquire();
       {
         SerialRegion serial;
-        RunStream(plan, in, first + offset, n, *w, *film, *counters);
+        RunStream(plan, in, first + offset, n, *w, *counters);
       }
       CopySlots(w->slots, n, offset, slots);
       pool->Release(w);

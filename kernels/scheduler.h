@@ -20,6 +20,7 @@
 namespace wf {
 
 class Film;
+struct WavefrontQueues;
 
 /// What the stages read: scene tables, the ray tracer, camera, sample order and seed.
 struct StageInputs {
@@ -30,6 +31,9 @@ struct StageInputs {
   CameraModel camera;
   /// Optional: sees each wavefront's samples before they are splatted.
   const std::function<void(const SampleSlots&)>* onSamples = nullptr;
+  /// Optional: called on the stream's thread before every stage with the queues it will read
+  /// (the bench captures realistic queues here).
+  const std::function<void(const PlanStep& step, int bounce, WavefrontQueues& queues)>* beforeStage = nullptr;
   WorkRange work;
   uint64_t seed = 0;
 };
@@ -43,6 +47,8 @@ struct WavefrontQueues {
   BsdfQueues byBsdf;
   SampleSlots slots;
   void Reserve(size_t capacity);
+  /// Copies every queue's live entries (a snapshot for the bench).
+  void CopyTo(WavefrontQueues* dst) const;
   /// Bytes per in-flight path, all queues together.
   static constexpr size_t BytesPerPath() {
     return RayQueue::BytesPerEntry() + ShadowQueue::BytesPerEntry() + SampleSlots::BytesPerEntry() +
@@ -72,6 +78,12 @@ class StreamQueuePool {
 struct TraceCounters {
   std::atomic<uint64_t> closestRays{0}, shadowRays{0};
 };
+
+/// Runs one stage of `plan` on a stream's queues, as the scheduler does (bounce 0 is the
+/// camera rays' bounce; samples [first, first + count) are the stream's). Splatting is done by
+/// RunWavefront for the whole wavefront, so kSplat does nothing here.
+void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInputs& inputs, uint64_t first,
+              size_t count, WavefrontQueues& queues, TraceCounters& counters);
 
 /// Runs samples [first, first + count) of inputs.work through `plan`: streams of at most
 /// pool->Capacity() paths, in parallel, each on one thread through all its bounces; then the

@@ -38,3 +38,6 @@ wf_add_test(NAME batch_report_test SOURCES batch_report_test.cpp LIBS render_bat
 add_test(NAME render_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh
          $<TARGET_FILE:render> ${PROJECT_DATA_DIR})
 set_tests_properties(render_cli_test PROPERTIES LABELS image TIMEOUT 60)
+add_test(NAME bench_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh
+         $<TARGET_FILE:bench> ${PROJECT_DATA_DIR})
+set_tests_properties(bench_cli_test PROPERTIES LABELS image TIMEOUT 120)

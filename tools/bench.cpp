@@ -1,8 +1,15 @@
-// bench: kernel microbenchmarks (Google Benchmark) on queues captured from real scenes.
-// Intersection: camera (coherent), first-bounce (incoherent) and shadow rays, through Embree's
-// stream API on our SoA columns and through 16-wide packets, on one thread, so the figures are
-// per core. Usage: bench [scene.xml ...] [--benchmark_filter=...] (default: the Cornell box and,
-// when present, Nori's bunny and table scenes).
+// bench: microbenchmarks (Google Benchmark) on queues captured from real scenes, one thread,
+// so every figure is per core.
+//   stage/<stage>@<bounce>/<scene>   each stage of the scene's integrator on the queues a real
+//                                    render gave it (1 spp frame, second bounce by default)
+//   frame/<integrator>/<scene>       a whole frame at 1 spp: paths/s, rays/s
+//   embree/<integrator>/<scene>      only the Embree calls of that frame, on its very rays
+//   intersect_<kind>/<api>/<scene>   camera, first-bounce and shadow rays: stream vs packet16
+//   camera_rays/<scene>              camera ray generation alone
+// After the run a table gives each frame's time over its bare Embree time (the overhead of
+// everything that is not traversal). Usage: bench [scene.xml ...] [--benchmark_filter=...];
+// default scenes: data/bench/embree_cornell.xml, our Cornell box and, when ../shared is there,
+// Nori's veach_mis and table_mis.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -11,7 +18,16 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+#include <exception>
+
+#include "core/parallel.h"
 #include "kernels/camera_rays.h"
+#include "kernels/renderer.h"
+#include "scene/scene_loader.h"
+#include "tools/bench_stages.h"
 #include "kernels/resolve_hits.h"
 #include "kernels/trace_rays.h"
 #include "tools/bench_queues.h"
@@ -78,9 +94,121 @@ void BenchCameraRays(benchmark::State& state, std::string path) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
 }
 
+// About 65536 paths per frame (one stream), at the scene's aspect ratio: big enough for
+// realistic queues, small enough to capture every stage's input.
+void FrameSize(const std::string& path, int& w, int& h) {
+  const SceneDesc d = LoadScene(path);
+  const double scale = std::sqrt(65536.0 / (double(d.camera.width) * d.camera.height));
+  w = std::max(16, int(std::lround(d.camera.width * scale)));
+  h = std::max(16, int(std::lround(d.camera.height * scale)));
+}
+
+StageCapture& Capture(const std::string& path, const std::string& integrator) {
+  static std::map<std::pair<std::string, std::string>, std::unique_ptr<StageCapture>> cache;
+  auto& slot = cache[{path, integrator}];
+  if (!slot) {
+    int w, h;
+    FrameSize(path, w, h);
+    slot = CaptureStages(path, integrator, w, h, 1);
+  }
+  return *slot;
+}
+
+void BenchStage(benchmark::State& state, std::string path, size_t index) {
+  StageCapture& c = Capture(path, "");
+  const StageSnapshot& snap = c.stages[index];
+  RenderContext& ctx = *c.context;
+  const size_t n = size_t(c.paths);
+  WavefrontQueues work;
+  work.Reserve(n);
+  TraceCounters counters;
+  Film film(ctx.inputs.camera.width, ctx.inputs.camera.height, ctx.crop, c.scene.camera.filter);
+  for (auto _ : state) {
+    state.PauseTiming();
+    snap.queues.CopyTo(&work);
+    state.ResumeTiming();
+    if (snap.step.stage == Stage::kSplat) {
+      const SampleSlots& s = work.slots;
+      film.SplatBatch(s.filmX.data(), s.filmY.data(), s.radianceR.data(), s.radianceG.data(), s.radianceB.data(), s.size);
+    } else {
+      SerialRegion serial;  // as the scheduler runs it: one stream on this thread
+      RunStage(snap.step, ctx.plan, snap.bounce, ctx.inputs, 0, n, work, counters);
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(snap.Items()));
+}
+
+// A whole 1-spp frame through RenderScene (BVH build excluded: manual time is the render's).
+void BenchFrame(benchmark::State& state, std::string path, std::string integrator) {
+  SceneDesc scene = LoadScene(path);
+  scene.integrator.type = integrator;
+  RenderSettings settings;
+  settings.spp = 1;
+  FrameSize(path, settings.width, settings.height);
+  double paths = 0, rays = 0;
+  for (auto _ : state) {
+    const RenderResult r = RenderScene(scene, settings);
+    state.SetIterationTime(r.renderSeconds);
+    paths = double(r.samples);
+    rays = double(r.closestRays + r.shadowRays);
+  }
+  state.counters["Mpaths/s"] = benchmark::Counter(paths * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mrays/s"] = benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Only the Embree calls of the same frame, on copies of the rays it traced.
+void BenchFrameEmbree(benchmark::State& state, std::string path, std::string integrator) {
+  StageCapture& c = Capture(path, integrator);
+  const RayTracer& tracer = *c.context->tracer;
+  RayQueue rays;
+  ShadowQueue shadows;
+  rays.Reserve(size_t(c.paths));
+  shadows.Reserve(size_t(c.paths));
+  double count = 0;
+  for (auto _ : state) {
+    count = 0;
+    for (const RayBatch& b : c.batches) {
+      state.PauseTiming();
+      if (b.closest) CopyRays(b.rays, &rays);
+      else CopyRays(b.shadows, &shadows);
+      state.ResumeTiming();
+      const size_t n = b.closest ? b.rays.size : b.shadows.size;
+      for (size_t i = 0; i < n; i += kTraceChunk) {
+        if (b.closest) tracer.Intersect(rays, i, std::min(n, i + kTraceChunk), b.coherence);
+        else tracer.Occluded(shadows, i, std::min(n, i + kTraceChunk), b.coherence);
+      }
+      count += double(n);
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["Mrays/s"] = benchmark::Counter(count * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Integrators for whole frames: the three path tracers, with the scene's own maxDepth and
+// roulette setting (so data/bench/embree_cornell.xml keeps Embree's 8 bounces, no roulette).
+const char* const kFrameIntegrators[] = {"path_mats", "path_ems", "path_mis"};
+
 void RegisterAll(const std::vector<std::string>& scenes) {
   for (const std::string& path : scenes) {
     const std::string name = ShortName(path);
+    // Stages: capture first (cheap: one frame) to know which stages the scene's plan runs.
+    StageCapture& c = Capture(path, "");
+    for (size_t i = 0; i < c.stages.size(); ++i) {
+      const StageSnapshot& s = c.stages[i];
+      const std::string label = StageLabel(s.step) + "@" + std::to_string(s.bounce);
+      benchmark::RegisterBenchmark(("stage/" + label + "/" + name).c_str(), BenchStage, path, i)
+          ->Unit(benchmark::kMicrosecond);
+    }
+    for (const char* integrator : kFrameIntegrators) {
+      benchmark::RegisterBenchmark(("frame/" + std::string(integrator) + "/" + name).c_str(), BenchFrame, path,
+                                   std::string(integrator))
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("embree/" + std::string(integrator) + "/" + name).c_str(), BenchFrameEmbree, path,
+                                   std::string(integrator))
+          ->Unit(benchmark::kMillisecond);
+    }
     benchmark::RegisterBenchmark(("camera_rays/" + name).c_str(), BenchCameraRays, path)->Unit(benchmark::kMillisecond);
     const std::pair<const char*, RayKind> kinds[] = {{"camera", RayKind::kCamera},
                                                       {"bounce", RayKind::kBounce},
@@ -93,6 +221,35 @@ void RegisterAll(const std::vector<std::string>& scenes) {
             ->Unit(benchmark::kMillisecond);
   }
 }
+
+// The console output, plus a closing table: each frame's time over its bare Embree time.
+class OverheadReporter : public benchmark::ConsoleReporter {
+ public:
+  // Colour only on a terminal (logs and tests read the plain table).
+  OverheadReporter() : ConsoleReporter(isatty(fileno(stdout)) ? OO_Defaults : OO_Tabular) {}
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (r.run_type == Run::RT_Iteration && !r.error_occurred)
+        seconds_[r.benchmark_name()] = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void PrintOverheads() const {
+    bool header = false;
+    for (const auto& [name, t] : seconds_) {
+      if (name.rfind("frame/", 0) != 0) continue;
+      std::string rest = name.substr(6);
+      rest = rest.substr(0, rest.find("/manual_time"));
+      const auto e = seconds_.find("embree/" + rest);
+      if (e == seconds_.end()) continue;
+      if (!header) std::printf("\n%-40s %12s %12s %9s\n", "frame", "whole (ms)", "embree (ms)", "overhead");
+      header = true;
+      std::printf("%-40s %12.3f %12.3f %8.2fx\n", rest.c_str(), t * 1e3, e->second * 1e3, t / e->second);
+    }
+  }
+
+ private:
+  std::map<std::string, double> seconds_;
+};
 
 }  // namespace
 }  // namespace wf
@@ -107,18 +264,26 @@ int main(int argc, char** argv) {
   }
   if (scenes.empty()) {
     const std::string root = std::filesystem::path(argv[0]).parent_path().string();
+    scenes.push_back(std::string(PROJECT_DATA_DIR) + "/bench/embree_cornell.xml");
     scenes.push_back(std::string(PROJECT_DATA_DIR) + "/scenes/cbox/cbox.xml");
-    for (const char* s : {"/scenes/pa1/bunny.xml", "/scenes/pa5/table/table_mis.xml"}) {
+    for (const char* s : {"/scenes/pa5/veach_mi/veach_mis.xml", "/scenes/pa5/table/table_mis.xml"}) {
       const std::string p = std::string(NORI_SHARED_DIR) + s;
       if (std::filesystem::exists(p)) scenes.push_back(p);
     }
   }
   // Per-core figures: the bench itself never runs Embree on more than one thread.
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-  wf::RegisterAll(scenes);
+  try {
+    wf::RegisterAll(scenes);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench: error: %s\n", e.what());
+    return 2;
+  }
   int n = int(rest.size());
   benchmark::Initialize(&n, rest.data());
-  benchmark::RunSpecifiedBenchmarks();
+  wf::OverheadReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.PrintOverheads();
   benchmark::Shutdown();
   return 0;
 }
