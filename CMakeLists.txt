@@ -21,6 +21,11 @@ find_package(PNG REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
+# No contraction of a * b + c into FMA: GCC contracts by default on targets that have FMA,
+# which made the SIMD kernels differ from their one-lane/scalar versions (and from each other
+# where one loop body got two contractions). Explicit MulAdd still fuses where we ask.
+add_compile_options(-ffp-contract=off)
+
 # Warnings for our own code only.
 add_library(project_warnings INTERFACE)
 target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)

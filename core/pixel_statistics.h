@@ -1,0 +1,109 @@
+#pragma once
+// Per-pixel statistics of noisy renders, and a per-pixel test that tells sampling noise from a
+// real change (Mitsuba 3's image test, generalised to Welch's t-test and to blocks).
+//
+// An image is compared as an *estimate*: per cell (pixel or block) a mean, the variance of that
+// mean and the degrees of freedom of the variance. Independent renders of one scene (different
+// seeds, or disjoint sample ranges: render --pass) give mean, sample variance / n and n - 1; a
+// reference believed exact gives variance 0; a mean with a variance image (Mitsuba's form)
+// gives a known variance. Two estimates are compared per cell and channel by Welch's t-test,
+// each cell at a Sidak-corrected level, and the comparison passes when a required fraction of
+// the cells passes.
+//
+// Blocks: path-traced noise is heavy-tailed (caustics, fireflies), so at low sample counts a
+// pixel's mean is far from normal and a per-pixel test rejects correct images. The mean of a
+// k x k block is closer to normal. Blocks are averaged in each render before the moments are
+// taken: the reconstruction filter spreads each sample over neighbouring pixels, and only the
+// renders themselves carry that correlation (a block's variance comes out 2.4-2.9x the sum of
+// its pixels' variances for the default Gaussian filter).
+
+#include <limits>
+#include <vector>
+
+#include "core/image.h"
+
+namespace wf {
+
+/// An estimate of an image's expected values, per cell (pixel or block) and channel.
+struct PixelEstimate {
+  Image mean;      ///< the estimate
+  Image variance;  ///< variance of `mean` as an estimator of the expected value (0: exact)
+  /// Degrees of freedom of `variance`: n - 1 when estimated from n renders, infinite when
+  /// known (or zero).
+  double dof = std::numeric_limits<double>::infinity();
+  /// Cells hold Rec. 709 luminance (the same value in r, g and b; only r is tested).
+  bool luminance = false;
+};
+
+/// Averages k x k blocks: the result is ceil(w/k) x ceil(h/k); the blocks of the last column
+/// and row average only the pixels they hold. k <= 1 returns the image.
+Image BlockAverage(const Image& image, int k);
+
+/// Rec. 709 luminance (core/vec.h Luminance) in all three channels.
+Image LuminanceImage(const Image& image);
+
+/// Moments of independent renders of one scene (at least two, all the same size; throws
+/// wf::Error otherwise), each first reduced to k x k block means and, if asked, to luminance:
+/// their mean, the unbiased sample variance divided by n (the variance of the mean), dof n - 1.
+PixelEstimate EstimateFromRenders(const std::vector<Image>& renders, int block = 1, bool luminance = false);
+
+/// The unbiased per-pixel sample variance of the renders themselves (not of their mean): the
+/// noise of one render at their sample count. Same requirements as EstimateFromRenders.
+Image RenderVariance(const std::vector<Image>& renders);
+
+/// An exact reference (variance 0), reduced like EstimateFromRenders.
+PixelEstimate ExactEstimate(const Image& image, int block = 1, bool luminance = false);
+
+/// A mean with a per-pixel variance image (the variance of `mean` itself) of `dof` degrees of
+/// freedom (infinite: known). Throws wf::Error when the sizes differ. For luminance, the
+/// channels' covariance is unknown: the variance used is the bound (sum_c w_c sigma_c)^2 of
+/// fully correlated channels, never too small (so never too many rejections).
+PixelEstimate EstimateFromVariance(const Image& mean, const Image& variance, double dof, bool luminance);
+
+/// Replaces each cell's variance by the larger of itself and the mean variance of the cells
+/// within `radius` cells (a (2r+1)^2 window clipped at the borders). A variance estimated from
+/// a few low-sample renders misses rare bright paths (caustics through glass) and rejects a
+/// correct image; the neighbours, which see similar paths, often caught some. Conservative:
+/// it can only lower the test's power. radius 0 returns the estimate.
+PixelEstimate PoolVariance(const PixelEstimate& estimate, int radius);
+
+/// How cells are judged.
+struct PixelTestOptions {
+  /// Probability that a correct image fails, over all cells: each cell is tested at the
+  /// Sidak-corrected level 1 - (1 - alpha)^(1/cells).
+  double alpha = 0.01;
+  /// Fraction of cells that must pass: tolerates the few cells where heavy tails break the
+  /// normal approximation.
+  double passFraction = 0.99;
+};
+
+/// Outcome of PerPixelTest.
+struct PixelTestResult {
+  int width = 0, height = 0;  ///< cells across and down (pixels, or blocks)
+  int cells = 0;              ///< tested cells: width x height x channels
+  int passed = 0;             ///< cells with p >= cellSignificance
+  double cellSignificance = 0;
+  double passFraction = 0;  ///< passed / cells
+  bool pass = false;        ///< passFraction >= the required fraction
+  /// Per cell (row-major): the largest |z| over its channels, z being the normal quantile of
+  /// the two-sided p-value (so |z| reads the same whatever the degrees of freedom). NaN or
+  /// infinite inputs give infinity.
+  std::vector<float> absZ;
+  double criticalZ = 0;        ///< |z| above which a cell fails
+  double meanZ = 0;            ///< mean signed z over cells: a global bias shows as |meanZ| >> 0
+  int worstX = 0, worstY = 0;  ///< the cell with the largest |z|
+  double worstZ = 0;           ///< its signed z (positive: test brighter)
+};
+
+/// Tests, per cell and channel, H0 "test and reference have the same expected value" with
+/// Welch's t-test: t = (m_t - m_r) / sqrt(v_t + v_r), Welch-Satterthwaite degrees of freedom
+/// (normal when both variances are known). A cell with zero variance passes iff the means agree
+/// to 1e-6 relative. Throws wf::Error when the sizes or the luminance flags differ.
+PixelTestResult PerPixelTest(const PixelEstimate& test, const PixelEstimate& reference,
+                             const PixelTestOptions& options);
+
+/// Per-pixel values of a width x height image from per-cell values of k x k blocks (each
+/// pixel takes its block's value), e.g. to draw PixelTestResult::absZ over the image.
+std::vector<float> ExpandBlocks(const std::vector<float>& cells, int block, int width, int height);
+
+}  // namespace wf

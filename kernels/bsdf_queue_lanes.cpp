@@ -1,0 +1,202 @@
+// Per-target bodies of the BSDF kernels' gather and scatter (Highway's skeleton pattern). The
+// formulas follow the scalar ones (core/frame.h, kernels/ray_offset.h) operation by operation.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernels/bsdf_queue_lanes.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include "hwy/highway.h"
+#include "kernels/bsdf_queue_lanes.h"
+#include "kernels/ray_offset-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace wf {
+namespace HWY_NAMESPACE {
+
+// Frame::FromNormal on lanes: tangents s and t of unit normal n (Duff et al. 2017).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE void FrameLanes(D d, V nx, V ny, V nz, V* s, V* t) {
+  const V one = hn::Set(d, 1.0f);
+  const V sign = hn::CopySign(one, nz);
+  const V a = hn::Div(hn::Set(d, -1.0f), hn::Add(sign, nz));
+  const V b = hn::Mul(hn::Mul(nx, ny), a);
+  s[0] = hn::Add(one, hn::Mul(hn::Mul(hn::Mul(sign, nx), nx), a));
+  s[1] = hn::Mul(sign, b);
+  s[2] = hn::Neg(hn::Mul(sign, nx));
+  t[0] = b;
+  t[1] = hn::Add(sign, hn::Mul(hn::Mul(ny, ny), a));
+  t[2] = hn::Neg(ny);
+}
+
+template <class V>
+HWY_INLINE V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
+  return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
+}
+
+// Vectors of one column at the lanes' entries: a plain load where the entries are
+// consecutive (the common case: one BSDF type, few misses), else a gather.
+template <class D, class DI, class T>
+HWY_INLINE hn::Vec<D> Fetch(D d, DI, bool run, const hn::Vec<DI>& idx, uint32_t first, const T* col) {
+  if (run) return hn::LoadU(d, reinterpret_cast<const hn::TFromD<D>*>(col) + first);
+  return hn::GatherIndex(d, reinterpret_cast<const hn::TFromD<D>*>(col), idx);
+}
+template <class D, class DI, class T>
+HWY_INLINE void Put(D d, DI, bool run, const hn::Vec<DI>& idx, uint32_t first, hn::Vec<D> v, T* col) {
+  if (run) hn::StoreU(v, d, reinterpret_cast<hn::TFromD<D>*>(col) + first);
+  else hn::ScatterIndex(v, d, reinterpret_cast<hn::TFromD<D>*>(col), idx);
+}
+
+// Whether lanes [j, j + N) hold consecutive entries. Real entries increase strictly and the
+// padding repeats the last one, so: the last two differ (no padding here) and the span is N-1.
+HWY_INLINE bool IsRun(const uint32_t* e, size_t j, size_t N) {
+  return N == 1 || (e[j + N - 1] != e[j + N - 2] && e[j + N - 1] - e[j] == N - 1);
+}
+
+void BsdfGatherLanesImpl(const uint32_t* entries, size_t padded, const RayQueue& q, const ShadowQueue* shadows,
+                         BsdfLaneBuffers* b) {
+  const hn::ScalableTag<float> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  using V = hn::Vec<decltype(d)>;
+  const size_t N = hn::Lanes(d);
+  for (size_t j = 0; j < padded; j += N) {
+    const bool run = IsRun(entries, j, N);
+    const auto idx = hn::BitCast(di, hn::LoadU(hn::RebindToUnsigned<decltype(d)>(), entries + j));
+    const uint32_t e0 = entries[j];
+    const V nx = Fetch(d, di, run, idx, e0, q.nsX.data()), ny = Fetch(d, di, run, idx, e0, q.nsY.data()),
+            nz = Fetch(d, di, run, idx, e0, q.nsZ.data());
+    V s[3], t[3];
+    FrameLanes(d, nx, ny, nz, s, t);
+    const V vx = hn::Neg(Fetch(d, di, run, idx, e0, q.dirX.data())), vy = hn::Neg(Fetch(d, di, run, idx, e0, q.dirY.data())),
+            vz = hn::Neg(Fetch(d, di, run, idx, e0, q.dirZ.data()));
+    hn::Store(Dot3(vx, vy, vz, s[0], s[1], s[2]), d, b->wix + j);
+    hn::Store(Dot3(vx, vy, vz, t[0], t[1], t[2]), d, b->wiy + j);
+    hn::Store(Dot3(vx, vy, vz, nx, ny, nz), d, b->wiz + j);
+    if (shadows) {
+      const V lx = Fetch(d, di, run, idx, e0, shadows->dirX.data()), ly = Fetch(d, di, run, idx, e0, shadows->dirY.data()),
+              lz = Fetch(d, di, run, idx, e0, shadows->dirZ.data());
+      hn::Store(Dot3(lx, ly, lz, s[0], s[1], s[2]), d, b->wlx + j);
+      hn::Store(Dot3(lx, ly, lz, t[0], t[1], t[2]), d, b->wly + j);
+      hn::Store(Dot3(lx, ly, lz, nx, ny, nz), d, b->wlz + j);
+    } else {
+      hn::Store(hn::Zero(d), d, b->wlx + j);
+      hn::Store(hn::Zero(d), d, b->wly + j);
+      hn::Store(hn::Set(d, 1.0f), d, b->wlz + j);
+    }
+  }
+}
+
+void BsdfScatterLanesImpl(const uint32_t* entries, size_t padded, const PathMode& mode, const float* u3,
+                          const BsdfLaneBuffers& b, RayQueue* q, ShadowQueue* sh) {
+  const hn::ScalableTag<float> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  using V = hn::Vec<decltype(d)>;
+  const size_t N = hn::Lanes(d);
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), inf = hn::Set(d, HUGE_VALF);
+  auto finite = [&](V r, V g, V bl) {
+    return hn::And(hn::And(hn::Lt(hn::Abs(r), inf), hn::Lt(hn::Abs(g), inf)), hn::Lt(hn::Abs(bl), inf));
+  };
+  auto black = [&](V r, V g, V bl) { return hn::And(hn::And(hn::Eq(r, zero), hn::Eq(g, zero)), hn::Eq(bl, zero)); };
+  for (size_t j = 0; j < padded; j += N) {
+    const bool run = IsRun(entries, j, N);
+    const auto idx = hn::BitCast(di, hn::LoadU(du, entries + j));
+    const uint32_t e0 = entries[j];
+    const V betaR = Fetch(d, di, run, idx, e0, q->betaR.data()), betaG = Fetch(d, di, run, idx, e0, q->betaG.data()),
+            betaB = Fetch(d, di, run, idx, e0, q->betaB.data());
+    // The light sample: beta f contrib |cos| w, where w is the MIS weight (1 for point lights).
+    if (sh) {
+      const auto active = hn::Le(Fetch(d, di, run, idx, e0, sh->tnear.data()), Fetch(d, di, run, idx, e0, sh->tfar.data()));
+      const V pdfLight = Fetch(d, di, run, idx, e0, sh->lightPdf.data());
+      const V bsdfPdf = hn::Load(d, b.pdfLight + j);
+      V w = one;
+      if (mode.misNextEvent)
+        w = hn::IfThenElse(hn::Gt(pdfLight, zero), hn::Div(pdfLight, hn::Add(pdfLight, bsdfPdf)), one);
+      const V k = hn::Mul(hn::Abs(hn::Load(d, b.wlz + j)), w);
+      const V oldR = Fetch(d, di, run, idx, e0, sh->contribR.data()), oldG = Fetch(d, di, run, idx, e0, sh->contribG.data()),
+              oldB = Fetch(d, di, run, idx, e0, sh->contribB.data());
+      const V cr = hn::Mul(hn::Mul(hn::Mul(betaR, hn::Load(d, b.fR + j)), oldR), k);
+      const V cg = hn::Mul(hn::Mul(hn::Mul(betaG, hn::Load(d, b.fG + j)), oldG), k);
+      const V cb = hn::Mul(hn::Mul(hn::Mul(betaB, hn::Load(d, b.fB + j)), oldB), k);
+      const auto bad = hn::And(active, hn::Or(black(cr, cg, cb), hn::Not(finite(cr, cg, cb))));
+      const auto good = hn::AndNot(bad, active);
+      // Active and useless: deactivated; inactive: written back unchanged.
+      Put(d, di, run, idx, e0, hn::IfThenElse(good, cr, hn::IfThenElse(active, zero, oldR)), sh->contribR.data());
+      Put(d, di, run, idx, e0, hn::IfThenElse(good, cg, hn::IfThenElse(active, zero, oldG)), sh->contribG.data());
+      Put(d, di, run, idx, e0, hn::IfThenElse(good, cb, hn::IfThenElse(active, zero, oldB)), sh->contribB.data());
+      if (!hn::AllFalse(d, bad)) {
+        Put(d, di, run, idx, e0, hn::IfThenElse(bad, zero, Fetch(d, di, run, idx, e0, sh->tnear.data())), sh->tnear.data());
+        Put(d, di, run, idx, e0, hn::IfThenElse(bad, hn::Set(d, -1.0f), Fetch(d, di, run, idx, e0, sh->tfar.data())),
+            sh->tfar.data());
+        Put(d, di, run, idx, e0, hn::IfThenElseZero(hn::Not(bad), pdfLight), sh->lightPdf.data());
+      }
+    }
+    // The continuation, or the end of the path.
+    const auto delta = hn::Ne(hn::Load(d, b.delta + j), zero);
+    auto go = mode.continueNonDelta ? hn::Eq(zero, zero) : hn::Ne(zero, zero);
+    V scale = one;
+    if (mode.deltaContinueProbability < 1.0f) {
+      const auto take = hn::Lt(hn::Load(d, u3 + j), hn::Set(d, mode.deltaContinueProbability));
+      go = hn::Or(hn::And(delta, take), hn::AndNot(delta, go));
+      scale = hn::IfThenElse(delta, hn::Set(d, 1.0f / mode.deltaContinueProbability), one);
+    } else {
+      go = hn::Or(go, delta);
+    }
+    const V wr = hn::Mul(hn::Load(d, b.wR + j), scale), wg = hn::Mul(hn::Load(d, b.wG + j), scale),
+            wb = hn::Mul(hn::Load(d, b.wB + j), scale);
+    const auto cont = hn::AndNot(hn::Or(black(wr, wg, wb), hn::Not(finite(wr, wg, wb))), go);
+    // The world direction: ToWorld(wo) normalised (s x + t y) + n z, times 1 / length.
+    const V nx = Fetch(d, di, run, idx, e0, q->nsX.data()), ny = Fetch(d, di, run, idx, e0, q->nsY.data()),
+            nz = Fetch(d, di, run, idx, e0, q->nsZ.data());
+    V s[3], t[3];
+    FrameLanes(d, nx, ny, nz, s, t);
+    const V ox = hn::Load(d, b.wox + j), oy = hn::Load(d, b.woy + j), oz = hn::Load(d, b.woz + j);
+    const V wxw = hn::Add(hn::Add(hn::Mul(s[0], ox), hn::Mul(t[0], oy)), hn::Mul(nx, oz));
+    const V wyw = hn::Add(hn::Add(hn::Mul(s[1], ox), hn::Mul(t[1], oy)), hn::Mul(ny, oz));
+    const V wzw = hn::Add(hn::Add(hn::Mul(s[2], ox), hn::Mul(t[2], oy)), hn::Mul(nz, oz));
+    const V inv = hn::Div(one, hn::Sqrt(Dot3(wxw, wyw, wzw, wxw, wyw, wzw)));
+    const V dx = hn::Mul(wxw, inv), dy = hn::Mul(wyw, inv), dz = hn::Mul(wzw, inv);
+    const V px = Fetch(d, di, run, idx, e0, q->orgX.data()), py = Fetch(d, di, run, idx, e0, q->orgY.data()),
+            pz = Fetch(d, di, run, idx, e0, q->orgZ.data());
+    V rx, ry, rz;
+    OffsetRayOriginLanes(d, px, py, pz, Fetch(d, di, run, idx, e0, q->ngX.data()), Fetch(d, di, run, idx, e0, q->ngY.data()),
+                         Fetch(d, di, run, idx, e0, q->ngZ.data()), Fetch(d, di, run, idx, e0, q->pError.data()), dx, dy,
+                         dz, rx, ry, rz);
+    // Ended paths keep everything but tfar (-1, which continue-paths drops).
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, rx, px), q->orgX.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, ry, py), q->orgY.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, rz, pz), q->orgZ.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, dx, Fetch(d, di, run, idx, e0, q->dirX.data())), q->dirX.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, dy, Fetch(d, di, run, idx, e0, q->dirY.data())), q->dirY.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, dz, Fetch(d, di, run, idx, e0, q->dirZ.data())), q->dirZ.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, inf, hn::Set(d, -1.0f)), q->tfar.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Mul(betaR, wr), betaR), q->betaR.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Mul(betaG, wg), betaG), q->betaG.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Mul(betaB, wb), betaB), q->betaB.data());
+    const V eta = Fetch(d, di, run, idx, e0, q->eta.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Mul(eta, hn::Load(d, b.eta + j)), eta), q->eta.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Load(d, b.pdf + j), Fetch(d, di, run, idx, e0, q->prevPdf.data())),
+        q->prevPdf.data());
+    const auto flags = hn::IfThenElse(hn::RebindMask(du, delta), hn::Set(du, kPrevDelta), hn::Zero(du));
+    const auto oldFlags = Fetch(du, di, run, idx, e0, q->prevFlags.data());
+    Put(du, di, run, idx, e0, hn::IfThenElse(hn::RebindMask(du, cont), flags, oldFlags), q->prevFlags.data());
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace wf
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace wf {
+HWY_EXPORT(BsdfGatherLanesImpl);
+HWY_EXPORT(BsdfScatterLanesImpl);
+
+void BsdfGatherLanes(const uint32_t* entries, size_t padded, const RayQueue& q, const ShadowQueue* shadows,
+                     BsdfLaneBuffers* b) {
+  HWY_DYNAMIC_DISPATCH(BsdfGatherLanesImpl)(entries, padded, q, shadows, b);
+}
+void BsdfScatterLanes(const uint32_t* entries, size_t padded, const PathMode& mode, const float* u3,
+                      const BsdfLaneBuffers& b, RayQueue* q, ShadowQueue* shadows) {
+  HWY_DYNAMIC_DISPATCH(BsdfScatterLanesImpl)(entries, padded, mode, u3, b, q, shadows);
+}
+}  // namespace wf
+#endif  // HWY_ONCE

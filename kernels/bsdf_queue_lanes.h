@@ -1,0 +1,28 @@
+#pragma once
+// The queue side of a BSDF kernel on SIMD lanes: gathering each entry's directions into its
+// shading frame, and scattering the results back (finished light samples, continuations).
+// Lanes index queue entries through `entries`, padded to whole vectors by repeating the last
+// entry within its own vector: the copies read the same inputs and write the same values.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "kernels/bsdf_lanes.h"
+#include "kernels/path_mode.h"
+#include "kernels/queues.h"
+
+namespace wf {
+
+/// wi = -ray direction and (when shadows is not null) wl = shadow-ray direction, in the frame
+/// of the entry's shading normal, into b's wi / wl buffers, for lanes [0, padded).
+void BsdfGatherLanes(const uint32_t* entries, size_t padded, const RayQueue& q, const ShadowQueue* shadows,
+                     BsdfLaneBuffers* b);
+
+/// For lanes [0, padded): when shadows is not null, completes the entry's light sample
+/// (throughput x f x |cos| x Le/pdf x MIS weight, or deactivates it); then writes the entry's
+/// continuation (offset origin, world direction, throughput, eta, pdf, delta flag) or ends the
+/// path (tfar = -1). `u3` decides Whitted's continuation at delta vertices.
+void BsdfScatterLanes(const uint32_t* entries, size_t padded, const PathMode& mode, const float* u3,
+                      const BsdfLaneBuffers& b, RayQueue* q, ShadowQueue* shadows);
+
+}  // namespace wf

@@ -1,0 +1,127 @@
+// The SIMD pass of light sampling: for every lane, the point on its light, the direction and
+// distance to it, the solid-angle pdf, Le / pdf and the offset shadow-ray origin, in the same
+// operations and order as the scalar formulas (so the lanes equal them bit for bit).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernels/light_lanes.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include "core/warp-inl.h"
+#include "hwy/highway.h"
+#include "kernels/light_lanes.h"
+#include "kernels/ray_offset-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace wf {
+namespace HWY_NAMESPACE {
+
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
+  return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
+}
+
+// (a b0 + b b1) + c b2, as the scalar Vec3 expression.
+template <class V>
+HWY_INLINE V Interpolate(V a, V b, V c, V b0, V b1, V b2) {
+  return hn::Add(hn::Add(hn::Mul(a, b0), hn::Mul(b, b1)), hn::Mul(c, b2));
+}
+
+void LightLanesImpl(const LightLaneBuffers& b, size_t n, float emitterPickPdf, const RayQueue& q, size_t base,
+                    ShadowQueue* s) {
+  const hn::ScalableTag<float> d;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  using V = hn::Vec<decltype(d)>;
+  const size_t N = hn::Lanes(d);
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), pick = hn::Set(d, emitterPickPdf);
+  for (size_t j = 0; j < n; j += N) {
+    const size_t i = base + j;  // queue entry of lane 0 (capacity is a lane multiple)
+    const auto flags = hn::Load(du, b.flags + j);
+    const auto isPoint = hn::RebindMask(d, hn::TestBit(flags, hn::Set(du, kLightPoint)));
+    const auto hasNormals = hn::RebindMask(d, hn::TestBit(flags, hn::Set(du, kLightNormals)));
+    const auto active = hn::RebindMask(d, hn::TestBit(flags, hn::Set(du, kLightActive)));
+    V p[9], nn[9];
+    for (int k = 0; k < 9; ++k) p[k] = hn::Load(d, b.p[k] + j);
+    // The point: uniform barycentrics on the triangle, or the point light itself.
+    V b0, b1;
+    SquareToUniformTriangle(d, hn::Load(d, b.u1 + j), hn::Load(d, b.u2 + j), b0, b1);
+    const V b2 = hn::Sub(hn::Sub(one, b0), b1);
+    const V yx = hn::IfThenElse(isPoint, p[0], Interpolate(p[0], p[3], p[6], b0, b1, b2));
+    const V yy = hn::IfThenElse(isPoint, p[1], Interpolate(p[1], p[4], p[7], b0, b1, b2));
+    const V yz = hn::IfThenElse(isPoint, p[2], Interpolate(p[2], p[5], p[8], b0, b1, b2));
+    // Its unit normal: interpolated vertex normals, else the face normal.
+    const V e1x = hn::Sub(p[3], p[0]), e1y = hn::Sub(p[4], p[1]), e1z = hn::Sub(p[5], p[2]);
+    const V e2x = hn::Sub(p[6], p[0]), e2y = hn::Sub(p[7], p[1]), e2z = hn::Sub(p[8], p[2]);
+    V nx = hn::Sub(hn::Mul(e1y, e2z), hn::Mul(e1z, e2y));
+    V ny = hn::Sub(hn::Mul(e1z, e2x), hn::Mul(e1x, e2z));
+    V nz = hn::Sub(hn::Mul(e1x, e2y), hn::Mul(e1y, e2x));
+    for (int k = 0; k < 9; ++k) nn[k] = hn::Load(d, b.n[k] + j);
+    nx = hn::IfThenElse(hasNormals, Interpolate(nn[0], nn[3], nn[6], b0, b1, b2), nx);
+    ny = hn::IfThenElse(hasNormals, Interpolate(nn[1], nn[4], nn[7], b0, b1, b2), ny);
+    nz = hn::IfThenElse(hasNormals, Interpolate(nn[2], nn[5], nn[8], b0, b1, b2), nz);
+    const V len = hn::Sqrt(Dot3<decltype(d)>(nx, ny, nz, nx, ny, nz));
+    const auto lenOk = hn::Gt(len, zero);
+    const V invLen = hn::Div(one, len);
+    nx = hn::IfThenElseZero(lenOk, hn::Mul(nx, invLen));
+    ny = hn::IfThenElseZero(lenOk, hn::Mul(ny, invLen));
+    nz = hn::IfThenElseZero(lenOk, hn::Mul(nz, invLen));
+    // Towards the light from the hit point x.
+    const V xx = hn::LoadU(d, q.orgX.data() + i), xy = hn::LoadU(d, q.orgY.data() + i),
+            xz = hn::LoadU(d, q.orgZ.data() + i);
+    const V vx = hn::Sub(yx, xx), vy = hn::Sub(yy, xy), vz = hn::Sub(yz, xz);
+    const V dist = hn::Sqrt(Dot3<decltype(d)>(vx, vy, vz, vx, vy, vz));
+    const auto distOk = hn::Gt(dist, zero);
+    // Area lights: solid-angle pdf, zero when the light faces away (one-sided emitters).
+    const V cosLight = hn::IfThenElseZero(distOk, hn::Div(hn::Neg(Dot3<decltype(d)>(nx, ny, nz, vx, vy, vz)), dist));
+    const auto facing = hn::Gt(cosLight, zero);
+    const V pdfArea = hn::IfThenElseZero(
+        facing, hn::Div(hn::Mul(hn::Mul(pick, dist), dist), hn::Mul(hn::Load(d, b.area + j), cosLight)));
+    const auto pdfOk = hn::And(hn::Gt(pdfArea, zero), hn::Lt(hn::Abs(pdfArea), hn::Set(d, HUGE_VALF)));
+    const V scaleArea = hn::IfThenElseZero(pdfOk, hn::Div(one, pdfArea));
+    // Point lights: intensity / (dist^2 pick pdf); the buffer holds the intensity.
+    const V scalePoint = hn::Div(one, hn::Mul(hn::Mul(dist, dist), pick));
+    const V scale = hn::IfThenElse(isPoint, scalePoint, scaleArea);
+    const V pdf = hn::IfThenElseZero(hn::Not(isPoint), pdfArea);
+    const V cr = hn::Mul(hn::Load(d, b.le[0] + j), scale), cg = hn::Mul(hn::Load(d, b.le[1] + j), scale),
+            cb = hn::Mul(hn::Load(d, b.le[2] + j), scale);
+    const V inf = hn::Set(d, HUGE_VALF);
+    const auto finite = hn::And(hn::And(hn::Lt(hn::Abs(cr), inf), hn::Lt(hn::Abs(cg), inf)), hn::Lt(hn::Abs(cb), inf));
+    const auto black = hn::And(hn::And(hn::Eq(cr, zero), hn::Eq(cg, zero)), hn::Eq(cb, zero));
+    const auto valid = hn::And(hn::And(active, distOk), hn::AndNot(black, finite));
+    // The shadow ray: unit direction, offset origin, stopping just short of the light point.
+    const V invDist = hn::Div(one, dist);
+    const V dx = hn::Mul(vx, invDist), dy = hn::Mul(vy, invDist), dz = hn::Mul(vz, invDist);
+    V ox, oy, oz;
+    OffsetRayOriginLanes(d, xx, xy, xz, hn::LoadU(d, q.ngX.data() + i), hn::LoadU(d, q.ngY.data() + i),
+                         hn::LoadU(d, q.ngZ.data() + i), hn::LoadU(d, q.pError.data() + i), dx, dy, dz, ox, oy, oz);
+    const V wx = hn::Sub(yx, ox), wy = hn::Sub(yy, oy), wz = hn::Sub(yz, oz);
+    const V tfar = hn::Mul(hn::Sqrt(Dot3<decltype(d)>(wx, wy, wz, wx, wy, wz)), hn::Set(d, 1.0f - 0x1p-12f));
+    // Inactive lanes: tnear 0 > tfar -1 (Embree skips them) and nothing to add.
+    hn::StoreU(hn::IfThenElseZero(valid, ox), d, s->orgX.data() + i);
+    hn::StoreU(hn::IfThenElseZero(valid, oy), d, s->orgY.data() + i);
+    hn::StoreU(hn::IfThenElseZero(valid, oz), d, s->orgZ.data() + i);
+    hn::StoreU(hn::IfThenElseZero(valid, dx), d, s->dirX.data() + i);
+    hn::StoreU(hn::IfThenElseZero(valid, dy), d, s->dirY.data() + i);
+    hn::StoreU(hn::IfThenElse(valid, dz, one), d, s->dirZ.data() + i);
+    hn::StoreU(zero, d, s->tnear.data() + i);
+    hn::StoreU(hn::IfThenElse(valid, tfar, hn::Set(d, -1.0f)), d, s->tfar.data() + i);
+    hn::StoreU(hn::IfThenElseZero(valid, cr), d, s->contribR.data() + i);
+    hn::StoreU(hn::IfThenElseZero(valid, cg), d, s->contribG.data() + i);
+    hn::StoreU(hn::IfThenElseZero(valid, cb), d, s->contribB.data() + i);
+    hn::StoreU(hn::IfThenElseZero(valid, pdf), d, s->lightPdf.data() + i);
+    hn::StoreU(hn::LoadU(du, q.slot.data() + i), du, s->slot.data() + i);
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace wf
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace wf {
+HWY_EXPORT(LightLanesImpl);
+
+void LightLanes(const LightLaneBuffers& b, size_t n, float emitterPickPdf, const RayQueue& q, size_t base,
+                ShadowQueue* s) {
+  HWY_DYNAMIC_DISPATCH(LightLanesImpl)(b, n, emitterPickPdf, q, base, s);
+}
+}  // namespace wf
+#endif  // HWY_ONCE

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# imgdiff end to end on tiny renders (EXR and their PNG previews): identical images exit 0, a size
+# mismatch exits 2 naming both files and sizes, a passed threshold exits 1, --heatmap writes a PNG,
+# the statistical modes pass two seeds of one scene and fail two different scenes, and
+# --write-mean/--write-variance feed the mean-and-variance form.
+# Usage: imgdiff_cli_test.sh IMGDIFF_BINARY RENDER_BINARY PROJECT_DATA_DIR
+set -uo pipefail
+bin=$1
+render=$2
+data=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+cbox="$data/scenes/cbox/cbox.xml"
+spheres="$data/scenes/cbox/cbox-spheres.xml"
+# expect STATUS DESCRIPTION -- imgdiff arguments: runs imgdiff, output in $tmp/out and $tmp/err
+expect() {
+  local want=$1 what=$2
+  shift 3
+  "$bin" "$@" > "$tmp/out" 2> "$tmp/err"
+  local got=$?
+  [ "$got" = "$want" ] || fail "$what: exit $got, expected $want; stdout: $(cat "$tmp/out") stderr: $(cat "$tmp/err")"
+}
+is_png() { [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ]; }
+
+# --- Inputs: two seeds of the Cornell box, one at another size, and 8 passes of each of two
+# seeds of the box and of the box with spheres (the statistical modes' independent renders).
+# render ARGS...: a quiet render, its log shown only on failure
+run_render() { "$render" -q "$@" > "$tmp/render.log" 2>&1 || fail "render $*: $(cat "$tmp/render.log")"; }
+run_render "$cbox" --resolution 24x24 --spp 16 --seed 1 --output "$tmp/a.exr"
+run_render "$cbox" --resolution 24x24 --spp 16 --seed 2 --output "$tmp/b.exr"
+run_render "$cbox" --resolution 32x24 --spp 4 --seed 1 --output "$tmp/wide.exr"
+for i in 1 2 3 4 5 6 7 8; do
+  for s in 1 2; do
+    run_render "$cbox" --resolution 24x24 --spp 256 --seed $s --pass $i/8 --output "$tmp/box$s-$i.exr"
+  done
+  run_render "$spheres" --resolution 24x24 --spp 256 --seed 3 --pass $i/8 --output "$tmp/spheres-$i.exr"
+done
+box1=("$tmp"/box1-?.exr)
+box2=("$tmp"/box2-?.exr)
+spheres8=("$tmp"/spheres-?.exr)
+
+# --- Help and bad usage.
+expect 0 "--help" -- --help
+for opt in --metric --threshold --heatmap --against --reference-mean --reference-variance --block --pass-fraction \
+           --alpha --write-mean --write-variance; do
+  grep -q -- "$opt" "$tmp/out" || fail "--help does not describe $opt"
+done
+expect 2 "unknown option" -- "$tmp/a.exr" "$tmp/b.exr" --no-such-option
+expect 2 "bad --metric" -- "$tmp/a.exr" "$tmp/b.exr" --metric psnrr
+expect 2 "three images without a statistical option" -- "$tmp/a.exr" "$tmp/b.exr" "$tmp/a.exr"
+expect 2 "a missing file" -- "$tmp/a.exr" "$tmp/nothing.exr"
+grep -q "nothing.exr" "$tmp/err" || fail "the missing file is not named: $(cat "$tmp/err")"
+
+# --- Metrics: identical (EXR and PNG), a size mismatch, thresholds.
+expect 0 "identical EXRs" -- "$tmp/a.exr" "$tmp/a.exr" --threshold 0
+grep -Eq "^all +0 +0 +0 +0 +0 +inf" "$tmp/out" || fail "identical images report errors: $(cat "$tmp/out")"
+expect 0 "identical PNGs" -- "$tmp/a.png" "$tmp/a.png" --threshold 0 --metric max
+expect 2 "size mismatch" -- "$tmp/a.exr" "$tmp/wide.exr"
+grep -q "a.exr is 24x24 but .*wide.exr is 32x24" "$tmp/err" || fail "size mismatch message: $(cat "$tmp/err")"
+[ "$(wc -l < "$tmp/err")" = 1 ] || fail "the size mismatch takes more than one line: $(cat "$tmp/err")"
+expect 1 "rmse above the threshold" -- "$tmp/a.exr" "$tmp/b.exr" --threshold 1e-6
+grep -q "^FAIL: rmse" "$tmp/out" || fail "no FAIL line: $(cat "$tmp/out")"
+expect 0 "rmse below a loose threshold" -- "$tmp/a.exr" "$tmp/b.exr" --threshold 100
+expect 1 "psnr below the threshold" -- "$tmp/a.exr" "$tmp/b.exr" --metric psnr --threshold 200
+expect 0 "psnr above a low threshold" -- "$tmp/a.exr" "$tmp/b.exr" --metric psnr --threshold 1
+
+# --- Heatmaps: relative linear and absolute log, a PNG each, the mapping printed.
+expect 0 "heatmap" -- "$tmp/a.exr" "$tmp/b.exr" --heatmap "$tmp/heat.png"
+is_png "$tmp/heat.png" || fail "--heatmap did not write a PNG"
+grep -q "heatmap: relative error .* linear 0 .. .*viridis" "$tmp/out" || fail "heatmap line: $(cat "$tmp/out")"
+expect 0 "log heatmap" -- "$tmp/a.exr" "$tmp/b.exr" --heatmap "$tmp/heatlog.png" --heatmap-log \
+  --heatmap-error absolute --colormap inferno
+is_png "$tmp/heatlog.png" || fail "--heatmap-log did not write a PNG"
+expect 2 "heatmap into a missing directory" -- "$tmp/a.exr" "$tmp/b.exr" --heatmap "$tmp/no/dir/heat.png"
+
+# --- Statistical, two groups: two seeds of one scene pass, two scenes fail (with a heatmap).
+expect 0 "two seeds of the box" -- "${box1[@]}" --against "${box2[@]}" --block 4
+grep -q "^PASS" "$tmp/out" || fail "no PASS line: $(cat "$tmp/out")"
+expect 1 "box against box with spheres" -- "${box1[@]}" --against "${spheres8[@]}" --block 4 --heatmap "$tmp/z.png"
+grep -q "^FAIL" "$tmp/out" || fail "no FAIL line: $(cat "$tmp/out")"
+is_png "$tmp/z.png" || fail "the statistical --heatmap did not write a PNG"
+expect 0 "one render against a group" -- "$tmp/box2-1.exr" --against "${box1[@]}" --block 4
+expect 1 "the spheres against an exact box reference" -- "${spheres8[@]}" --against "$tmp/a.exr" --block 4
+expect 2 "no variance anywhere" -- "$tmp/a.exr" --against "$tmp/b.exr"
+expect 2 "group size mismatch" -- "${box1[@]}" --against "$tmp/wide.exr"
+
+# --- Moments, then the mean-and-variance form (per pixel).
+expect 0 "write mean and variance" -- "${box1[@]}" --write-mean "$tmp/mean.exr" --write-variance "$tmp/var.exr"
+[ -s "$tmp/mean.exr" ] && [ -s "$tmp/var.exr" ] || fail "moments not written"
+expect 2 "moments of one render" -- "$tmp/a.exr" --write-mean "$tmp/mean1.exr"
+expect 0 "one pass of another seed against mean and variance" -- "$tmp/box2-3.exr" \
+  --reference-mean "$tmp/mean.exr" --reference-variance "$tmp/var.exr"
+expect 1 "a pass of the spheres against mean and variance" -- "$tmp/spheres-3.exr" \
+  --reference-mean "$tmp/mean.exr" --reference-variance "$tmp/var.exr"
+expect 2 "--block with a variance image" -- "$tmp/box2-3.exr" --reference-mean "$tmp/mean.exr" \
+  --reference-variance "$tmp/var.exr" --block 4
+expect 2 "mean without variance" -- "$tmp/box2-3.exr" --reference-mean "$tmp/mean.exr"
+echo "imgdiff_cli_test: all checks passed"
