@@ -49,7 +49,7 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   slots.Reserve(capacity);
   tracer.ReserveConstants(RoundUpToLanes(streamSize));
 
-  Film film(r.width, r.height, crop, scene.camera.filter);
+  Film film(r.width, r.height, crop, scene.camera.filter, settings.filmPrecision);
   TraceCounters counters;
   const auto t1 = std::chrono::steady_clock::now();
   uint64_t done = 0;

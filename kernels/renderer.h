@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/film.h"
 #include "core/image.h"
 #include "kernels/intersect.h"
 #include "kernels/queues.h"
@@ -30,6 +31,7 @@ struct RenderSettings {
   /// are threads x streamSize x WavefrontQueues::BytesPerPath() bytes.
   size_t streamSize = size_t(1) << 13;
   AccelOptions accel;
+  FilmPrecision filmPrecision = FilmPrecision::kDouble;  ///< film sums (float: half the memory)
   /// Called after each wavefront with samples done and total (from the calling thread).
   std::function<void(uint64_t done, uint64_t total)> progress;
   /// Asked before each wavefront; returning true stops the render cleanly there (Ctrl-C, time

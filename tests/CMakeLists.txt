@@ -38,6 +38,10 @@ set_tests_properties(imgdiff_cli_test PROPERTIES LABELS image TIMEOUT 60)
 wf_add_test(NAME stattest_files_test SOURCES stattest_files_test.cpp LIBS stat_runner LABEL stat)
 wf_add_test(NAME merge_test SOURCES merge_test.cpp LIBS kernels LABEL image)
 wf_add_test(NAME ray_offset_test SOURCES ray_offset_test.cpp LIBS kernels LABEL fast)
+wf_add_test(NAME svg_plot_test SOURCES svg_plot_test.cpp LIBS svg_plot LABEL fast)
+add_test(NAME convergence_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/convergence_cli_test.sh
+         $<TARGET_FILE:convergence> ${PROJECT_DATA_DIR})
+set_tests_properties(convergence_cli_test PROPERTIES LABELS image TIMEOUT 60)
 wf_add_test(NAME batch_report_test SOURCES batch_report_test.cpp LIBS render_batch tool_support LABEL fast)
 add_test(NAME render_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh
          $<TARGET_FILE:render> ${PROJECT_DATA_DIR})
@@ -45,3 +49,4 @@ set_tests_properties(render_cli_test PROPERTIES LABELS image TIMEOUT 60)
 add_test(NAME bench_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh
          $<TARGET_FILE:bench> ${PROJECT_DATA_DIR})
 set_tests_properties(bench_cli_test PROPERTIES LABELS image TIMEOUT 120)
+wf_add_test(NAME convergence_run_test SOURCES convergence_run_test.cpp LIBS convergence_run LABEL fast)

@@ -10,6 +10,8 @@
 
 #include <unistd.h>
 
+#include "core/image_metrics.h"
+
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
 #include "tests/test_paths.h"
@@ -103,6 +105,30 @@ TEST(HardCaseRender, EveryIntegratorStaysFiniteOnEveryHardScene) {
         SCOPED_TRACE(std::string(integrator) + " scene " + std::to_string(k));
         ExpectClean(RenderXml(scenes[k], integrator, camera));
       }
+}
+
+// Surfaces on planes through the origin (Embree's Cornell box has its floor at y = 0 and a
+// wall at x = 0): a hit point there has no rounding error to offset by, and Embree's robust
+// (watertight) traversal then found the surface again at t = 0, blacking out floor and wall.
+// Robust and default traversal must give the same image up to the odd flipped ray.
+TEST(HardCaseRender, RobustTraversalAgreesOnPlanesThroughTheOrigin) {
+  const SceneDesc scene = LoadScene(test::DataDir() + "/bench/embree_cornell.xml");
+  RenderSettings s;
+  s.width = 64;
+  s.height = 64;
+  s.spp = 4;
+  const Image plain = RenderScene(scene, s).image;
+  s.accel.robust = true;
+  const Image robust = RenderScene(scene, s).image;
+  const double a = MeanValue(plain), b = MeanValue(robust);
+  EXPECT_NEAR(b / a, 1.0, 1e-3) << "default mean " << a << ", robust mean " << b;
+  // The floor (bottom rows) and the green wall (right columns) must be lit in both.
+  double floorPlain = 0, floorRobust = 0;
+  for (int x = 0; x < 64; ++x) {
+    floorPlain += plain.At(x, 62).g;
+    floorRobust += robust.At(x, 62).g;
+  }
+  EXPECT_GT(floorRobust, 0.5 * floorPlain);
 }
 
 }  // namespace

@@ -24,3 +24,9 @@ target_link_libraries(stattest PRIVATE stat_runner kernels scene core CLI11::CLI
 add_executable(merge merge.cpp)
 target_link_libraries(merge PRIVATE core CLI11::CLI11 fmt::fmt project_warnings)
 
+add_library(svg_plot STATIC svg_plot.cpp)
+target_link_libraries(svg_plot PUBLIC core PRIVATE fmt::fmt project_warnings)
+add_library(convergence_run STATIC convergence_run.cpp)
+target_link_libraries(convergence_run PUBLIC kernels PRIVATE fmt::fmt project_warnings)
+add_executable(convergence convergence.cpp bitmap_font.cpp)
+target_link_libraries(convergence PRIVATE convergence_run svg_plot CLI11::CLI11 TBB::tbb fmt::fmt project_warnings)

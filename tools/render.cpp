@@ -45,7 +45,9 @@ struct Options {
   std::vector<std::string> inputs;
   int spp = 0, threads = 0;
   uint64_t seed = 0;
-  size_t wavefront = size_t(1) << 18;
+  size_t wavefront = size_t(1) << 18, stream = size_t(1) << 13;
+  std::string accelQuality = "high";
+  bool robust = false, filmFloat = false;
   std::string output, outputDir, resolution, pass, integrator, report;
   std::vector<int> crop;
   double timeLimit = 0;
@@ -104,6 +106,12 @@ wf::RenderSettings BaseSettings(const Options& o) {
   s.spp = o.spp;
   s.seed = o.seed;
   s.wavefrontSize = o.wavefront;
+  s.streamSize = o.stream;
+  s.accel.robust = o.robust;
+  s.accel.quality = o.accelQuality == "low"      ? wf::AccelOptions::Quality::kLow
+                    : o.accelQuality == "medium" ? wf::AccelOptions::Quality::kMedium
+                                                 : wf::AccelOptions::Quality::kHigh;
+  s.filmPrecision = o.filmFloat ? wf::FilmPrecision::kFloat : wf::FilmPrecision::kDouble;
   s.accel.api = o.packets ? wf::TraceApi::kPacket16 : wf::TraceApi::kStream;
   if (!o.resolution.empty()) ParseResolution(o.resolution, s.width, s.height);
   if (!o.crop.empty()) {
@@ -281,9 +289,10 @@ void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgre
                  (unsigned long long)r.plannedSamples);
   }
   // One line per scene on stdout (scripts such as tools/path_tracer_report.sh read it).
-  std::printf("%s: %dx%d, %d spp, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s%s -> %s\n",
+  std::printf("%s: %dx%d, %d spp, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s, "
+              "queues %.1f MB%s -> %s\n",
               item.entry.scene.c_str(), r.width, r.height, r.spp, scene.integrator.type.c_str(), r.renderSeconds,
-              r.buildSeconds, row.SamplesPerSecond() * 1e-6, row.RaysPerSecond() * 1e-6,
+              r.buildSeconds, row.SamplesPerSecond() * 1e-6, row.RaysPerSecond() * 1e-6, r.queueBytes / 1048576.0,
               r.rejectedSamples ? (", " + row.note).c_str() : "", item.exr.c_str());
   std::fflush(stdout);
 }
@@ -302,7 +311,14 @@ void AddOptions(CLI::App& app, Options& o) {
                  "scenes found in a directory keep their path below it");
   app.add_option("--resolution", o.resolution, "override the camera's WxH, keeping its field of view");
   app.add_option("--integrator", o.integrator, "render with this integrator (its default properties) instead of the scene's");
-  app.add_option("--wavefront", o.wavefront, "paths in flight per wavefront (bounds memory)")->check(CLI::PositiveNumber);
+  app.add_option("--wavefront", o.wavefront, "samples per wavefront: traced, then splatted together")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--stream", o.stream, "paths one thread carries through all bounces at a time (bounds memory)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--accel-quality", o.accelQuality, "Embree BVH build quality: low, medium, high")
+      ->check(CLI::IsMember({"low", "medium", "high"}));
+  app.add_flag("--robust", o.robust, "Embree's robust traversal (watertight; slower)");
+  app.add_flag("--film-float", o.filmFloat, "accumulate the film in float instead of double");
   app.add_option("--crop", o.crop, "render only pixels [x0,x1) x [y0,y1) (for merge)")->expected(4);
   app.add_option("--pass", o.pass, "render the i-th of n equal sample ranges, 1-based: i/n (for merge)");
   app.add_option("--time-limit", o.timeLimit, "seconds per scene: stop cleanly when reached, keeping the samples done")
