@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# Issue 6's figures, measured side by side in one run (ratios within one run are what counts on
+# a shared machine):
+#   tutorial   Embree's own pathtracer on its Cornell box vs our render of data/bench/embree_cornell.xml
+#              (whole process, 512x512, 16 spp, 8 bounces, no roulette), 1 and 2 threads
+#   overhead   bench: whole 1-spp frames vs their bare Embree calls (cbox, veach, table)
+#   stream     paths/s against the stream size (paths per thread in flight) and queue memory
+#   triangles  paths/s against triangle count (a tessellated sphere in the box, 32 .. 1M triangles)
+#   knobs      the accuracy-versus-time knobs: time and relMSE against a reference on cbox, veach, table
+# Usage: tools/speed_report.sh [BUILD_DIR] [SECTION...]   (default: build, all sections)
+# Environment: NORI (../shared/nori), WORK (references and temporaries, /tmp/speed-report),
+#   REF_SPP (knob references, 4096), KNOB_SPP (64).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=$(cd "${1:-$here/build}" && pwd)
+shift || true
+sections=("$@")
+((${#sections[@]})) || sections=(tutorial overhead stream triangles knobs)
+nori=${NORI:-$here/../shared/nori}
+work=${WORK:-/tmp/speed-report}
+ref_spp=${REF_SPP:-4096}
+knob_spp=${KNOB_SPP:-64}
+mkdir -p "$work"
+render=$build/tools/render
+scene=$here/data/bench/embree_cornell.xml
+
+# Seconds of a whole command (wall clock).
+wall() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N); calc "$t1 - $t0"; }
+# Arithmetic on floats (awk: no dependency beyond the base system).
+calc() { awk "BEGIN { print $1 }"; }
+# Paths per second from the render's own line.
+paths_per_s() { sed -E 's/.* ([0-9.]+) M samples\/s.*/\1/'; }
+
+tutorial() {
+  echo "## Embree's tutorial vs ours (embree_cornell, 512x512, 8 bounces, no roulette)"
+  if ! command -v pathtracer >/dev/null; then echo "pathtracer not installed (apt-get install embree-tools)"; return; fi
+  local fps tut ours1 ours2 t1 t2
+  fps=$(cd "$work" && pathtracer -c /usr/share/doc/embree3/models/cornell_box.ecs --size 512 512 --spp 1 \
+        --max-path-length 8 --benchmark 5 10 --legacy --threads 1 2>&1 | awk '/BENCHMARK_RENDER_AVG /{print $2}')
+  tut=$(calc "$fps * 512 * 512 / 1000000")
+  t1=$(wall "$render" "$scene" --threads 1 --spp 16 -q --output "$work/ec1.exr")
+  t2=$(wall "$render" "$scene" --threads 2 --spp 16 -q --output "$work/ec2.exr")
+  ours1=$(calc "16 * 512 * 512 / $t1 / 1000000")
+  ours2=$(calc "16 * 512 * 512 / $t2 / 1000000")
+  printf "%-44s %10s %8s\n" "what (1 thread unless said)" "M paths/s" "ratio"
+  printf "%-44s %10.3f %8s\n" "Embree tutorial ($fps fps x 512^2)" "$tut" "1.00"
+  printf "%-44s %10.3f %8.2f\n" "ours, whole process, 16 spp" "$ours1" "$(calc "$ours1 / $tut")"
+  printf "%-44s %10.3f %8.2f\n" "ours, 2 threads (ratio to ours 1 thread)" "$ours2" "$(calc "$ours2 / $ours1")"
+}
+
+overhead() {
+  echo "## Whole frames vs their bare Embree calls (bench, 1 thread, 1 spp, ~65536 paths)"
+  local scenes=("$scene" "$here/data/scenes/cbox/cbox.xml")
+  for s in veach_mi/veach_mis.xml table/table_mis.xml; do
+    [ -f "$nori/scenes/pa5/$s" ] && scenes+=("$nori/scenes/pa5/$s")
+  done
+  "$build/tools/bench" "${scenes[@]}" --benchmark_filter='^(frame|embree)/' --benchmark_min_time=0.5 \
+      --benchmark_color=false 2>/dev/null | sed -n '/^frame  /,$p'
+}
+
+stream() {
+  echo "## Stream size (paths each thread carries at once): embree_cornell, 1 thread, 4 spp"
+  printf "%-10s %10s %12s\n" "stream" "M paths/s" "queues MB"
+  for n in 1024 4096 16384 65536 262144 1048576 4194304; do
+    local line
+    line=$("$render" "$scene" --threads 1 --spp 4 -q --stream "$n" --wavefront $((n > 262144 ? n : 262144)) \
+           --output "$work/stream.exr")
+    printf "%-10s %10s %12s\n" "$n" "$(echo "$line" | paths_per_s)" "$(echo "$line" | sed -E 's/.*queues ([0-9.]+) MB.*/\1/')"
+  done
+}
+
+triangles() {
+  echo "## Triangle count: embree_cornell plus a tessellated sphere, 1 thread, 4 spp, 256x256"
+  printf "%-10s %10s %12s\n" "triangles" "M paths/s" "build s"
+  for n in 32 1024 32768 262144 1048576; do
+    python3 - "$work/sphere-$n.obj" "$n" <<'PY'
+import math, sys
+path, n = sys.argv[1], int(sys.argv[2])
+# A UV sphere with about n triangles: nu * nv quads, 2 triangles each.
+nv = max(2, int(math.sqrt(n / 4))); nu = max(4, n // (2 * nv))
+with open(path, "w") as f:
+    for j in range(nv + 1):
+        th = math.pi * j / nv
+        for i in range(nu):
+            ph = 2 * math.pi * i / nu
+            f.write("v %.6f %.6f %.6f\n" % (math.sin(th) * math.cos(ph), math.cos(th), math.sin(th) * math.sin(ph)))
+    for j in range(nv):
+        for i in range(nu):
+            a = j * nu + i + 1; b = j * nu + (i + 1) % nu + 1
+            f.write("f %d %d %d\nf %d %d %d\n" % (a, a + nu, b, b, a + nu, b + nu))
+PY
+    sed -e "s|<emitter type=\"point\">|<mesh type=\"obj\"><string name=\"filename\" value=\"$work/sphere-$n.obj\"/><transform name=\"toWorld\"><scale value=\"90\"/><translate value=\"380, 420, 250\"/></transform><bsdf type=\"diffuse\"/></mesh>\n\t<emitter type=\"point\">|" \
+        -e "s|meshes/|$here/data/bench/meshes/|g" "$scene" > "$work/tri-$n.xml"
+    local line
+    line=$("$render" "$work/tri-$n.xml" --threads 1 --spp 4 --resolution 256x256 -q --output "$work/tri.exr")
+    printf "%-10s %10s %12s\n" "$(grep -c '^f ' "$work/sphere-$n.obj")" "$(echo "$line" | paths_per_s)" \
+        "$(echo "$line" | sed -E 's/.*\(\+([0-9.]+) s build\).*/\1/')"
+  done
+}
+
+knobs() {
+  echo "## Accuracy versus time knobs ($knob_spp spp, 2 threads; relMSE against a $ref_spp-spp path_mis reference)"
+  [ -d "$nori/scenes/pa5" ] || { echo "Nori scenes not found at $nori"; return; }
+  local knobs=("default:" "robust:--robust" "bvh-low:--accel-quality low" "bvh-medium:--accel-quality medium"
+               "film-float:--film-float" "stream-1024:--stream 1024" "stream-65536:--stream 65536" "packets:--packets")
+  printf "%-14s" "knob"
+  for name in cbox veach table; do printf " %10s %10s" "$name s" "relMSE"; done
+  echo
+  declare -A ref res
+  res[cbox]=160x120; res[veach]=192x128; res[table]=160x120
+  local xml_cbox=$nori/scenes/pa5/cbox/cbox_mis.xml xml_veach=$nori/scenes/pa5/veach_mi/veach_mis.xml
+  local xml_table=$nori/scenes/pa5/table/table_mis.xml
+  for name in cbox veach table; do
+    local xml="xml_$name"
+    [ -f "$work/$name-ref.exr" ] || "$render" -q --seed 999 --spp "$ref_spp" --resolution "${res[$name]}" "${!xml}" \
+        --output "$work/$name-ref.exr" >/dev/null
+  done
+  for k in "${knobs[@]}"; do
+    local kname=${k%%:*} args=${k#*:}
+    printf "%-14s" "$kname"
+    for name in cbox veach table; do
+      local xml="xml_$name" line secs rel
+      # shellcheck disable=SC2086
+      line=$("$render" -q --spp "$knob_spp" --resolution "${res[$name]}" "${!xml}" $args --output "$work/knob.exr")
+      secs=$(echo "$line" | sed -E 's/.*: ([0-9.]+) s render.*/\1/')
+      rel=$("$build/tools/imgdiff" "$work/knob.exr" "$work/$name-ref.exr" | awk '$1=="all"{print $4}')
+      printf " %10s %10.5f" "$secs" "$rel"
+    done
+    echo
+  done
+}
+
+for s in "${sections[@]}"; do "$s"; echo; done
