@@ -11,15 +11,35 @@ float DiscretePdf::Normalize() {
     for (size_t i = 1; i < cdf_.size(); ++i) cdf_[i] *= inv;
     cdf_.back() = 1.0f;
   }
+  guide_.clear();
+  const size_t n = Size();
+  if (sum_ > 0 && n > 8) {
+    guide_.resize(n);
+    size_t i = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const float u = float(double(k) / double(n));
+      while (i + 1 < n && cdf_[i + 1] <= u) ++i;
+      guide_[k] = uint32_t(i);
+    }
+  }
   return sum_;
 }
 
 size_t DiscretePdf::Sample(float u) const {
-  // First entry whose upper cdf bound exceeds u: zero-weight entries have an empty interval
-  // and can never be returned.
+  // The entry i with cdf[i] <= u < cdf[i + 1] (std::upper_bound over cdf[1..], minus one):
+  // zero-weight entries have an empty interval and are never returned.
+  const size_t n = Size();
+  if (!guide_.empty()) {
+    const double k = std::min(std::max(double(u), 0.0) * double(n), double(n - 1));
+    size_t i = guide_[size_t(k)];
+    // The guide's float rounding can put its start one entry off either way: walk to the
+    // answer (almost always zero or one step).
+    while (i > 0 && cdf_[i] > u) --i;
+    while (i + 1 < n && cdf_[i + 1] <= u) ++i;
+    return i;
+  }
   auto it = std::upper_bound(cdf_.begin() + 1, cdf_.end(), u);
-  size_t i = size_t(it - cdf_.begin()) - 1;
-  return std::min(i, Size() - 1);
+  return std::min(size_t(it - cdf_.begin()) - 1, n - 1);
 }
 
 size_t DiscretePdf::SampleReuse(float& u) const {

@@ -33,6 +33,10 @@ class DiscretePdf {
 
  private:
   std::vector<float> cdf_;
+  /// Guide table (Chen and Asau's cutpoints), made by Normalize: guide_[k] is the entry that u
+  /// = k / guide_.size() selects, so a search starts next to its answer (O(1) expected steps
+  /// instead of log2 N dependent loads) and still returns what the cdf inversion returns.
+  std::vector<uint32_t> guide_;
   float sum_ = 0;
 };
 

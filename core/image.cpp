@@ -115,6 +115,9 @@ void WriteExr(const std::string& path, const Image& image,
     try {
       Imf::Header header(image.Width(), image.Height());
       header.compression() = Imf::ZIP_COMPRESSION;
+      // zlib level 1: noisy float renders barely compress better at 6, and writing took ~6%
+      // of a 512x512 16-spp render's whole-process time.
+      header.zipCompressionLevel() = 1;
       for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
       if (weights) header.channels().insert("W", Imf::Channel(Imf::FLOAT));
       for (const auto& [name, value] : headerAttributes) {
@@ -281,6 +284,7 @@ bool EncodePng(png_structp png, png_infop info, std::FILE* file, int width, int 
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_set_compression_level(png, 1);  // previews: speed over a few percent of size
   png_write_info(png, info);
   png_write_image(png, rows);
   png_write_end(png, nullptr);

@@ -5,6 +5,7 @@
 #include <hwy/highway.h>
 #include <hwy/targets.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -137,6 +138,28 @@ TEST_P(WarpChi2, MatchesItsPdf) {
 
 INSTANTIATE_TEST_SUITE_P(AllWarps, WarpChi2, testing::ValuesIn(Chi2Cases()),
                          [](const auto& info) { return info.param.name; });
+
+// The branchless search must pick exactly what std::upper_bound picks, zero-weight entries
+// (repeated cdf values) and u on a cdf boundary included.
+TEST(DiscretePdfTest, SampleEqualsUpperBound) {
+  SequenceRng rng(5);
+  for (size_t n : {size_t(1), size_t(2), size_t(3), size_t(7), size_t(64), size_t(768), size_t(1001)}) {
+    DiscretePdf pdf;
+    for (size_t k = 0; k < n; ++k) pdf.Append(rng.Next() < 0.3f ? 0.0f : rng.Next());
+    pdf.Append(1.0f);  // never all zero
+    pdf.Normalize();
+    const std::vector<float>& cdf = pdf.Cdf();
+    auto expected = [&](float u) {
+      const size_t i = size_t(std::upper_bound(cdf.begin() + 1, cdf.end(), u) - cdf.begin()) - 1;
+      return std::min(i, pdf.Size() - 1);
+    };
+    for (int t = 0; t < 20000; ++t) {
+      const float u = t % 4 == 0 ? cdf[size_t(rng.Next() * float(cdf.size() - 1))] : rng.Next();
+      ASSERT_EQ(pdf.Sample(u), expected(u)) << "n " << n << " u " << u;
+    }
+    for (float u : {0.0f, 0x1.fffffep-1f, 1.0f}) ASSERT_EQ(pdf.Sample(u), expected(u));
+  }
+}
 
 TEST(WarpChi2, DiscreteStripsWithSampleReuse) {
   DiscretePdf strips;

@@ -11,7 +11,7 @@ target_link_libraries(render PRIVATE kernels render_batch tool_support CLI11::CL
 add_executable(bench bench.cpp bench_queues.cpp bench_stages.cpp)
 target_link_libraries(bench PRIVATE kernels benchmark::benchmark TBB::tbb project_warnings)
 target_compile_definitions(bench PRIVATE NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")
-add_executable(warptest warptest.cpp warptest_plot.cpp)
+add_executable(warptest warptest.cpp warptest_plot.cpp bitmap_font.cpp)
 target_link_libraries(warptest PRIVATE stat_runner core CLI11::CLI11 project_warnings)
 
 add_executable(imgdiff imgdiff.cpp)

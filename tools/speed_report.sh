@@ -59,11 +59,11 @@ overhead() {
 }
 
 stream() {
-  echo "## Stream size (paths each thread carries at once): embree_cornell, 1 thread, 4 spp"
+  echo "## Stream size (paths each thread carries at once): embree_cornell, 1 thread, 8 spp"
   printf "%-10s %10s %12s\n" "stream" "M paths/s" "queues MB"
-  for n in 1024 4096 16384 65536 262144 1048576 4194304; do
+  for n in 1024 4096 8192 16384 65536 262144 1048576 4194304; do
     local line
-    line=$("$render" "$scene" --threads 1 --spp 4 -q --stream "$n" --wavefront $((n > 262144 ? n : 262144)) \
+    line=$("$render" "$scene" --threads 1 --spp 8 -q --stream "$n" --wavefront $((n > 262144 ? n : 262144)) \
            --output "$work/stream.exr")
     printf "%-10s %10s %12s\n" "$n" "$(echo "$line" | paths_per_s)" "$(echo "$line" | sed -E 's/.*queues ([0-9.]+) MB.*/\1/')"
   done
@@ -89,7 +89,7 @@ with open(path, "w") as f:
             a = j * nu + i + 1; b = j * nu + (i + 1) % nu + 1
             f.write("f %d %d %d\nf %d %d %d\n" % (a, a + nu, b, b, a + nu, b + nu))
 PY
-    sed -e "s|<emitter type=\"point\">|<mesh type=\"obj\"><string name=\"filename\" value=\"$work/sphere-$n.obj\"/><transform name=\"toWorld\"><scale value=\"90\"/><translate value=\"380, 420, 250\"/></transform><bsdf type=\"diffuse\"/></mesh>\n\t<emitter type=\"point\">|" \
+    sed -e "s|<emitter type=\"point\">|<mesh type=\"obj\"><string name=\"filename\" value=\"$work/sphere-$n.obj\"/><transform name=\"toWorld\"><scale value=\"90, 90, 90\"/><translate value=\"380, 420, 250\"/></transform><bsdf type=\"diffuse\"/></mesh>\n\t<emitter type=\"point\">|" \
         -e "s|meshes/|$here/data/bench/meshes/|g" "$scene" > "$work/tri-$n.xml"
     local line
     line=$("$render" "$work/tri-$n.xml" --threads 1 --spp 4 --resolution 256x256 -q --output "$work/tri.exr")
