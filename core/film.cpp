@@ -135,17 +135,35 @@ void Film::SplatBand(T* sums, const Batch& batch, int band) const {
   // Separable weights: one row and one column of 1D filter values per sample. A footprint spans
   // at most 2r + 1 pixels, plus one at each end where float rounding moves a ceil/floor.
   const size_t maxFootprint = static_cast<size_t>(2 * std::ceil(radius_) + 4);
-  std::vector<float> wx(maxFootprint), wy(maxFootprint);
-  const int width = Width();
+  const size_t stride = 2 * maxFootprint;
+  const size_t count = end - begin;
+  // First every sample's row and column offsets, then all their weights in one (SIMD) call,
+  // then the sums: the filter costs a few instructions per weight, not a call.
+  thread_local std::vector<float> offsets, weights;
+  thread_local std::vector<Footprint> footprints;
+  offsets.resize(count * stride);
+  weights.resize(count * stride);
+  footprints.resize(count);
   for (uint32_t k = begin; k < end; ++k) {
     const uint32_t i = order_[k];
     const float px = batch.x[i], py = batch.y[i];
     Footprint fp = FootprintOf(px, py);
     fp.y0 = std::max(fp.y0, bandY0);
     fp.y1 = std::min(fp.y1, bandY1);
-    for (int ix = fp.x0; ix <= fp.x1; ++ix) wx[ix - fp.x0] = evalFilter_((ix + 0.5f) - px);
-    for (int iy = fp.y0; iy <= fp.y1; ++iy) wy[iy - fp.y0] = evalFilter_((iy + 0.5f) - py);
-
+    footprints[k - begin] = fp;
+    float* o = offsets.data() + (k - begin) * stride;
+    // Unused slots hold 0 offsets (a valid weight nobody reads).
+    std::fill(o, o + stride, 0.0f);
+    for (int ix = fp.x0; ix <= fp.x1; ++ix) o[ix - fp.x0] = (ix + 0.5f) - px;
+    for (int iy = fp.y0; iy <= fp.y1; ++iy) o[maxFootprint + size_t(iy - fp.y0)] = (iy + 0.5f) - py;
+  }
+  evalFilter_.Row(offsets.data(), count * stride, weights.data());
+  const int width = Width();
+  for (uint32_t k = begin; k < end; ++k) {
+    const uint32_t i = order_[k];
+    const Footprint& fp = footprints[k - begin];
+    const float* wx = weights.data() + (k - begin) * stride;
+    const float* wy = wx + maxFootprint;
     const T r = batch.r[i], g = batch.g[i], b = batch.b[i];
     for (int iy = fp.y0; iy <= fp.y1; ++iy) {
       T* cell = sums + 4 * (static_cast<size_t>(iy - crop_.y0) * width + (fp.x0 - crop_.x0));

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/filter_simd.h"
 
 namespace wf {
 
@@ -20,9 +21,13 @@ float FilterEvaluator::operator()(float x) const {
   const float ax = std::fabs(x);
   if (!(ax <= r)) return 0.0f;  // also rejects NaN offsets
   switch (filter_.type) {
-    case FilterType::kGaussian:
-      // Shifted down by the value at the radius so the weight falls continuously to 0 there.
-      return std::fmax(0.0f, std::exp(gaussAlpha_ * x * x) - gaussOffset_);
+    case FilterType::kGaussian: {
+      // Shifted down by the value at the radius so the weight falls continuously to 0 there;
+      // through the film's SIMD path, so single values equal the film's weights.
+      float w;
+      GaussianWeights(gaussAlpha_, gaussOffset_, r, &x, 1, &w);
+      return w;
+    }
     case FilterType::kMitchell: {
       // Nori maps the radius onto the cubic's native support [0, 2].
       const float t = std::fabs(2.0f * x / r);
@@ -41,6 +46,14 @@ float FilterEvaluator::operator()(float x) const {
       return 1.0f;
   }
   return 0.0f;
+}
+
+void FilterEvaluator::Row(const float* x, size_t n, float* out) const {
+  if (filter_.type == FilterType::kGaussian) {
+    GaussianWeights(gaussAlpha_, gaussOffset_, filter_.radius, x, n, out);
+    return;
+  }
+  for (size_t i = 0; i < n; ++i) out[i] = (*this)(x[i]);
 }
 
 float EvalFilter(const FilterDesc& filter, float x) { return FilterEvaluator(filter)(x); }

@@ -4,13 +4,16 @@
 // separable product EvalFilter(dx) * EvalFilter(dy). Filters are not normalised: the film
 // divides by the sum of weights, so only their shape matters.
 
+#include <cstddef>
+
 #include "scene/scene_desc.h"
 
 namespace wf {
 
 /// 1D filter weight at offset `x` (pixels, from the pixel centre to the sample). Support is the
 /// closed interval [-r, r] with r = FilterRadius(filter); 0 outside. Per type:
-///  - gaussian: max(0, exp(-x^2 / (2 stddev^2)) - exp(-r^2 / (2 stddev^2))) (zero at r);
+///  - gaussian: max(0, exp(-x^2 / (2 stddev^2)) - exp(-r^2 / (2 stddev^2))) (zero at r), exp
+///    on SIMD lanes (core/filter_simd.h, within 1 ulp);
 ///  - mitchell: the Mitchell-Netravali cubic (B, C) on t = |2x / r| in [0, 2), divided by 6;
 ///  - tent:     max(0, 1 - |x| / r);
 ///  - box:      1 for |x| <= r.
@@ -23,6 +26,8 @@ class FilterEvaluator {
  public:
   explicit FilterEvaluator(const FilterDesc& filter);
   float operator()(float x) const;
+  /// out[i] = (*this)(x[i]) for i in [0, n), bit for bit, in one SIMD call for the gaussian.
+  void Row(const float* x, size_t n, float* out) const;
 
  private:
   FilterDesc filter_;
