@@ -10,6 +10,7 @@ const char* StageName(Stage s) {
   switch (s) {
     case Stage::kCameraRays: return "camera-rays";
     case Stage::kTraceClosest: return "trace-closest";
+    case Stage::kCompactHits: return "compact-hits";
     case Stage::kResolveHits: return "resolve-hits";
     case Stage::kShadeNormals: return "shade-normals";
     case Stage::kSampleAmbientOcclusion: return "sample-ambient-occlusion";
@@ -58,6 +59,7 @@ bool PathModeFor(const IntegratorDesc& in, PathMode& m) {
 void AddPathStages(Plan& p, const SceneFeatures& f) {
   const PathMode& m = p.mode;
   p.bounce.push_back({Stage::kTraceClosest, Coherence::kCoherent});
+  p.bounce.push_back({Stage::kCompactHits});
   p.bounce.push_back({Stage::kResolveHits});
   if (f.hasAreaEmitters) p.bounce.push_back({Stage::kEmitterHits});
   else p.skipped.push_back("emitter-hits: no area emitters");

@@ -17,6 +17,7 @@ namespace wf {
 enum class Stage : uint8_t {
   kCameraRays,              ///< primary rays of a range of samples
   kTraceClosest,            ///< closest hits (Embree)
+  kCompactHits,             ///< drop misses (and ended paths) before the bounce's other stages
   kResolveHits,             ///< hit point, normals, error bounds
   kShadeNormals,            ///< normals integrator
   kSampleAmbientOcclusion,  ///< ao integrator: cosine-weighted visibility ray

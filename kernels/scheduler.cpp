@@ -12,6 +12,7 @@
 #include "kernels/ambient_occlusion.h"
 #include "kernels/bsdf_kernels.h"
 #include "kernels/camera_rays.h"
+#include "kernels/compact_hits.h"
 #include "kernels/continue_paths.h"
 #include "kernels/emitter_hits.h"
 #include "kernels/sample_lights.h"
@@ -40,6 +41,9 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
     case Stage::kTraceClosest:
       TraceClosestHits(*in.tracer, coherence, &w.rays);
       counters.closestRays += w.rays.size;
+      break;
+    case Stage::kCompactHits:
+      CompactHits(&w.rays);
       break;
     case Stage::kResolveHits:
       ResolveHits(*in.tables, &w.rays);

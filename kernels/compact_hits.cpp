@@ -1,0 +1,51 @@
+// Per-target bodies of CompactHits (Highway's skeleton pattern).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernels/compact_hits.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include "hwy/highway.h"
+#include "kernels/compact_hits.h"
+#include "kernels/intersect.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace wf {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+size_t CompactHitsImpl(RayQueue* q) {
+  const hn::ScalableTag<uint32_t> d;
+  const size_t N = hn::Lanes(d);
+  // Every column moved, as 32-bit words (float columns are copied bit for bit).
+  uint32_t* columns[] = {
+#define WF_COLUMN_POINTER(type, name) reinterpret_cast<uint32_t*>(q->name.data()),
+      WF_RAY_COLUMNS(WF_COLUMN_POINTER) WF_HIT_COLUMNS(WF_COLUMN_POINTER) WF_PATH_COLUMNS(WF_COLUMN_POINTER)
+#undef WF_COLUMN_POINTER
+  };
+  const uint32_t* geomId = q->geomId.data();
+  const auto invalid = hn::Set(d, RayTracer::kInvalidId);
+  size_t j = 0;
+  for (size_t i = 0; i < q->size; i += N) {
+    const auto keep = hn::And(hn::FirstN(d, q->size - i), hn::Ne(hn::LoadU(d, geomId + i), invalid));
+    const size_t count = hn::CountTrue(d, keep);
+    if (count == N && i == j) {  // nothing dropped so far: the vector stays where it is
+      j += N;
+      continue;
+    }
+    // j <= i: a compress-store may write a whole vector at j, which never reaches entries of
+    // this column not yet loaded (they start at i + N >= j + N).
+    for (uint32_t* c : columns) hn::CompressStore(hn::LoadU(d, c + i), keep, d, c + j);
+    j += count;
+  }
+  return j;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace wf
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace wf {
+HWY_EXPORT(CompactHitsImpl);
+void CompactHits(RayQueue* q) { q->size = HWY_DYNAMIC_DISPATCH(CompactHitsImpl)(q); }
+}  // namespace wf
+#endif  // HWY_ONCE

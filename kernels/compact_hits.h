@@ -1,0 +1,15 @@
+#pragma once
+// Stage: drops the rays that missed everything (and the paths that ended in the previous
+// bounce, which Embree reports as misses) right after intersection, so the stages of the
+// bounce see only hits, and the entries of a scene's dominant BSDF run consecutively (the BSDF
+// kernels then load and store whole vectors instead of gathering and scattering).
+
+#include "kernels/queues.h"
+
+namespace wf {
+
+/// Moves the entries of q with a hit to its front, in order (q->size set): ray, hit and path
+/// columns. SIMD compress-stores, in place, on the calling thread (like continue-paths).
+void CompactHits(RayQueue* q);
+
+}  // namespace wf
