@@ -99,7 +99,7 @@ PY
 }
 
 knobs() {
-  echo "## Accuracy versus time knobs ($knob_spp spp, 2 threads; relMSE against a $ref_spp-spp path_mis reference)"
+  echo "## Accuracy versus time knobs ($knob_spp spp, 2 threads; relMSE against WORK/NAME-ref.exr, path_mis, made at $ref_spp spp when missing)"
   [ -d "$nori/scenes/pa5" ] || { echo "Nori scenes not found at $nori"; return; }
   local knobs=("default:" "robust:--robust" "bvh-low:--accel-quality low" "bvh-medium:--accel-quality medium"
                "film-float:--film-float" "stream-1024:--stream 1024" "stream-65536:--stream 65536" "packets:--packets")
