@@ -137,6 +137,8 @@ void Film::SplatBand(T* sums, const Batch& batch, int band) const {
   const size_t maxFootprint = static_cast<size_t>(2 * std::ceil(radius_) + 4);
   const size_t stride = 2 * maxFootprint;
   const size_t count = end - begin;
+  // The gaussian's exp is worth one SIMD pass over the band; other filters are a few flops.
+  const bool batched = filter_.type == FilterType::kGaussian;
   // First every sample's row and column offsets, then all their weights in one (SIMD) call,
   // then the sums: the filter costs a few instructions per weight, not a call.
   thread_local std::vector<float> offsets, weights;
@@ -152,12 +154,17 @@ void Film::SplatBand(T* sums, const Batch& batch, int band) const {
     fp.y1 = std::min(fp.y1, bandY1);
     footprints[k - begin] = fp;
     float* o = offsets.data() + (k - begin) * stride;
-    // Unused slots hold 0 offsets (a valid weight nobody reads).
-    std::fill(o, o + stride, 0.0f);
+    if (batched) std::fill(o, o + stride, 0.0f);  // unused slots: a valid weight nobody reads
     for (int ix = fp.x0; ix <= fp.x1; ++ix) o[ix - fp.x0] = (ix + 0.5f) - px;
     for (int iy = fp.y0; iy <= fp.y1; ++iy) o[maxFootprint + size_t(iy - fp.y0)] = (iy + 0.5f) - py;
+    if (!batched) {
+      // Cheap filters (box, tent, Mitchell): only the slots the footprint uses.
+      float* w = weights.data() + (k - begin) * stride;
+      for (int ix = 0; ix <= fp.x1 - fp.x0; ++ix) w[ix] = evalFilter_(o[ix]);
+      for (int iy = 0; iy <= fp.y1 - fp.y0; ++iy) w[maxFootprint + size_t(iy)] = evalFilter_(o[maxFootprint + size_t(iy)]);
+    }
   }
-  evalFilter_.Row(offsets.data(), count * stride, weights.data());
+  if (batched) evalFilter_.Row(offsets.data(), count * stride, weights.data());
   const int width = Width();
   for (uint32_t k = begin; k < end; ++k) {
     const uint32_t i = order_[k];

@@ -1,44 +1,46 @@
 #include "kernels/resolve_hits.h"
 
+#include <memory>
+
 #include "core/parallel.h"
 #include "kernels/intersect.h"
-#include "kernels/ray_offset.h"
+#include "kernels/resolve_lanes.h"
 
 namespace wf {
 
 void ResolveHits(const SceneTables& tables, RayQueue* q) {
-  ParallelChunks(q->size, kChunkSize, [&](size_t b, size_t e) {
-    for (size_t i = b; i < e; ++i) {
-      const uint32_t g = q->geomId[i];
-      if (g == RayTracer::kInvalidId) continue;
+  ParallelChunks(q->size, kResolveChunk, [&](size_t b, size_t e) {
+    thread_local std::unique_ptr<ResolveLaneBuffers> buffers(new ResolveLaneBuffers);
+    ResolveLaneBuffers& lb = *buffers;
+    // Per hit, through its mesh's index buffer: the triangle's vertices (and normals).
+    const size_t padded = RoundUpToLanes(e - b);
+    for (size_t j = 0; j < padded; ++j) {
+      const size_t i = b + j;
+      const uint32_t g = i < e ? q->geomId[i] : RayTracer::kInvalidId;
+      lb.hasNormals[j] = 0;
+      if (g == RayTracer::kInvalidId) {
+        for (auto& c : lb.p) c[j] = 0.0f;  // a finite stand-in; the result is not stored
+        continue;
+      }
       const MeshView& m = tables.meshes[g];
       const uint32_t* tri = m.indices + 3 * size_t(q->primId[i]);
-      const Vec3 p0 = m.positions[tri[0]], p1 = m.positions[tri[1]], p2 = m.positions[tri[2]];
-      // Embree's barycentrics: p = (1 - u - v) p0 + u p1 + v p2.
-      const float b1 = q->u[i], b2 = q->v[i], b0 = 1.0f - b1 - b2;
-      const Vec3 p = p0 * b0 + p1 * b1 + p2 * b2;
-      Vec3 ng = Cross(p1 - p0, p2 - p0);
-      const float ngLen = Length(ng);
-      // Degenerate (sliver) triangles Embree still reports get the ray's reverse as normal,
-      // which keeps every later computation finite.
-      ng = ngLen > 0 ? ng / ngLen : Vec3{-q->dirX[i], -q->dirY[i], -q->dirZ[i]};
-      Vec3 ns = ng;
-      if (m.normals) {
-        const Vec3 n = m.normals[tri[0]] * b0 + m.normals[tri[1]] * b1 + m.normals[tri[2]] * b2;
-        const float len = Length(n);
-        if (len > 0 && std::isfinite(len)) ns = n / len;
+      for (int v = 0; v < 3; ++v) {
+        const Vec3 pv = m.positions[tri[v]];
+        lb.p[3 * v][j] = pv.x;
+        lb.p[3 * v + 1][j] = pv.y;
+        lb.p[3 * v + 2][j] = pv.z;
       }
-      q->orgX[i] = p.x;
-      q->orgY[i] = p.y;
-      q->orgZ[i] = p.z;
-      q->ngX[i] = ng.x;
-      q->ngY[i] = ng.y;
-      q->ngZ[i] = ng.z;
-      q->nsX[i] = ns.x;
-      q->nsY[i] = ns.y;
-      q->nsZ[i] = ns.z;
-      q->pError[i] = HitPointError(p0, p1, p2, b0, b1, b2, ng);
+      if (m.normals) {
+        lb.hasNormals[j] = 1;
+        for (int v = 0; v < 3; ++v) {
+          const Vec3 nv = m.normals[tri[v]];
+          lb.n[3 * v][j] = nv.x;
+          lb.n[3 * v + 1][j] = nv.y;
+          lb.n[3 * v + 2][j] = nv.z;
+        }
+      }
     }
+    ResolveLanes(lb, e - b, b, q);
   });
 }
 
