@@ -1,25 +1,30 @@
 #include "kernels/classify_hits.h"
 
-#include "core/compaction.h"
+#include <cstdint>
+#include <vector>
+
 #include "kernels/intersect.h"
 
 namespace wf {
 
 void ClassifyHits(const SceneTables& t, const RayQueue& q, const std::array<bool, kBsdfTypeCount>& present,
                   const PathMode& mode, BsdfQueues* out) {
-  for (int type = 0; type < kBsdfTypeCount; ++type) {
-    out->size[size_t(type)] = 0;
-    if (!present[size_t(type)]) continue;
-    uint32_t* dst = out->entries[size_t(type)].data();
-    out->size[size_t(type)] = CompactStable(
-        q.size,
-        [&](size_t i) {
-          const uint32_t g = q.geomId[i];
-          return g != RayTracer::kInvalidId && BouncesLeft(mode, q.depth[i]) &&
-                 int(t.bsdfs[size_t(t.meshes[g].bsdf)].type) == type;
-        },
-        [&](size_t i, size_t j) { dst[j] = uint32_t(i); });
+  // One pass over the queue, in entry order, appending each hit to its type's list (on the
+  // calling thread: the scheduler runs one stream per thread). The type comes from a small
+  // per-mesh table rather than two dependent loads per entry.
+  thread_local std::vector<uint8_t> meshType;
+  meshType.resize(t.meshes.size());
+  for (size_t g = 0; g < t.meshes.size(); ++g) meshType[g] = uint8_t(t.bsdfs[size_t(t.meshes[g].bsdf)].type);
+  std::array<uint32_t*, kBsdfTypeCount> dst{};
+  std::array<size_t, kBsdfTypeCount> n{};
+  for (size_t k = 0; k < size_t(kBsdfTypeCount); ++k) dst[k] = present[k] ? out->entries[k].data() : nullptr;
+  for (size_t i = 0; i < q.size; ++i) {
+    const uint32_t g = q.geomId[i];
+    if (g == RayTracer::kInvalidId || !BouncesLeft(mode, q.depth[i])) continue;
+    const size_t type = meshType[g];
+    if (dst[type]) dst[type][n[type]++] = uint32_t(i);
   }
+  for (size_t k = 0; k < size_t(kBsdfTypeCount); ++k) out->size[k] = n[k];
 }
 
 }  // namespace wf

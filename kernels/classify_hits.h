@@ -19,7 +19,8 @@ struct BsdfQueues {
   }
 };
 
-/// Fills `out` for the types marked in `present` (others stay empty). Vertices with no
+/// Fills `out` for the types marked in `present` (others stay empty), in one pass on the
+/// calling thread. Vertices with no
 /// bounces left (PathMode::maxDepth) are left out: they only emit.
 void ClassifyHits(const SceneTables& tables, const RayQueue& q,
                   const std::array<bool, kBsdfTypeCount>& present, const PathMode& mode, BsdfQueues* out);
