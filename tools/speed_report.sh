@@ -31,19 +31,27 @@ calc() { awk "BEGIN { print $1 }"; }
 # Paths per second from the render's own line.
 paths_per_s() { sed -E 's/.* ([0-9.]+) M samples\/s.*/\1/'; }
 
+# Median of the arguments (numbers).
+median() { printf "%s\n" "$@" | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+
 tutorial() {
-  echo "## Embree's tutorial vs ours (embree_cornell, 512x512, 8 bounces, no roulette)"
+  echo "## Embree's tutorial vs ours (embree_cornell, 512x512, 8 bounces, no roulette; median of 3 interleaved runs)"
   if ! command -v pathtracer >/dev/null; then echo "pathtracer not installed (apt-get install embree-tools)"; return; fi
-  local fps tut ours1 ours2 t1 t2
-  fps=$(cd "$work" && pathtracer -c /usr/share/doc/embree3/models/cornell_box.ecs --size 512 512 --spp 1 \
-        --max-path-length 8 --benchmark 5 10 --legacy --threads 1 2>&1 | awk '/BENCHMARK_RENDER_AVG /{print $2}')
-  tut=$(calc "$fps * 512 * 512 / 1000000")
-  t1=$(wall "$render" "$scene" --threads 1 --spp 16 -q --output "$work/ec1.exr")
-  t2=$(wall "$render" "$scene" --threads 2 --spp 16 -q --output "$work/ec2.exr")
+  local fps=() one=() two=() k
+  for k in 1 2 3; do
+    # Interleaved, so a change in the machine's load falls on all three alike.
+    fps+=("$(cd "$work" && pathtracer -c /usr/share/doc/embree3/models/cornell_box.ecs --size 512 512 --spp 1 \
+             --max-path-length 8 --benchmark 5 10 --legacy --threads 1 2>&1 | awk '/BENCHMARK_RENDER_AVG /{print $2}')")
+    one+=("$(wall "$render" "$scene" --threads 1 --spp 16 -q --output "$work/ec1.exr")")
+    two+=("$(wall "$render" "$scene" --threads 2 --spp 16 -q --output "$work/ec2.exr")")
+  done
+  local f t1 t2 tut ours1 ours2
+  f=$(median "${fps[@]}"); t1=$(median "${one[@]}"); t2=$(median "${two[@]}")
+  tut=$(calc "$f * 512 * 512 / 1000000")
   ours1=$(calc "16 * 512 * 512 / $t1 / 1000000")
   ours2=$(calc "16 * 512 * 512 / $t2 / 1000000")
   printf "%-44s %10s %8s\n" "what (1 thread unless said)" "M paths/s" "ratio"
-  printf "%-44s %10.3f %8s\n" "Embree tutorial ($fps fps x 512^2)" "$tut" "1.00"
+  printf "%-44s %10.3f %8s\n" "Embree tutorial ($f fps x 512^2)" "$tut" "1.00"
   printf "%-44s %10.3f %8.2f\n" "ours, whole process, 16 spp" "$ours1" "$(calc "$ours1 / $tut")"
   printf "%-44s %10.3f %8.2f\n" "ours, 2 threads (ratio to ours 1 thread)" "$ours2" "$(calc "$ours2 / $ours1")"
 }
