@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/rng.h"
+#include "kernels/continue_lanes.h"
 #include "kernels/intersect.h"
 #include "kernels/sample_dims.h"
 
@@ -22,34 +23,25 @@ float SurvivalProbability(const RayQueue& q, size_t i, const PathMode& mode) {
 void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, uint64_t seed) {
   RayQueue& r = *q;
   size_t j = 0;
-  for (size_t i = 0; i < r.size; ++i) {
-    // The bounce cap and russian roulette end a path; survivors of roulette carry beta / p.
-    if (r.geomId[i] == RayTracer::kInvalidId || !(r.tfar[i] > 0) || !BouncesLeft(mode, r.depth[i])) continue;
-    const float p = SurvivalProbability(r, i, mode);
-    float inv = 1.0f;
-    if (p < 1.0f) {
-      const uint32_t k = r.slot[i];
-      if (!(Uniform4(seed, slots.pixel[k], slots.sample[k], BsdfGroup(r.depth[i]))[3] < p)) continue;
-      inv = 1.0f / p;
+  for (size_t b = 0; b < r.size; b += kContinueChunk) {
+    const size_t e = std::min(r.size, b + kContinueChunk);
+    // Each entry's fate: 0 ends it (miss, no continuation, bounce cap, roulette), else the
+    // factor its throughput is scaled by (1 / survival probability, 1 without roulette).
+    alignas(64) float factor[kContinueChunk];
+    for (size_t i = b; i < e; ++i) {
+      float f = 0.0f;
+      if (r.geomId[i] != RayTracer::kInvalidId && r.tfar[i] > 0 && BouncesLeft(mode, r.depth[i])) {
+        const float p = SurvivalProbability(r, i, mode);
+        f = 1.0f;
+        if (p < 1.0f) {
+          const uint32_t k = r.slot[i];
+          f = Uniform4(seed, slots.pixel[k], slots.sample[k], BsdfGroup(r.depth[i]))[3] < p ? 1.0f / p : 0.0f;
+        }
+      }
+      factor[i - b] = f;
     }
-    // j <= i: moving entries down in order never overwrites one not yet read.
-    r.orgX[j] = r.orgX[i];
-    r.orgY[j] = r.orgY[i];
-    r.orgZ[j] = r.orgZ[i];
-    r.dirX[j] = r.dirX[i];
-    r.dirY[j] = r.dirY[i];
-    r.dirZ[j] = r.dirZ[i];
-    r.tnear[j] = 0.0f;
-    r.tfar[j] = std::numeric_limits<float>::infinity();
-    r.slot[j] = r.slot[i];
-    r.depth[j] = r.depth[i] + 1;
-    r.betaR[j] = r.betaR[i] * inv;
-    r.betaG[j] = r.betaG[i] * inv;
-    r.betaB[j] = r.betaB[i] * inv;
-    r.eta[j] = r.eta[i];
-    r.prevPdf[j] = r.prevPdf[i];
-    r.prevFlags[j] = r.prevFlags[i];
-    ++j;
+    for (size_t k = e - b; k < RoundUpToLanes(e - b); ++k) factor[k] = 0.0f;
+    j = ContinueLanes(factor, e - b, b, j, q);
   }
   r.size = j;
 }
