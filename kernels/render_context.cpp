@@ -29,6 +29,9 @@ RenderContext::RenderContext(const SceneDesc& scene, const RenderSettings& setti
 
   const auto t0 = std::chrono::steady_clock::now();
   tables = MakeSceneTables(scene);
+  if (!(settings.fixedRayOffset >= 0) || !std::isfinite(settings.fixedRayOffset))
+    throw Error(fmt::format("fixed ray offset must be a finite number >= 0 (got {})", settings.fixedRayOffset));
+  tables.fixedRayOffset = settings.fixedRayOffset;
   tracer = std::make_unique<RayTracer>(scene, settings.accel);
   buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

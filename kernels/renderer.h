@@ -32,6 +32,9 @@ struct RenderSettings {
   size_t streamSize = size_t(1) << 13;
   AccelOptions accel;
   FilmPrecision filmPrecision = FilmPrecision::kDouble;  ///< film sums (float: half the memory)
+  /// > 0: offset rays leaving surfaces by this fixed distance (scene units) instead of by the
+  /// hit point's rounding-error bound (for the accuracy-versus-time table).
+  float fixedRayOffset = 0;
   /// Called after each wavefront with samples done and total (from the calling thread).
   std::function<void(uint64_t done, uint64_t total)> progress;
   /// Asked before each wavefront; returning true stops the render cleanly there (Ctrl-C, time

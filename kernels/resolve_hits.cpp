@@ -41,6 +41,8 @@ void ResolveHits(const SceneTables& tables, RayQueue* q) {
       }
     }
     ResolveLanes(lb, e - b, b, q);
+    if (tables.fixedRayOffset > 0)
+      for (size_t i = b; i < e; ++i) q->pError[i] = tables.fixedRayOffset;
   });
 }
 

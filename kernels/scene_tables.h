@@ -38,6 +38,9 @@ struct SceneTables {
   std::vector<EmitterView> emitters;
   /// Lights are picked uniformly (Nori): probability 1 / emitters.size().
   float emitterPickPdf = 0;
+  /// > 0: rays leave surfaces offset by this fixed distance along the normal instead of by the
+  /// hit point's error bound (an accuracy-versus-time knob, `render --fixed-offset`).
+  float fixedRayOffset = 0;
 };
 
 /// Views into `scene` (which must outlive the tables).

@@ -181,5 +181,28 @@ TEST(Render, StopsCleanlyWhenAsked) {
   for (size_t i = 0; i < r.image.PixelCount() * 3; ++i) ASSERT_TRUE(std::isfinite(r.image.Data()[i]));
 }
 
+// The fixed-offset knob (for the accuracy-versus-time table): a negative or NaN offset is an
+// error; a large one visibly moves every ray off its surface (light leaks, lost contact
+// shadows); the default error-bounded offset is what every other test renders with.
+TEST(Render, FixedRayOffsetKnob) {
+  const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/cbox/cbox.xml");
+  RenderSettings s;
+  s.width = 32;
+  s.height = 32;
+  s.spp = 4;
+  s.fixedRayOffset = -1.0f;
+  EXPECT_THROW(RenderScene(scene, s), Error);
+  s.fixedRayOffset = NAN;
+  EXPECT_THROW(RenderScene(scene, s), Error);
+  s.fixedRayOffset = 0.0f;
+  const double bounded = MeanValue(RenderScene(scene, s).image);
+  s.fixedRayOffset = 1e-3f;  // tiny next to a 550-unit box: the same picture up to noise
+  const double small = MeanValue(RenderScene(scene, s).image);
+  s.fixedRayOffset = 30.0f;  // 5% of the box
+  const double large = MeanValue(RenderScene(scene, s).image);
+  EXPECT_NEAR(small / bounded, 1.0, 0.02);
+  EXPECT_GT(std::fabs(large / bounded - 1.0), 0.05);
+}
+
 }  // namespace
 }  // namespace wf

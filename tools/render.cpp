@@ -48,6 +48,7 @@ struct Options {
   size_t wavefront = size_t(1) << 18, stream = size_t(1) << 13;
   std::string accelQuality = "high";
   bool robust = false, filmFloat = false;
+  float fixedOffset = 0;
   std::string output, outputDir, resolution, pass, integrator, report;
   std::vector<int> crop;
   double timeLimit = 0;
@@ -112,6 +113,7 @@ wf::RenderSettings BaseSettings(const Options& o) {
                     : o.accelQuality == "medium" ? wf::AccelOptions::Quality::kMedium
                                                  : wf::AccelOptions::Quality::kHigh;
   s.filmPrecision = o.filmFloat ? wf::FilmPrecision::kFloat : wf::FilmPrecision::kDouble;
+  s.fixedRayOffset = o.fixedOffset;
   s.accel.api = o.packets ? wf::TraceApi::kPacket16 : wf::TraceApi::kStream;
   if (!o.resolution.empty()) ParseResolution(o.resolution, s.width, s.height);
   if (!o.crop.empty()) {
@@ -319,6 +321,9 @@ void AddOptions(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_flag("--robust", o.robust, "Embree's robust traversal (watertight; slower)");
   app.add_flag("--film-float", o.filmFloat, "accumulate the film in float instead of double");
+  app.add_option("--fixed-offset", o.fixedOffset,
+                 "offset rays leaving surfaces by this fixed distance instead of the error bound (Nori: 1e-4)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--crop", o.crop, "render only pixels [x0,x1) x [y0,y1) (for merge)")->expected(4);
   app.add_option("--pass", o.pass, "render the i-th of n equal sample ranges, 1-based: i/n (for merge)");
   app.add_option("--time-limit", o.timeLimit, "seconds per scene: stop cleanly when reached, keeping the samples done")

@@ -110,7 +110,8 @@ knobs() {
   echo "## Accuracy versus time knobs ($knob_spp spp, 2 threads; relMSE against WORK/NAME-ref.exr, path_mis, made at $ref_spp spp when missing)"
   [ -d "$nori/scenes/pa5" ] || { echo "Nori scenes not found at $nori"; return; }
   local knobs=("default:" "robust:--robust" "bvh-low:--accel-quality low" "bvh-medium:--accel-quality medium"
-               "film-float:--film-float" "stream-1024:--stream 1024" "stream-65536:--stream 65536" "packets:--packets")
+               "film-float:--film-float" "offset-1e-4:--fixed-offset 1e-4"
+               "offset-1e-2:--fixed-offset 1e-2" "stream-1024:--stream 1024" "stream-65536:--stream 65536" "packets:--packets")
   printf "%-14s" "knob"
   for name in cbox veach table; do printf " %10s %10s" "$name s" "relMSE"; done
   echo
