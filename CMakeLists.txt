@@ -21,9 +21,9 @@ find_package(PNG REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
-# No contraction of a * b + c into FMA: GCC contracts by default on targets that have FMA,
-# which made the SIMD kernels differ from their one-lane/scalar versions (and from each other
-# where one loop body got two contractions). Explicit MulAdd still fuses where we ask.
+# No contraction of a * b + c into FMA: GCC contracts by default on targets that have FMA, so
+# the SIMD kernels differed from the scalar formulas they mirror (light sampling: up to 7.7e-5
+# per pixel on the Cornell box; 0 without contraction). Explicit MulAdd still fuses.
 add_compile_options(-ffp-contract=off)
 
 # Warnings for our own code only.

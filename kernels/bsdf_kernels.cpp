@@ -1,19 +1,12 @@
 #include "kernels/bsdf_kernels.h"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
 #include <memory>
 
-#include "core/frame.h"
 #include "core/parallel.h"
 #include "core/rng_simd.h"
 #include "kernels/bsdf_lanes.h"
 #include "kernels/bsdf_queue_lanes.h"
-#include "kernels/queue_access.h"
-#include "kernels/ray_offset.h"
 #include "kernels/sample_dims.h"
-#include "kernels/sample_lights.h"
 
 namespace wf {
 namespace {

@@ -8,8 +8,9 @@
 // flag (for MIS at the next emitter hit) and eta. A path that ends (absorbed, invalid sample,
 // or the integrator does not continue here) gets tfar = -1, which ContinuePaths drops.
 //
-// Maths: core/bsdf_*-inl.h on full SIMD vectors (Highway dynamic dispatch); gathering the
-// entries' data into lane buffers and scattering the results is scalar.
+// Maths: core/bsdf_*-inl.h on full SIMD vectors (Highway dynamic dispatch). Per-entry table
+// lookups (BSDF parameters, random-number keys) are scalar; the directions are gathered and
+// the results scattered on lanes (kernels/bsdf_queue_lanes.h).
 
 #include <cstdint>
 

@@ -11,6 +11,13 @@ namespace wf {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// The columns below are listed by hand (six of them change on the way); a ray or path column
+// added to kernels/queues.h must be added here too, which this count enforces.
+#define WF_COUNT_COLUMN(type, name) +1
+static_assert(0 WF_RAY_COLUMNS(WF_COUNT_COLUMN) WF_PATH_COLUMNS(WF_COUNT_COLUMN) == 16,
+              "continue-paths moves 16 ray and path columns: update ContinueLanesImpl");
+#undef WF_COUNT_COLUMN
+
 size_t ContinueLanesImpl(const float* factor, size_t n, size_t base, size_t j, RayQueue* q) {
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;

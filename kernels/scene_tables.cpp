@@ -16,6 +16,7 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
     t.meshes.push_back(v);
   }
   t.bsdfs = scene.bsdfs;
+  for (const MeshView& v : t.meshes) t.meshBsdfType.push_back(uint8_t(t.bsdfs[size_t(v.bsdf)].type));
   for (const EmitterDesc& e : scene.emitters) {
     EmitterView v;
     v.type = e.type;

@@ -36,6 +36,8 @@ struct SceneTables {
   std::vector<MeshView> meshes;
   std::vector<BsdfDesc> bsdfs;
   std::vector<EmitterView> emitters;
+  /// BsdfType of each mesh's BSDF (by geomID): one load for the per-type classification.
+  std::vector<uint8_t> meshBsdfType;
   /// Lights are picked uniformly (Nori): probability 1 / emitters.size().
   float emitterPickPdf = 0;
   /// > 0: rays leave surfaces offset by this fixed distance along the normal instead of by the
