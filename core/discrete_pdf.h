@@ -4,6 +4,7 @@
 // sample so that it is reused for the next decision ("sample reuse").
 
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -32,11 +33,24 @@ class DiscretePdf {
   const std::vector<float>& Cdf() const { return cdf_; }
 
  private:
+  /// Up to this many entries Sample counts bounds instead of using a guide table.
+  static constexpr size_t kCountBelow = 16;
+  /// Guide cells per entry, at least (the cell count is a power of two).
+  static constexpr size_t kGuideCellsPerEntry = 2;
+  /// The guide cell of u: floor(u * cells), exact, clamped to [0, cells - 1] (NaN to 0).
+  size_t CellOf(float u) const {
+    const float x = u * guideScale_;
+    return x >= 0.0f ? std::min(size_t(x), guide_.size() - 2) : 0;
+  }
+  /// std::upper_bound's answer (the reference every path of Sample equals).
+  size_t UpperBoundIndex(float u) const;
   std::vector<float> cdf_;
-  /// Guide table (Chen and Asau's cutpoints), made by Normalize: guide_[k] is the entry that u
-  /// = k / guide_.size() selects, so a search starts next to its answer (O(1) expected steps
-  /// instead of log2 N dependent loads) and still returns what the cdf inversion returns.
+  /// Guide table (Chen and Asau's cutpoints), made by Normalize for more than kCountBelow
+  /// entries: guide_[k] is the smallest answer of a u in cell k (cells + 1 values, the last
+  /// n - 1), so the answer for u lies in [guide_[k], guide_[k + 1]]: O(1) expected steps
+  /// instead of log2 N dependent loads, and the same answer as the cdf inversion.
   std::vector<uint32_t> guide_;
+  float guideScale_ = 0;  ///< the guide's cell count
   float sum_ = 0;
 };
 

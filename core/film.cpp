@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/error.h"
+#include "core/film_splat_simd.h"
 #include "core/filter.h"
 
 namespace wf {
@@ -85,6 +86,7 @@ size_t Film::BucketByBand(const Batch& batch, size_t n) {
   // Classify every sample (independent per sample, so parallel and still deterministic).
   firstBand_.resize(n);
   lastBand_.resize(n);
+  footprints_.resize(n);
   auto classify = [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       const float px = batch.x[i], py = batch.y[i];
@@ -94,6 +96,7 @@ size_t Film::BucketByBand(const Batch& batch, size_t n) {
         continue;
       }
       const Footprint fp = FootprintOf(px, py);
+      footprints_[i] = fp;
       if (fp.x0 > fp.x1 || fp.y0 > fp.y1) {
         firstBand_[i] = kSkipped;
         continue;
@@ -142,17 +145,20 @@ void Film::SplatBand(T* sums, const Batch& batch, int band) const {
   // First every sample's row and column offsets, then all their weights in one (SIMD) call,
   // then the sums: the filter costs a few instructions per weight, not a call.
   thread_local std::vector<float> offsets, weights;
-  thread_local std::vector<Footprint> footprints;
+  thread_local std::vector<SplatSpan> spans;
   offsets.resize(count * stride);
   weights.resize(count * stride);
-  footprints.resize(count);
+  spans.resize(count);
   for (uint32_t k = begin; k < end; ++k) {
     const uint32_t i = order_[k];
     const float px = batch.x[i], py = batch.y[i];
-    Footprint fp = FootprintOf(px, py);
+    Footprint fp = footprints_[i];
     fp.y0 = std::max(fp.y0, bandY0);
     fp.y1 = std::min(fp.y1, bandY1);
-    footprints[k - begin] = fp;
+    spans[k - begin] = {static_cast<size_t>(fp.y0 - crop_.y0) * static_cast<size_t>(Width()) +
+                            static_cast<size_t>(fp.x0 - crop_.x0),
+                        static_cast<uint32_t>(fp.x1 - fp.x0 + 1), static_cast<uint32_t>(fp.y1 - fp.y0 + 1),
+                        batch.r[i], batch.g[i], batch.b[i]};
     float* o = offsets.data() + (k - begin) * stride;
     if (batched) std::fill(o, o + stride, 0.0f);  // unused slots: a valid weight nobody reads
     for (int ix = fp.x0; ix <= fp.x1; ++ix) o[ix - fp.x0] = (ix + 0.5f) - px;
@@ -165,26 +171,9 @@ void Film::SplatBand(T* sums, const Batch& batch, int band) const {
     }
   }
   if (batched) evalFilter_.Row(offsets.data(), count * stride, weights.data());
-  const int width = Width();
-  for (uint32_t k = begin; k < end; ++k) {
-    const uint32_t i = order_[k];
-    const Footprint& fp = footprints[k - begin];
-    const float* wx = weights.data() + (k - begin) * stride;
-    const float* wy = wx + maxFootprint;
-    const T r = batch.r[i], g = batch.g[i], b = batch.b[i];
-    for (int iy = fp.y0; iy <= fp.y1; ++iy) {
-      T* cell = sums + 4 * (static_cast<size_t>(iy - crop_.y0) * width + (fp.x0 - crop_.x0));
-      const T weightY = wy[iy - fp.y0];
-      for (int ix = fp.x0; ix <= fp.x1; ++ix, cell += 4) {
-        // In double mode the product of two floats is exact.
-        const T w = static_cast<T>(wx[ix - fp.x0]) * weightY;
-        cell[0] += w * r;
-        cell[1] += w * g;
-        cell[2] += w * b;
-        cell[3] += w;
-      }
-    }
-  }
+  // The sums, in band order (a pixel's additions in batch order); in double mode the product
+  // of two float weights is exact.
+  AccumulateSplats(sums, static_cast<size_t>(Width()), spans.data(), count, weights.data(), stride, maxFootprint);
 }
 
 template <typename T>

@@ -131,6 +131,7 @@ class Film {
   // Per-batch scratch, kept to avoid reallocating every batch.
   std::vector<int32_t> firstBand_;    // first band a sample reaches, or kSkipped / kRejected
   std::vector<int32_t> lastBand_;     // last band a sample reaches
+  std::vector<Footprint> footprints_;  // each sample's footprint, found once by BucketByBand
   std::vector<uint32_t> bandStart_;   // bandCount_ + 1 offsets into order_
   std::vector<uint32_t> order_;       // sample indices grouped by band, batch order inside
 };

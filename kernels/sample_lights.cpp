@@ -27,7 +27,10 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
       group[i - b] = LightGroup(q.depth[i]);
     }
     Uniform4Batch(seed, pixel, sample, group, e - b, u0, lb.u1, lb.u2, nullptr);
-    // Per entry, what needs a table: which light, which of its triangles, their vertices.
+    // Per entry, which light (or none). Three passes rather than one: each is a short loop of
+    // independent table lookups whose cache misses overlap, where one long loop body let only
+    // a couple of entries' misses be in flight.
+    uint32_t emitter[kLightChunk], triangle[kLightChunk];
     for (size_t i = b; i < e; ++i) {
       const size_t j = i - b;
       const uint32_t g = q.geomId[i];
@@ -35,9 +38,18 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
       if (g == RayTracer::kInvalidId || nEmitters == 0 || !BouncesLeft(mode, q.depth[i]) ||
           IsDeltaBsdf(t.bsdfs[size_t(t.meshes[g].bsdf)].type))
         continue;
-      const EmitterView& em = t.emitters[std::min(size_t(u0[j] * float(nEmitters)), nEmitters - 1)];
-      if (em.type == EmitterType::kPoint) {
-        lb.flags[j] = kLightActive | kLightPoint;
+      emitter[j] = uint32_t(std::min(size_t(u0[j] * float(nEmitters)), nEmitters - 1));
+      lb.flags[j] = kLightActive | (t.emitters[emitter[j]].type == EmitterType::kPoint ? kLightPoint : 0u);
+    }
+    // Which triangle of an area light (u1 is reused for the point on it).
+    for (size_t j = 0; j < e - b; ++j)
+      if ((lb.flags[j] & (kLightActive | kLightPoint)) == kLightActive)
+        triangle[j] = uint32_t(t.emitters[emitter[j]].triangles->SampleReuse(lb.u1[j]));
+    // The light's position or triangle vertices and its emission, for the SIMD pass.
+    for (size_t j = 0; j < e - b; ++j) {
+      if (!(lb.flags[j] & kLightActive)) continue;
+      const EmitterView& em = t.emitters[emitter[j]];
+      if (lb.flags[j] & kLightPoint) {
         for (int c = 0; c < 3; ++c) {
           lb.p[c][j] = em.position[c];
           lb.le[c][j] = em.intensity[c];
@@ -45,8 +57,8 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
         continue;
       }
       const MeshView& m = t.meshes[size_t(em.mesh)];
-      const uint32_t* idx = m.indices + 3 * em.triangles->SampleReuse(lb.u1[j]);
-      lb.flags[j] = kLightActive | (m.normals ? kLightNormals : 0u);
+      const uint32_t* idx = m.indices + 3 * triangle[j];
+      if (m.normals) lb.flags[j] |= kLightNormals;
       for (int v = 0; v < 3; ++v)
         for (int c = 0; c < 3; ++c) {
           lb.p[3 * v + c][j] = m.positions[idx[v]][c];

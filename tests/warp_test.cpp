@@ -143,9 +143,17 @@ INSTANTIATE_TEST_SUITE_P(AllWarps, WarpChi2, testing::ValuesIn(Chi2Cases()),
 // (repeated cdf values) and u on a cdf boundary included.
 TEST(DiscretePdfTest, SampleEqualsUpperBound) {
   SequenceRng rng(5);
-  for (size_t n : {size_t(1), size_t(2), size_t(3), size_t(7), size_t(64), size_t(768), size_t(1001)}) {
+  // Sizes around the switch from counting to the guide table; the last two skewed as a UV
+  // sphere's triangles (a few large entries, runs of tiny ones that share a guide cell).
+  const size_t sizes[] = {1, 2, 3, 7, 15, 16, 17, 64, 768, 1001, 768, 4000};
+  for (size_t c = 0; c < std::size(sizes); ++c) {
+    const size_t n = sizes[c];
+    const bool skewed = c + 2 >= std::size(sizes);
     DiscretePdf pdf;
-    for (size_t k = 0; k < n; ++k) pdf.Append(rng.Next() < 0.3f ? 0.0f : rng.Next());
+    for (size_t k = 0; k < n; ++k) {
+      const float w = rng.Next() < 0.3f ? 0.0f : rng.Next();
+      pdf.Append(skewed ? (k % 97 < 90 ? 1e-4f * w : 10.0f * w) : w);
+    }
     pdf.Append(1.0f);  // never all zero
     pdf.Normalize();
     const std::vector<float>& cdf = pdf.Cdf();
