@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include "core/error.h"
@@ -82,6 +83,17 @@ Film::Footprint Film::FootprintOf(float px, float py) const {
           std::min(FloorToInt(py - 0.5f + radius_), crop_.y1 - 1)};
 }
 
+bool Film::ValidSample(const Batch& batch, size_t i) {
+  return std::isfinite(batch.x[i]) && std::isfinite(batch.y[i]) && ValidComponent(batch.r[i]) &&
+         ValidComponent(batch.g[i]) && ValidComponent(batch.b[i]);
+}
+
+SplatSpan Film::MakeSpan(const Footprint& fp, const Batch& batch, size_t i) const {
+  return {static_cast<size_t>(fp.y0 - crop_.y0) * static_cast<size_t>(Width()) + static_cast<size_t>(fp.x0 - crop_.x0),
+          fp.x0, fp.y0, static_cast<uint32_t>(fp.x1 - fp.x0 + 1), static_cast<uint32_t>(fp.y1 - fp.y0 + 1),
+          batch.x[i], batch.y[i], batch.r[i], batch.g[i], batch.b[i]};
+}
+
 size_t Film::BucketByBand(const Batch& batch, size_t n) {
   // Classify every sample (independent per sample, so parallel and still deterministic).
   firstBand_.resize(n);
@@ -89,13 +101,11 @@ size_t Film::BucketByBand(const Batch& batch, size_t n) {
   footprints_.resize(n);
   auto classify = [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
-      const float px = batch.x[i], py = batch.y[i];
-      if (!std::isfinite(px) || !std::isfinite(py) || !ValidComponent(batch.r[i]) ||
-          !ValidComponent(batch.g[i]) || !ValidComponent(batch.b[i])) {
+      if (!ValidSample(batch, i)) {
         firstBand_[i] = kRejected;
         continue;
       }
-      const Footprint fp = FootprintOf(px, py);
+      const Footprint fp = FootprintOf(batch.x[i], batch.y[i]);
       footprints_[i] = fp;
       if (fp.x0 > fp.x1 || fp.y0 > fp.y1) {
         firstBand_[i] = kSkipped;
@@ -128,6 +138,35 @@ size_t Film::BucketByBand(const Batch& batch, size_t n) {
   return rejected;
 }
 
+size_t Film::MaxFootprint() const {
+  // A footprint spans at most 2r + 1 pixels, plus one at each end where float rounding moves a
+  // ceil or floor.
+  return static_cast<size_t>(2 * std::ceil(radius_) + 4);
+}
+
+template <typename T>
+void Film::SplatSpans(T* sums, const SplatSpan* spans, size_t count) const {
+  const size_t maxFootprint = MaxFootprint();
+  if (filter_.type == FilterType::kGaussian) {
+    // Offsets, exp and sums in one SIMD pass per sample.
+    const GaussianParams g{evalFilter_.GaussAlpha(), evalFilter_.GaussOffset(), filter_.radius};
+    AccumulateGaussianSplats(sums, static_cast<size_t>(Width()), spans, count, g, maxFootprint);
+    return;
+  }
+  // Cheap filters (box, tent, Mitchell): a few flops per used slot, then the SIMD sums.
+  const size_t stride = 2 * maxFootprint;
+  thread_local std::vector<float> weights;
+  weights.resize(count * stride);
+  for (size_t k = 0; k < count; ++k) {
+    const SplatSpan& sp = spans[k];
+    float* w = weights.data() + k * stride;
+    for (uint32_t ix = 0; ix < sp.nx; ++ix) w[ix] = evalFilter_((float(sp.x0 + int32_t(ix)) + 0.5f) - sp.px);
+    for (uint32_t iy = 0; iy < sp.ny; ++iy)
+      w[maxFootprint + iy] = evalFilter_((float(sp.y0 + int32_t(iy)) + 0.5f) - sp.py);
+  }
+  AccumulateSplats(sums, static_cast<size_t>(Width()), spans, count, weights.data(), stride, maxFootprint);
+}
+
 template <typename T>
 void Film::SplatBand(T* sums, const Batch& batch, int band) const {
   const uint32_t begin = bandStart_[band], end = bandStart_[band + 1];
@@ -135,45 +174,39 @@ void Film::SplatBand(T* sums, const Batch& batch, int band) const {
   // The rows this band owns, in full-image coordinates.
   const int bandY0 = crop_.y0 + band * bandHeight_;
   const int bandY1 = std::min(bandY0 + bandHeight_, crop_.y1) - 1;
-  // Separable weights: one row and one column of 1D filter values per sample. A footprint spans
-  // at most 2r + 1 pixels, plus one at each end where float rounding moves a ceil/floor.
-  const size_t maxFootprint = static_cast<size_t>(2 * std::ceil(radius_) + 4);
-  const size_t stride = 2 * maxFootprint;
-  const size_t count = end - begin;
-  // The gaussian's exp is worth one SIMD pass over the band; other filters are a few flops.
-  const bool batched = filter_.type == FilterType::kGaussian;
-  // First every sample's row and column offsets, then all their weights in one (SIMD) call,
-  // then the sums: the filter costs a few instructions per weight, not a call.
-  thread_local std::vector<float> offsets, weights;
   thread_local std::vector<SplatSpan> spans;
-  offsets.resize(count * stride);
-  weights.resize(count * stride);
-  spans.resize(count);
+  spans.resize(end - begin);
   for (uint32_t k = begin; k < end; ++k) {
     const uint32_t i = order_[k];
-    const float px = batch.x[i], py = batch.y[i];
     Footprint fp = footprints_[i];
     fp.y0 = std::max(fp.y0, bandY0);
     fp.y1 = std::min(fp.y1, bandY1);
-    spans[k - begin] = {static_cast<size_t>(fp.y0 - crop_.y0) * static_cast<size_t>(Width()) +
-                            static_cast<size_t>(fp.x0 - crop_.x0),
-                        static_cast<uint32_t>(fp.x1 - fp.x0 + 1), static_cast<uint32_t>(fp.y1 - fp.y0 + 1),
-                        batch.r[i], batch.g[i], batch.b[i]};
-    float* o = offsets.data() + (k - begin) * stride;
-    if (batched) std::fill(o, o + stride, 0.0f);  // unused slots: a valid weight nobody reads
-    for (int ix = fp.x0; ix <= fp.x1; ++ix) o[ix - fp.x0] = (ix + 0.5f) - px;
-    for (int iy = fp.y0; iy <= fp.y1; ++iy) o[maxFootprint + size_t(iy - fp.y0)] = (iy + 0.5f) - py;
-    if (!batched) {
-      // Cheap filters (box, tent, Mitchell): only the slots the footprint uses.
-      float* w = weights.data() + (k - begin) * stride;
-      for (int ix = 0; ix <= fp.x1 - fp.x0; ++ix) w[ix] = evalFilter_(o[ix]);
-      for (int iy = 0; iy <= fp.y1 - fp.y0; ++iy) w[maxFootprint + size_t(iy)] = evalFilter_(o[maxFootprint + size_t(iy)]);
-    }
+    spans[k - begin] = MakeSpan(fp, batch, i);
   }
-  if (batched) evalFilter_.Row(offsets.data(), count * stride, weights.data());
-  // The sums, in band order (a pixel's additions in batch order); in double mode the product
-  // of two float weights is exact.
-  AccumulateSplats(sums, static_cast<size_t>(Width()), spans.data(), count, weights.data(), stride, maxFootprint);
+  SplatSpans(sums, spans.data(), spans.size());
+}
+
+template <typename T>
+size_t Film::SplatInOrder(T* sums, const Batch& batch, size_t n) {
+  // Whole footprints in batch order: what every band does with its rows, done at once.
+  constexpr size_t kChunk = 1024;
+  thread_local std::vector<SplatSpan> spans;
+  spans.resize(kChunk);
+  size_t rejected = 0;
+  for (size_t start = 0; start < n; start += kChunk) {
+    const size_t end = std::min(n, start + kChunk);
+    size_t count = 0;
+    for (size_t i = start; i < end; ++i) {
+      if (!ValidSample(batch, i)) {
+        ++rejected;
+        continue;
+      }
+      const Footprint fp = FootprintOf(batch.x[i], batch.y[i]);
+      if (fp.x0 <= fp.x1 && fp.y0 <= fp.y1) spans[count++] = MakeSpan(fp, batch, i);
+    }
+    SplatSpans(sums, spans.data(), count);
+  }
+  return rejected;
 }
 
 template <typename T>
@@ -196,6 +229,17 @@ size_t Film::SplatBatch(const float* x, const float* y, const float* r, const fl
   for (size_t start = 0; start < n; start += kMaxChunk) {
     const size_t count = std::min(kMaxChunk, n - start);
     const Batch batch{x + start, y + start, r + start, g + start, b + start};
+    // One thread, or too few samples for tasks: no bands (the same sums, bitwise).
+    const bool inOrder =
+        schedule_ == BandSchedule::kInOrder ||
+        (schedule_ == BandSchedule::kParallel &&
+         (count < kSerialBelow ||
+          tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) == 1));
+    if (inOrder) {
+      rejected += precision_ == FilmPrecision::kDouble ? SplatInOrder(sumsDouble_.data(), batch, count)
+                                                      : SplatInOrder(sumsFloat_.data(), batch, count);
+      continue;
+    }
     rejected += BucketByBand(batch, count);
     if (precision_ == FilmPrecision::kDouble) SplatAllBands(sumsDouble_.data(), batch);
     else SplatAllBands(sumsFloat_.data(), batch);

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/film_splat_simd.h"
 #include "core/filter.h"
 #include "core/image.h"
 #include "core/vec.h"
@@ -38,7 +39,9 @@ struct CropWindow {
 
 /// How the bands are run. Only tests need anything but kParallel: the sums are the same bitwise
 /// for all three, which is what the tests check.
-enum class BandSchedule : uint8_t { kParallel, kSerialForward, kSerialReverse };
+/// kParallel splats in batch order on the calling thread when only one thread may run (no
+/// bands needed: the order per pixel is the same); kInOrder always does.
+enum class BandSchedule : uint8_t { kParallel, kSerialForward, kSerialReverse, kInOrder };
 
 /// The raw sums of one pixel: sum of w * L per channel and sum of w.
 struct PixelSums {
@@ -105,7 +108,17 @@ class Film {
     int x0, x1, y0, y1;
   };
   Footprint FootprintOf(float px, float py) const;
+  // A finite position and finite, non-negative radiance.
+  static bool ValidSample(const Batch& batch, size_t i);
+  // Sample i's span over footprint fp (clipped by the caller).
+  SplatSpan MakeSpan(const Footprint& fp, const Batch& batch, size_t i) const;
   size_t BucketByBand(const Batch& batch, size_t n);  // returns the rejected count
+  template <typename T>
+  size_t SplatInOrder(T* sums, const Batch& batch, size_t n);  // returns the rejected count
+  // Adds spans (in order) to the sums: the fused SIMD gaussian, or the filter's scalar weights.
+  template <typename T>
+  void SplatSpans(T* sums, const SplatSpan* spans, size_t count) const;
+  size_t MaxFootprint() const;
   template <typename T>
   void SplatBand(T* sums, const Batch& batch, int band) const;
   template <typename T>

@@ -28,6 +28,9 @@ class FilterEvaluator {
   float operator()(float x) const;
   /// out[i] = (*this)(x[i]) for i in [0, n), bit for bit, in one SIMD call for the gaussian.
   void Row(const float* x, size_t n, float* out) const;
+  /// The gaussian's constants: weight = max(0, exp(alpha x^2) - offset) for |x| <= radius.
+  float GaussAlpha() const { return gaussAlpha_; }
+  float GaussOffset() const { return gaussOffset_; }
 
  private:
   FilterDesc filter_;

@@ -25,10 +25,11 @@ HWY_INLINE V Interpolate(V a, V b, V c, V b0, V b1, V b2) {
   return hn::Add(hn::Add(hn::Mul(a, b0), hn::Mul(b, b1)), hn::Mul(c, b2));
 }
 
-void LightLanesImpl(const LightLaneBuffers& b, size_t n, float emitterPickPdf, const RayQueue& q, size_t base,
-                    ShadowQueue* s) {
+void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& lights, float emitterPickPdf,
+                    const RayQueue& q, size_t base, ShadowQueue* s) {
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;
+  const hn::RebindToSigned<decltype(d)> di;
   using V = hn::Vec<decltype(d)>;
   const size_t N = hn::Lanes(d);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), pick = hn::Set(d, emitterPickPdf);
@@ -38,8 +39,11 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, float emitterPickPdf, c
     const auto isPoint = hn::RebindMask(d, hn::TestBit(flags, hn::Set(du, kLightPoint)));
     const auto hasNormals = hn::RebindMask(d, hn::TestBit(flags, hn::Set(du, kLightNormals)));
     const auto active = hn::RebindMask(d, hn::TestBit(flags, hn::Set(du, kLightActive)));
+    // The lane's record (vertices, normals) and its emitter's values, gathered.
+    const auto record = hn::Mul(hn::BitCast(di, hn::Load(du, b.record + j)), hn::Set(di, int32_t(LightTable::kRecordFloats)));
+    const auto emitter = hn::BitCast(di, hn::Load(du, b.emitter + j));
     V p[9], nn[9];
-    for (int k = 0; k < 9; ++k) p[k] = hn::Load(d, b.p[k] + j);
+    for (int k = 0; k < 9; ++k) p[k] = hn::GatherIndex(d, lights.records.data() + k, record);
     // The point: uniform barycentrics on the triangle, or the point light itself.
     V b0, b1;
     SquareToUniformTriangle(d, hn::Load(d, b.u1 + j), hn::Load(d, b.u2 + j), b0, b1);
@@ -53,10 +57,12 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, float emitterPickPdf, c
     V nx = hn::Sub(hn::Mul(e1y, e2z), hn::Mul(e1z, e2y));
     V ny = hn::Sub(hn::Mul(e1z, e2x), hn::Mul(e1x, e2z));
     V nz = hn::Sub(hn::Mul(e1x, e2y), hn::Mul(e1y, e2x));
-    for (int k = 0; k < 9; ++k) nn[k] = hn::Load(d, b.n[k] + j);
-    nx = hn::IfThenElse(hasNormals, Interpolate(nn[0], nn[3], nn[6], b0, b1, b2), nx);
-    ny = hn::IfThenElse(hasNormals, Interpolate(nn[1], nn[4], nn[7], b0, b1, b2), ny);
-    nz = hn::IfThenElse(hasNormals, Interpolate(nn[2], nn[5], nn[8], b0, b1, b2), nz);
+    if (!hn::AllFalse(d, hasNormals)) {  // no gathers for lights without vertex normals
+      for (int k = 0; k < 9; ++k) nn[k] = hn::GatherIndex(d, lights.records.data() + 9 + k, record);
+      nx = hn::IfThenElse(hasNormals, Interpolate(nn[0], nn[3], nn[6], b0, b1, b2), nx);
+      ny = hn::IfThenElse(hasNormals, Interpolate(nn[1], nn[4], nn[7], b0, b1, b2), ny);
+      nz = hn::IfThenElse(hasNormals, Interpolate(nn[2], nn[5], nn[8], b0, b1, b2), nz);
+    }
     const V len = hn::Sqrt(Dot3<decltype(d)>(nx, ny, nz, nx, ny, nz));
     const auto lenOk = hn::Gt(len, zero);
     const V invLen = hn::Div(one, len);
@@ -73,15 +79,16 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, float emitterPickPdf, c
     const V cosLight = hn::IfThenElseZero(distOk, hn::Div(hn::Neg(Dot3<decltype(d)>(nx, ny, nz, vx, vy, vz)), dist));
     const auto facing = hn::Gt(cosLight, zero);
     const V pdfArea = hn::IfThenElseZero(
-        facing, hn::Div(hn::Mul(hn::Mul(pick, dist), dist), hn::Mul(hn::Load(d, b.area + j), cosLight)));
+        facing, hn::Div(hn::Mul(hn::Mul(pick, dist), dist), hn::Mul(hn::GatherIndex(d, lights.area.data(), emitter), cosLight)));
     const auto pdfOk = hn::And(hn::Gt(pdfArea, zero), hn::Lt(hn::Abs(pdfArea), hn::Set(d, HUGE_VALF)));
     const V scaleArea = hn::IfThenElseZero(pdfOk, hn::Div(one, pdfArea));
     // Point lights: intensity / (dist^2 pick pdf); the buffer holds the intensity.
     const V scalePoint = hn::Div(one, hn::Mul(hn::Mul(dist, dist), pick));
     const V scale = hn::IfThenElse(isPoint, scalePoint, scaleArea);
     const V pdf = hn::IfThenElseZero(hn::Not(isPoint), pdfArea);
-    const V cr = hn::Mul(hn::Load(d, b.le[0] + j), scale), cg = hn::Mul(hn::Load(d, b.le[1] + j), scale),
-            cb = hn::Mul(hn::Load(d, b.le[2] + j), scale);
+    const V cr = hn::Mul(hn::GatherIndex(d, lights.le[0].data(), emitter), scale),
+            cg = hn::Mul(hn::GatherIndex(d, lights.le[1].data(), emitter), scale),
+            cb = hn::Mul(hn::GatherIndex(d, lights.le[2].data(), emitter), scale);
     const V inf = hn::Set(d, HUGE_VALF);
     const auto finite = hn::And(hn::And(hn::Lt(hn::Abs(cr), inf), hn::Lt(hn::Abs(cg), inf)), hn::Lt(hn::Abs(cb), inf));
     const auto black = hn::And(hn::And(hn::Eq(cr, zero), hn::Eq(cg, zero)), hn::Eq(cb, zero));
@@ -119,9 +126,9 @@ HWY_AFTER_NAMESPACE();
 namespace wf {
 HWY_EXPORT(LightLanesImpl);
 
-void LightLanes(const LightLaneBuffers& b, size_t n, float emitterPickPdf, const RayQueue& q, size_t base,
-                ShadowQueue* s) {
-  HWY_DYNAMIC_DISPATCH(LightLanesImpl)(b, n, emitterPickPdf, q, base, s);
+void LightLanes(const LightLaneBuffers& b, size_t n, const LightTable& lights, float emitterPickPdf,
+                const RayQueue& q, size_t base, ShadowQueue* s) {
+  HWY_DYNAMIC_DISPATCH(LightLanesImpl)(b, n, lights, emitterPickPdf, q, base, s);
 }
 }  // namespace wf
 #endif  // HWY_ONCE

@@ -27,49 +27,36 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
       group[i - b] = LightGroup(q.depth[i]);
     }
     Uniform4Batch(seed, pixel, sample, group, e - b, u0, lb.u1, lb.u2, nullptr);
-    // Per entry, which light (or none). Three passes rather than one: each is a short loop of
-    // independent table lookups whose cache misses overlap, where one long loop body let only
-    // a couple of entries' misses be in flight.
-    uint32_t emitter[kLightChunk], triangle[kLightChunk];
+    // Per entry, which light (or none), then which of its records (an area light's triangle,
+    // u1 reused for the point on it): two short loops of independent lookups whose cache
+    // misses overlap. The lanes gather the records.
+    const LightTable& lights = t.lights;
     for (size_t i = b; i < e; ++i) {
       const size_t j = i - b;
       const uint32_t g = q.geomId[i];
       lb.flags[j] = 0;
+      lb.emitter[j] = 0;
       if (g == RayTracer::kInvalidId || nEmitters == 0 || !BouncesLeft(mode, q.depth[i]) ||
           IsDeltaBsdf(t.bsdfs[size_t(t.meshes[g].bsdf)].type))
         continue;
-      emitter[j] = uint32_t(std::min(size_t(u0[j] * float(nEmitters)), nEmitters - 1));
-      lb.flags[j] = kLightActive | (t.emitters[emitter[j]].type == EmitterType::kPoint ? kLightPoint : 0u);
+      const uint32_t em = uint32_t(std::min(size_t(u0[j] * float(nEmitters)), nEmitters - 1));
+      lb.emitter[j] = em;
+      lb.flags[j] = kLightActive | lights.flags[em];
     }
-    // Which triangle of an area light (u1 is reused for the point on it).
-    for (size_t j = 0; j < e - b; ++j)
-      if ((lb.flags[j] & (kLightActive | kLightPoint)) == kLightActive)
-        triangle[j] = uint32_t(t.emitters[emitter[j]].triangles->SampleReuse(lb.u1[j]));
-    // The light's position or triangle vertices and its emission, for the SIMD pass.
     for (size_t j = 0; j < e - b; ++j) {
-      if (!(lb.flags[j] & kLightActive)) continue;
-      const EmitterView& em = t.emitters[emitter[j]];
-      if (lb.flags[j] & kLightPoint) {
-        for (int c = 0; c < 3; ++c) {
-          lb.p[c][j] = em.position[c];
-          lb.le[c][j] = em.intensity[c];
-        }
-        continue;
-      }
-      const MeshView& m = t.meshes[size_t(em.mesh)];
-      const uint32_t* idx = m.indices + 3 * triangle[j];
-      if (m.normals) lb.flags[j] |= kLightNormals;
-      for (int v = 0; v < 3; ++v)
-        for (int c = 0; c < 3; ++c) {
-          lb.p[3 * v + c][j] = m.positions[idx[v]][c];
-          lb.n[3 * v + c][j] = m.normals ? m.normals[idx[v]][c] : 0.0f;
-        }
-      for (int c = 0; c < 3; ++c) lb.le[c][j] = em.radiance[c];
-      lb.area[j] = em.area;
+      const uint32_t em = lb.emitter[j];
+      lb.record[j] = lights.first[em];
+      if ((lb.flags[j] & (kLightActive | kLightPoint)) == kLightActive)
+        lb.record[j] += uint32_t(t.emitters[em].triangles->SampleReuse(lb.u1[j]));
     }
     // Whole vectors: padding lanes sample nothing.
-    for (size_t j = e - b; j < RoundUpToLanes(e - b); ++j) lb.flags[j] = 0;
-    LightLanes(lb, e - b, t.emitterPickPdf, q, b, s);
+    for (size_t j = e - b; j < RoundUpToLanes(e - b); ++j) {
+      lb.flags[j] = 0;
+      lb.emitter[j] = 0;
+      lb.record[j] = 0;
+      lb.u1[j] = lb.u2[j] = 0.0f;
+    }
+    LightLanes(lb, e - b, lights, t.emitterPickPdf, q, b, s);
   });
   s->size = q.size;
 }

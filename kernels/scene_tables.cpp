@@ -1,6 +1,52 @@
 #include "kernels/scene_tables.h"
 
+#include "kernels/light_lanes.h"
+
 namespace wf {
+
+namespace {
+
+LightTable MakeLightTable(const SceneTables& t) {
+  LightTable lt;
+  auto record = [&lt]() { return lt.records.insert(lt.records.end(), LightTable::kRecordFloats, 0.0f); };
+  for (const EmitterView& em : t.emitters) {
+    lt.first.push_back(uint32_t(lt.records.size() / LightTable::kRecordFloats));
+    uint32_t flags = 0;
+    if (em.type == EmitterType::kPoint) {
+      flags = kLightPoint;
+      auto r = record();
+      for (int c = 0; c < 3; ++c) r[c] = em.position[c];
+      for (int c = 0; c < 3; ++c) lt.le[c].push_back(em.intensity[c]);
+    } else {
+      const MeshView& m = t.meshes[size_t(em.mesh)];
+      if (m.normals) flags = kLightNormals;
+      for (uint32_t tri = 0; tri < m.triangleCount; ++tri) {
+        auto r = record();
+        for (int v = 0; v < 3; ++v) {
+          const uint32_t idx = m.indices[3 * tri + uint32_t(v)];
+          for (int c = 0; c < 3; ++c) {
+            r[3 * v + c] = m.positions[idx][c];
+            if (m.normals) r[9 + 3 * v + c] = m.normals[idx][c];
+          }
+        }
+      }
+      for (int c = 0; c < 3; ++c) lt.le[c].push_back(em.radiance[c]);
+    }
+    lt.flags.push_back(flags);
+    lt.area.push_back(em.area);
+  }
+  // Lanes that sample nothing still gather record 0 and emitter 0.
+  if (lt.records.empty()) record();
+  if (lt.first.empty()) {
+    lt.first.push_back(0);
+    lt.flags.push_back(0);
+    for (auto& c : lt.le) c.push_back(0.0f);
+    lt.area.push_back(0.0f);
+  }
+  return lt;
+}
+
+}  // namespace
 
 SceneTables MakeSceneTables(const SceneDesc& scene) {
   SceneTables t;
@@ -32,6 +78,7 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
     t.emitters.push_back(v);
   }
   t.emitterPickPdf = t.emitters.empty() ? 0.0f : 1.0f / float(t.emitters.size());
+  t.lights = MakeLightTable(t);
   return t;
 }
 

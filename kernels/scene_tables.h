@@ -31,6 +31,20 @@ struct EmitterView {
   Color3 intensity;                       ///< point: power / (4 pi), W/sr
 };
 
+/// What light sampling gathers on SIMD lanes, laid out for gathers: one record per emissive
+/// triangle (and one per point light), and a few values per emitter. Built once per render;
+/// the scalar pass of light sampling only picks a record per entry, the lanes fetch it.
+struct LightTable {
+  /// Floats per record: the vertices p0, p1, p2 (x, y, z each), then the vertex normals n0, n1,
+  /// n2 (zeros when the mesh has none); a point light's record holds its position as p0.
+  static constexpr size_t kRecordFloats = 18;
+  std::vector<float> records;    ///< kRecordFloats per record; at least one (zeros)
+  std::vector<uint32_t> first;   ///< per emitter: its first record
+  std::vector<uint32_t> flags;   ///< per emitter: kLightPoint / kLightNormals bits (light_lanes.h)
+  std::vector<float> le[3];      ///< per emitter: area radiance or point intensity
+  std::vector<float> area;       ///< per emitter: area lights' total area
+};
+
 /// Everything kernels read about the scene.
 struct SceneTables {
   std::vector<MeshView> meshes;
@@ -40,6 +54,7 @@ struct SceneTables {
   std::vector<uint8_t> meshBsdfType;
   /// Lights are picked uniformly (Nori): probability 1 / emitters.size().
   float emitterPickPdf = 0;
+  LightTable lights;
   /// > 0: rays leave surfaces offset by this fixed distance along the normal instead of by the
   /// hit point's error bound (an accuracy-versus-time knob, `render --fixed-offset`).
   float fixedRayOffset = 0;

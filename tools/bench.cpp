@@ -13,6 +13,8 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <malloc.h>
+
 #include <filesystem>
 #include <map>
 #include <string>
@@ -271,6 +273,12 @@ int main(int argc, char** argv) {
       if (std::filesystem::exists(p)) scenes.push_back(p);
     }
   }
+  // Freed blocks stay in the heap instead of going back to the kernel (glibc returns blocks
+  // above 128 KB with munmap): a frame then reuses the previous frame's queue and slot
+  // buffers as a frame loop would, and pays for its work, not for ~2000 first-touch page
+  // faults (several ms per 1-spp frame on this VM).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   // Per-core figures: the bench itself never runs Embree on more than one thread.
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
   try {
