@@ -25,6 +25,9 @@ constexpr size_t kSerialBelow = 256;
 // A larger radius would make a band taller than any sensible image and each splat huge.
 constexpr float kMaxRadius = 64.0f;
 
+// Floats readable past the last weight (AccumulateSplats loads whole vectors of columns).
+constexpr size_t kWeightPadding = 64;
+
 constexpr int32_t kSkipped = -1;   // out of reach of every stored pixel: no contribution
 constexpr int32_t kRejected = -2;  // invalid sample: counted
 
@@ -156,7 +159,7 @@ void Film::SplatSpans(T* sums, const SplatSpan* spans, size_t count) const {
   // Cheap filters (box, tent, Mitchell): a few flops per used slot, then the SIMD sums.
   const size_t stride = 2 * maxFootprint;
   thread_local std::vector<float> weights;
-  weights.resize(count * stride);
+  weights.resize(count * stride + kWeightPadding);  // the SIMD sums read past a footprint
   for (size_t k = 0; k < count; ++k) {
     const SplatSpan& sp = spans[k];
     float* w = weights.data() + k * stride;

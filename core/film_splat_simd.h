@@ -24,7 +24,7 @@ struct SplatSpan {
 /// For every span s (in order): each pixel (x0 + x, y0 + y), x < nx, y < ny, at firstPixel + y *
 /// width + x gets sums += (wx * wy) * (r, g, b, 1), with wx = weights[s * stride + x] and wy =
 /// weights[s * stride + yOffset + y]. The product wx * wy is formed in T: exact for double,
-/// rounded once for float.
+/// rounded once for float. weights must be readable 16 floats past the last span's columns.
 void AccumulateSplats(double* sums, size_t width, const SplatSpan* spans, size_t count, const float* weights,
                       size_t stride, size_t yOffset);
 void AccumulateSplats(float* sums, size_t width, const SplatSpan* spans, size_t count, const float* weights,

@@ -255,6 +255,58 @@ TEST(FilmTest, ParallelSplattingIsBitwiseDeterministic) {
   }
 }
 
+// The film's SIMD paths (one pixel or several per vector, masked tails, fused gaussian, bands
+// or batch order) against the plain formula, bit for bit: every pixel whose centre is within
+// the radius gets sum += (wx * wy) * L in the film's precision, samples in batch order.
+TEST(FilmTest, SumsEqualANaiveScalarFilmBitwise) {
+  const int width = 37, height = 29;
+  const Samples s = RandomSamples(20000, width, height, 9);
+  const CropWindow crop{3, 2, 31, 27};
+  auto naive = [&](const FilterDesc& f, auto zero) {
+    using T = decltype(zero);
+    std::vector<T> sums(4 * size_t(crop.Width()) * crop.Height(), T(0));
+    const float r = FilterRadius(f);
+    for (size_t i = 0; i < s.Size(); ++i)
+      for (int y = crop.y0; y < crop.y1; ++y)
+        for (int x = crop.x0; x < crop.x1; ++x) {
+          const float dx = (x + 0.5f) - s.x[i], dy = (y + 0.5f) - s.y[i];
+          if (!(std::fabs(dx) <= r && std::fabs(dy) <= r)) continue;
+          const T w = T(EvalFilter(f, dx)) * T(EvalFilter(f, dy));
+          T* cell = &sums[4 * (size_t(y - crop.y0) * crop.Width() + size_t(x - crop.x0))];
+          cell[0] += w * T(s.r[i]);
+          cell[1] += w * T(s.g[i]);
+          cell[2] += w * T(s.b[i]);
+          cell[3] += w;
+        }
+    return sums;
+  };
+  for (FilterType type : {FilterType::kGaussian, FilterType::kMitchell, FilterType::kTent, FilterType::kBox})
+    for (float radius : {0.5f, 1.5f, 2.0f, 3.7f}) {
+      const FilterDesc f = MakeFilter(type, radius);
+      const std::vector<double> d = naive(f, 0.0);
+      const std::vector<float> fl = naive(f, 0.0f);
+      for (BandSchedule schedule : {BandSchedule::kInOrder, BandSchedule::kSerialForward})
+        for (FilmPrecision p : {FilmPrecision::kDouble, FilmPrecision::kFloat}) {
+          Film film(width, height, crop, f, p);
+          film.SetBandSchedule(schedule);
+          film.SplatBatch(s.x.data(), s.y.data(), s.r.data(), s.g.data(), s.b.data(), s.Size());
+          size_t mismatches = 0;
+          for (int y = 0; y < crop.Height(); ++y)
+            for (int x = 0; x < crop.Width(); ++x) {
+              const PixelSums got = film.SumsAt(x, y);
+              const size_t k = 4 * (size_t(y) * crop.Width() + size_t(x));
+              const double want[4] = {p == FilmPrecision::kDouble ? d[k] : double(fl[k]),
+                                      p == FilmPrecision::kDouble ? d[k + 1] : double(fl[k + 1]),
+                                      p == FilmPrecision::kDouble ? d[k + 2] : double(fl[k + 2]),
+                                      p == FilmPrecision::kDouble ? d[k + 3] : double(fl[k + 3])};
+              mismatches += got.r != want[0] || got.g != want[1] || got.b != want[2] || got.w != want[3];
+            }
+          EXPECT_EQ(mismatches, 0u) << "filter " << int(type) << " radius " << radius << " schedule "
+                                    << int(schedule) << " precision " << int(p);
+        }
+    }
+}
+
 TEST(FilmTest, FloatAndDoublePrecisionAgree) {
   const Samples s = RandomSamples(100000, 64, 48, 5);
   const FilterDesc f = MakeFilter(FilterType::kGaussian, 2.0f);
