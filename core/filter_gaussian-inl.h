@@ -12,6 +12,8 @@
 #include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
 
+#include "core/simd_math-inl.h"
+
 HWY_BEFORE_NAMESPACE();
 namespace wf {
 namespace HWY_NAMESPACE {
@@ -22,7 +24,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <class D, class V = hn::Vec<D>>
 HWY_INLINE V GaussianWeightLanes(D d, float alpha, float offset, float radius, V x) {
   const V a = hn::Set(d, alpha);
-  const V w = hn::Max(hn::Zero(d), hn::Sub(hn::Exp(d, hn::Mul(hn::Mul(a, x), x)), hn::Set(d, offset)));
+  const V w = hn::Max(hn::Zero(d), hn::Sub(MathExp(d, hn::Mul(hn::Mul(a, x), x)), hn::Set(d, offset)));
   return hn::IfThenElseZero(hn::Le(hn::Abs(x), hn::Set(d, radius)), w);
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "core/filter_gaussian-inl.h"
 #include "core/filter_simd.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -20,11 +21,8 @@ void GaussianWeightsImpl(float alpha, float offset, float radius, const float* x
   const size_t N = hn::Lanes(d);
   HWY_ALIGN float in[HWY_MAX_BYTES / sizeof(float)];
   HWY_ALIGN float res[HWY_MAX_BYTES / sizeof(float)];
-  const auto a = hn::Set(d, alpha), off = hn::Set(d, offset), r = hn::Set(d, radius), zero = hn::Zero(d);
-  auto weights = [&](hn::Vec<decltype(d)> v) {
-    const auto w = hn::Max(zero, hn::Sub(hn::Exp(d, hn::Mul(hn::Mul(a, v), v)), off));
-    return hn::IfThenElseZero(hn::Le(hn::Abs(v), r), w);  // |x| <= r also rejects NaN offsets
-  };
+  // The formula the film's fused splat evaluates too (core/filter_gaussian-inl.h).
+  auto weights = [&](hn::Vec<decltype(d)> v) { return GaussianWeightLanes(d, alpha, offset, radius, v); };
   size_t i = 0;
   for (; i + N <= n; i += N) hn::StoreU(weights(hn::LoadU(d, x + i)), d, out + i);
   if (i < n) {

@@ -21,6 +21,8 @@
 #include <hwy/highway.h>
 #include <hwy/contrib/math/math-inl.h>
 
+#include "core/simd_math-inl.h"
+
 HWY_BEFORE_NAMESPACE();
 namespace wf {
 namespace HWY_NAMESPACE {
@@ -51,7 +53,7 @@ HWY_INLINE V LogOneMinus(D d, V u) {
   const V y = hn::Sub(one, u);
   const auto rounded = hn::Eq(y, one);  // u below half an ulp of 1: log(1 - u) = -u
   const V denom = hn::IfThenElse(rounded, one, hn::Sub(one, y));
-  const V scaled = hn::Mul(hn::Log(d, y), hn::Div(u, denom));
+  const V scaled = hn::Mul(MathLog(d, y), hn::Div(u, denom));
   return hn::IfThenElse(rounded, hn::Neg(u), scaled);
 }
 
@@ -59,8 +61,7 @@ HWY_INLINE V LogOneMinus(D d, V u) {
 template <class D, class V = hn::Vec<D>>
 HWY_INLINE void CosSinTwoPi(D d, V u, V& c, V& s) {
   const V phi = hn::Mul(u, hn::Set(d, 6.28318530717958647692f));
-  c = hn::Cos(d, phi);
-  s = hn::Sin(d, phi);
+  MathSinCos(d, phi, s, c);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -228,7 +229,7 @@ HWY_INLINE V SquareToBeckmannPdf(D d, V x, V y, V z, V alpha) {
   const V exponent = hn::Neg(hn::Div(sin2, hn::IfThenElse(valid, z2a2, one)));
   const V denom = hn::Mul(hn::Mul(hn::Set(d, 3.14159265358979323846f), a2),
                           hn::Mul(safeZ, hn::Mul(safeZ, safeZ)));
-  return hn::IfThenElseZero(valid, hn::Div(hn::Exp(d, exponent), denom));
+  return hn::IfThenElseZero(valid, hn::Div(MathExp(d, exponent), denom));
 }
 
 }  // namespace HWY_NAMESPACE

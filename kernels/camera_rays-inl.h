@@ -10,6 +10,7 @@
 
 #include "hwy/contrib/math/math-inl.h"
 #include "hwy/highway.h"
+#include "core/simd_math-inl.h"
 #include "scene/camera.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -38,8 +39,10 @@ HWY_INLINE void CameraRayLanes(D d, const CameraModel& cam, V filmX, V filmY, V 
     // that the pinhole ray reaches.
     const V r = hn::Mul(hn::Set(d, cam.apertureRadius), hn::Sqrt(lensU));
     const V phi = hn::Mul(lensV, hn::Set(d, 2.0f * 3.14159265358979323846f));
-    lx = hn::Mul(r, hn::Cos(d, phi));
-    ly = hn::Mul(r, hn::Sin(d, phi));
+    V sinPhi, cosPhi;
+    MathSinCos(d, phi, sinPhi, cosPhi);
+    lx = hn::Mul(r, cosPhi);
+    ly = hn::Mul(r, sinPhi);
     const V ft = hn::Div(hn::Set(d, cam.focalDistance), cz);
     const V fx = hn::Sub(hn::Mul(cx, ft), lx), fy = hn::Sub(hn::Mul(cy, ft), ly);
     const V fz = hn::Set(d, cam.focalDistance);

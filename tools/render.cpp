@@ -20,6 +20,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/simd_math.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
 #include "tools/batch_inputs.h"
@@ -324,6 +325,14 @@ void AddOptions(CLI::App& app, Options& o) {
   app.add_option("--fixed-offset", o.fixedOffset,
                  "offset rays leaving surfaces by this fixed distance instead of the error bound (Nori: 1e-4)")
       ->check(CLI::PositiveNumber);
+  // The process-wide maths mode (core/simd_math.h), set at parse time: before any render starts.
+  app.add_option_function<std::string>(
+         "--math", [](const std::string& v) { wf::SimdMath m = wf::SimdMath::kHighway; wf::ParseSimdMath(v, &m); wf::SetSimdMath(m); },
+         "exp/log/sin/cos in the SIMD kernels: exact (libm), highway (default) or approx (~1e-6 error)")
+      ->check([](const std::string& v) {
+        wf::SimdMath m = wf::SimdMath::kHighway;
+        return wf::ParseSimdMath(v, &m) ? std::string() : fmt::format("expected one of {}, got '{}'", wf::SimdMathChoices(), v);
+      });
   app.add_option("--crop", o.crop, "render only pixels [x0,x1) x [y0,y1) (for merge)")->expected(4);
   app.add_option("--pass", o.pass, "render the i-th of n equal sample ranges, 1-based: i/n (for merge)");
   app.add_option("--time-limit", o.timeLimit, "seconds per scene: stop cleanly when reached, keeping the samples done")
