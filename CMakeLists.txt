@@ -26,6 +26,28 @@ find_package(benchmark REQUIRED)
 # per pixel on the Cornell box; 0 without contraction). Explicit MulAdd still fuses.
 add_compile_options(-ffp-contract=off)
 
+# BSDF types compiled into the kernels. A reduced set exists to measure what the other kernels
+# cost a scene that does not use them (tools/speed_lean.sh); scenes naming a left-out type fail
+# to load. Only left-out types get a definition (WF_WITH_BSDF_<TYPE>=0), so the full build's
+# flags do not change; scene/compiled_bsdfs.h defaults every type to 1.
+set(WF_ALL_BSDF_TYPES diffuse mirror dielectric microfacet roughdielectric)
+set(WF_BSDF_TYPES "${WF_ALL_BSDF_TYPES}" CACHE STRING "BSDF types compiled into the kernels (;-list)")
+if(NOT WF_BSDF_TYPES)
+  message(FATAL_ERROR "WF_BSDF_TYPES is empty (give at least one of: ${WF_ALL_BSDF_TYPES})")
+endif()
+foreach(type IN LISTS WF_BSDF_TYPES)
+  if(NOT type IN_LIST WF_ALL_BSDF_TYPES)
+    message(FATAL_ERROR "WF_BSDF_TYPES: unknown BSDF type '${type}' (known: ${WF_ALL_BSDF_TYPES})")
+  endif()
+endforeach()
+foreach(type IN LISTS WF_ALL_BSDF_TYPES)
+  if(NOT type IN_LIST WF_BSDF_TYPES)
+    string(TOUPPER ${type} TYPE)
+    add_compile_definitions(WF_WITH_BSDF_${TYPE}=0)
+    set(WF_BSDF_REDUCED ON)
+  endif()
+endforeach()
+
 # Warnings for our own code only.
 add_library(project_warnings INTERFACE)
 target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
@@ -40,6 +62,11 @@ add_subdirectory(kernels)
 add_subdirectory(tools)
 
 include(CTest)
+if(BUILD_TESTING AND WF_BSDF_REDUCED)
+  # The statistical tests and test scenes use every BSDF type.
+  message(STATUS "WF_BSDF_TYPES=${WF_BSDF_TYPES} leaves BSDF types out: BUILD_TESTING set OFF (tests need all five)")
+  set(BUILD_TESTING OFF)
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

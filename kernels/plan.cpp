@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "scene/compiled_bsdfs.h"
 
 namespace wf {
 
@@ -68,9 +69,16 @@ void AddPathStages(Plan& p, const SceneFeatures& f) {
   if (lights) p.bounce.push_back({Stage::kSampleLights});
   else p.skipped.push_back(m.nextEvent ? "sample-lights, trace-shadow-rays: no emitters"
                                        : "sample-lights, trace-shadow-rays: the integrator does not sample lights");
+  // A type the build left out has no kernel: the loader rejects scenes naming it, but a mesh
+  // without a <bsdf> is diffuse, and a SceneDesc can be made in code.
+  constexpr BsdfTypeSet compiled = CompiledBsdfTypes();
   for (int t = 0; t < kBsdfTypeCount; ++t) {
-    if (f.hasBsdf[size_t(t)]) p.bounce.push_back({Stage::kBsdf, Coherence::kIncoherent, BsdfType(t)});
-    else p.skipped.push_back(fmt::format("bsdf {}: not in the scene", BsdfTypeName(BsdfType(t))));
+    const BsdfType type = BsdfType(t);
+    if (f.hasBsdf[size_t(t)] && !compiled[size_t(t)]) throw Error(BsdfNotCompiledMessage(type, compiled));
+    if (f.hasBsdf[size_t(t)]) p.bounce.push_back({Stage::kBsdf, Coherence::kIncoherent, type});
+    else if (!compiled[size_t(t)])
+      p.skipped.push_back(fmt::format("bsdf {}: not compiled into this build", BsdfTypeName(type)));
+    else p.skipped.push_back(fmt::format("bsdf {}: not in the scene", BsdfTypeName(type)));
   }
   if (lights) p.bounce.push_back({Stage::kTraceShadowRays, Coherence::kIncoherent});
   p.bounce.push_back({Stage::kContinuePaths});

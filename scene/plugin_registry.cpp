@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "scene/compiled_bsdfs.h"
 #include "scene/xml_values.h"
 
 namespace wf {
@@ -241,6 +242,7 @@ std::vector<std::string> PluginNames(ObjectTag tag) {
 
 BsdfDesc MakeBsdf(XmlObject& obj) {
   BsdfDesc d = Build(obj, kBsdfs);
+  CheckBsdfCompiled(d.type, CompiledBsdfTypes(), obj.where);  // a reduced build (WF_BSDF_TYPES)
   d.where = obj.where;
   return d;
 }

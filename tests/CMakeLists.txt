@@ -50,7 +50,11 @@ add_test(NAME bench_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_
          $<TARGET_FILE:bench> ${PROJECT_DATA_DIR})
 set_tests_properties(bench_cli_test PROPERTIES LABELS image TIMEOUT 120)
 wf_add_test(NAME convergence_run_test SOURCES convergence_run_test.cpp LIBS convergence_run LABEL fast)
+wf_add_test(NAME compiled_bsdfs_test SOURCES compiled_bsdfs_test.cpp LIBS scene LABEL fast)
 wf_add_test(NAME simd_math_test SOURCES simd_math_test.cpp LIBS kernels LABEL fast)
 add_test(NAME render_math_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_math_cli_test.sh
          $<TARGET_FILE:render> $<TARGET_FILE:imgdiff> ${PROJECT_DATA_DIR})
 set_tests_properties(render_math_cli_test PROPERTIES LABELS image TIMEOUT 60)
+add_test(NAME speed_lean_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_lean_cli_test.sh
+         ${CMAKE_SOURCE_DIR}/tools/speed_lean.sh)
+set_tests_properties(speed_lean_cli_test PROPERTIES LABELS fast TIMEOUT 20)
