@@ -17,6 +17,7 @@
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
+#include <ImfThreading.h>
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
@@ -105,6 +106,8 @@ Image ReadExr(const std::string& path) {
 }
 
 }  // namespace
+
+void SetImageWriteThreads(int threads) { Imf::setGlobalThreadCount(threads > 1 ? threads : 0); }
 
 void WriteExr(const std::string& path, const Image& image,
               const std::map<std::string, std::string>& headerAttributes, const std::vector<float>* weights) {

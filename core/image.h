@@ -61,6 +61,11 @@ class Image {
 /// and the reason (missing, corrupt, unsupported).
 Image ReadImage(const std::string& path);
 
+/// Threads WriteExr may compress with (OpenEXR's pool; 0 or 1: on the calling thread). The
+/// renderer gives it its own thread count: the file is the same, its zlib blocks compress in
+/// parallel, and the time after the last sample no longer grows serial as threads are added.
+void SetImageWriteThreads(int threads);
+
 /// Writes a 32-bit float RGB EXR (ZIP compression) with each entry of `headerAttributes` as a
 /// string attribute of the header (e.g. sample counts of a partial render). Atomic: an existing
 /// file at `path` is replaced only by a completely written one. Throws wf::Error on failure,

@@ -11,11 +11,14 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/error.h"
@@ -33,6 +36,9 @@ namespace {
 
 // Set by SIGINT: the render stops after the wavefront in flight and writes what it has.
 volatile std::sig_atomic_t gInterrupted = 0;
+// Threads the outputs are written with (EXR compression, the PNG beside it): --threads, or
+// all cores.
+int gWriteThreads = 1;
 void OnInterrupt(int) { gInterrupted = 1; }
 
 // Exit statuses: a script can tell a failed scene from a wrong command line.
@@ -280,8 +286,20 @@ void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgre
         {"wf.samples", fmt::format("{} {}", r.sampleBegin, r.sampleEnd)},
         {"wf.samplesDone", std::to_string(r.samples)}};  // fewer than planned when stopped early
     const bool partial = !o.crop.empty() || !o.pass.empty();
-    wf::WriteExr(item.exr, r.image, header, partial ? &r.weights : nullptr);
-    wf::WritePng(fs::path(item.exr).replace_extension(".png").string(), r.image);
+    // The preview beside the EXR, on its own thread when there are several (both are atomic,
+    // and both are finished, or the error reported, before the scene counts as done).
+    const std::string png = fs::path(item.exr).replace_extension(".png").string();
+    std::future<void> preview;
+    if (gWriteThreads > 1) preview = std::async(std::launch::async, [&] { wf::WritePng(png, r.image); });
+    std::exception_ptr failure;
+    try {
+      wf::WriteExr(item.exr, r.image, header, partial ? &r.weights : nullptr);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    if (preview.valid()) preview.get();  // rethrows the preview's error
+    else wf::WritePng(png, r.image);
+    if (failure) std::rethrow_exception(failure);
   } catch (const std::exception& e) {
     return Fail(item, fmt::format("{}: {}", item.entry.scene, e.what()));
   }
@@ -416,6 +434,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(o.threads));
+  gWriteThreads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  wf::SetImageWriteThreads(gWriteThreads);
   std::vector<BatchItem> items;
   try {
     if (!o.outputDir.empty()) fs::create_directories(o.outputDir);  // a report may go in it
