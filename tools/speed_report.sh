@@ -7,6 +7,9 @@
 #   stream     paths/s against the stream size (paths per thread in flight) and queue memory
 #   triangles  paths/s against triangle count (a tessellated sphere in the box, 32 .. 1M triangles)
 #   knobs      the accuracy-versus-time knobs: time and relMSE against a reference on cbox, veach, table
+#   math       the exact / highway / approx exp-log-sin-cos knob on the same scenes (tools/speed_math.sh)
+#   lean       a diffuse-only scene in this build and in one without the other BSDF kernels
+#              (tools/speed_lean.sh; builds the second configuration once, a few minutes)
 # Usage: tools/speed_report.sh [BUILD_DIR] [SECTION...]   (default: build, all sections)
 # Environment: NORI (../shared/nori), WORK (references and temporaries, /tmp/speed-report),
 #   REF_SPP (knob references, 4096), KNOB_SPP (64).
@@ -15,7 +18,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$(cd "${1:-$here/build}" && pwd)
 shift || true
 sections=("$@")
-((${#sections[@]})) || sections=(tutorial overhead stream triangles knobs)
+((${#sections[@]})) || sections=(tutorial overhead stream triangles knobs math lean)
 nori=${NORI:-$here/../shared/nori}
 work=${WORK:-/tmp/speed-report}
 ref_spp=${REF_SPP:-4096}
@@ -137,6 +140,16 @@ knobs() {
     done
     echo
   done
+}
+
+math() {
+  echo "## exp/log/sin/cos in the SIMD kernels: render --math exact|highway|approx"
+  WORK=$work REF_SPP=$ref_spp KNOB_SPP=$knob_spp bash "$here/tools/speed_math.sh" "$build" || true
+}
+
+lean() {
+  echo "## A diffuse-only scene, this build against one compiled with only the diffuse kernel"
+  WORK=$work bash "$here/tools/speed_lean.sh" "$build" || true
 }
 
 for s in "${sections[@]}"; do "$s"; echo; done
