@@ -43,7 +43,10 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& light
     const auto record = hn::Mul(hn::BitCast(di, hn::Load(du, b.record + j)), hn::Set(di, int32_t(LightTable::kRecordFloats)));
     const auto emitter = hn::BitCast(di, hn::Load(du, b.emitter + j));
     V p[9], nn[9];
-    for (int k = 0; k < 9; ++k) p[k] = hn::GatherIndex(d, lights.records.data() + k, record);
+    // Point lights need only p0: a vector without area lights gathers 3 values, not 9.
+    const bool anyArea = !hn::AllFalse(d, hn::AndNot(isPoint, active));
+    for (int k = 0; k < 9; ++k)
+      p[k] = k < 3 || anyArea ? hn::GatherIndex(d, lights.records.data() + k, record) : p[k % 3];
     // The point: uniform barycentrics on the triangle, or the point light itself.
     V b0, b1;
     SquareToUniformTriangle(d, hn::Load(d, b.u1 + j), hn::Load(d, b.u2 + j), b0, b1);
