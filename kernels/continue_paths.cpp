@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/rng.h"
+#include "core/rng_simd.h"
 #include "kernels/continue_lanes.h"
 #include "kernels/intersect.h"
 #include "kernels/sample_dims.h"
@@ -28,6 +29,11 @@ void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, 
     // Each entry's fate: 0 ends it (miss, no continuation, bounce cap, roulette), else the
     // factor its throughput is scaled by (1 / survival probability, 1 without roulette).
     alignas(64) float factor[kContinueChunk];
+    // Roulette's random numbers for the chunk in one SIMD call, for the entries that play it.
+    alignas(64) uint32_t pixel[kContinueChunk], sample[kContinueChunk], group[kContinueChunk];
+    alignas(64) float survive[kContinueChunk], u[kContinueChunk];
+    uint32_t player[kContinueChunk];
+    size_t players = 0;
     for (size_t i = b; i < e; ++i) {
       float f = 0.0f;
       if (r.geomId[i] != RayTracer::kInvalidId && r.tfar[i] > 0 && BouncesLeft(mode, r.depth[i])) {
@@ -35,10 +41,25 @@ void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, 
         f = 1.0f;
         if (p < 1.0f) {
           const uint32_t k = r.slot[i];
-          f = Uniform4(seed, slots.pixel[k], slots.sample[k], BsdfGroup(r.depth[i]))[3] < p ? 1.0f / p : 0.0f;
+          pixel[players] = slots.pixel[k];
+          sample[players] = slots.sample[k];
+          group[players] = BsdfGroup(r.depth[i]);
+          survive[players] = p;
+          player[players++] = uint32_t(i - b);
         }
       }
       factor[i - b] = f;
+    }
+    if (players > 0) {
+      // Whole vectors (padding repeats the last player): no scalar Philox for the tail.
+      const size_t padded = RoundUpToLanes(players);
+      for (size_t k = players; k < padded; ++k) {
+        pixel[k] = pixel[players - 1];
+        sample[k] = sample[players - 1];
+        group[k] = group[players - 1];
+      }
+      Uniform4Batch(seed, pixel, sample, group, padded, nullptr, nullptr, nullptr, u);
+      for (size_t k = 0; k < players; ++k) factor[player[k]] = u[k] < survive[k] ? 1.0f / survive[k] : 0.0f;
     }
     for (size_t k = e - b; k < RoundUpToLanes(e - b); ++k) factor[k] = 0.0f;
     j = ContinueLanes(factor, e - b, b, j, q);
