@@ -13,7 +13,9 @@
 // disjoint pixels, so they run in parallel without locks, and every pixel receives its
 // additions in batch order exactly. The sums are therefore bitwise independent of the number of
 // threads, the partitioning, the band height, the crop window and of how a sample sequence is
-// cut into batches: a crop film equals the full film on its pixels, bit for bit.
+// cut into batches: a crop film equals the full film on its pixels, bit for bit. When only one
+// thread may run (or a batch is small) the bands are skipped: whole footprints in batch order
+// give every pixel the same order of additions, so the same sums.
 
 #include <cstddef>
 #include <cstdint>
