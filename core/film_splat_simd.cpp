@@ -91,13 +91,16 @@ class SpanAccumulator {
       const auto tail = hn::FirstN(d_, 4 * (span.nx - full * P));
       const hn::RebindToSigned<D> di;
       const auto lane = hn::ShiftRight<2>(hn::Iota(di, 0));
+      // The columns spread over the lanes once per span (at most four vectors: yOffset <= 8).
+      hn::Vec<D> spread[4];
+      for (size_t g = 0; g < groups; ++g)
+        spread[g] = hn::TableLookupLanes(columns, hn::IndicesFromVec(d_, hn::Add(lane, hn::Set(di, int32_t(g * P)))));
       for (uint32_t y = 0; y < span.ny; ++y) {
         T* cell = sums + 4 * (span.firstPixel + y * width);
         const auto rowWeight = hn::TableLookupLanes(wv, hn::IndicesFromVec(df, hn::Set(dfi, int32_t(yOffset + y))));
         const auto weightY = Widen(rowWeight);
         for (size_t g = 0; g < groups; ++g, cell += N) {
-          const auto spread = hn::TableLookupLanes(columns, hn::IndicesFromVec(d_, hn::Add(lane, hn::Set(di, int32_t(g * P)))));
-          const auto sum = hn::Mul(hn::Mul(spread, weightY), c);
+          const auto sum = hn::Mul(hn::Mul(spread[g], weightY), c);
           if (g < full) hn::StoreU(hn::Add(hn::LoadU(d_, cell), sum), d_, cell);
           else hn::BlendedStore(hn::Add(hn::MaskedLoad(tail, d_, cell), sum), tail, d_, cell);
         }
