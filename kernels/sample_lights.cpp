@@ -37,7 +37,7 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
       lb.flags[j] = 0;
       lb.emitter[j] = 0;
       if (g == RayTracer::kInvalidId || nEmitters == 0 || !BouncesLeft(mode, q.depth[i]) ||
-          IsDeltaBsdf(t.bsdfs[size_t(t.meshes[g].bsdf)].type))
+          IsDeltaBsdf(BsdfType(t.meshBsdfType[g])))
         continue;
       const uint32_t em = uint32_t(std::min(size_t(u0[j] * float(nEmitters)), nEmitters - 1));
       lb.emitter[j] = em;
