@@ -42,24 +42,10 @@ class SpanAccumulator {
 
   void operator()(T* sums, size_t width, const SplatSpan& span, const float* wx, const float* wy) const {
     if constexpr (kWide) {
-      const size_t N = hn::Lanes(d_), P = N / 4;
-      const auto c = Colour(span);
-      const size_t groups = (span.nx + P - 1) / P, full = span.nx / P;
-      HWY_ALIGN T spread[(kMaxFootprint / 2 + 1) * kMaxLanes];
-      for (size_t g = 0; g < groups; ++g) hn::Store(hn::TableLookupLanes(Columns(wx + g * P), index_), d_, spread + g * N);
-      const auto tail = hn::FirstN(d_, 4 * (span.nx - full * P));
-      for (uint32_t y = 0; y < span.ny; ++y) {
-        T* cell = sums + 4 * (span.firstPixel + y * width);
-        const auto weightY = hn::Set(d_, T(wy[y]));
-        for (size_t g = 0; g < full; ++g, cell += N) {
-          const auto w = hn::Mul(hn::Load(d_, spread + g * N), weightY);
-          hn::StoreU(hn::Add(hn::LoadU(d_, cell), hn::Mul(w, c)), d_, cell);
-        }
-        if (full < groups) {
-          const auto w = hn::Mul(hn::Load(d_, spread + full * N), weightY);
-          hn::BlendedStore(hn::Add(hn::MaskedLoad(tail, d_, cell), hn::Mul(w, c)), tail, d_, cell);
-        }
-      }
+      const size_t P = hn::Lanes(d_) / 4;
+      hn::Vec<D> spread[kMaxFootprint / 2 + 1];
+      for (size_t g = 0; g < Groups(span); ++g) spread[g] = hn::TableLookupLanes(Columns(wx + g * P), index_);
+      AddRows(sums, width, span, spread, [&](uint32_t y) { return hn::Set(d_, T(wy[y])); });
     } else {
       const hn::CappedTag<T, 4> d4;
       const size_t N = hn::Lanes(d4);
@@ -84,27 +70,16 @@ class SpanAccumulator {
     if constexpr (kWide) {
       const hn::DFromV<VF> df;
       const hn::RebindToSigned<decltype(df)> dfi;
-      const size_t N = hn::Lanes(d_), P = N / 4;
-      const auto c = Colour(span);
-      const auto columns = Widen(wv);
-      const size_t groups = (span.nx + P - 1) / P, full = span.nx / P;
-      const auto tail = hn::FirstN(d_, 4 * (span.nx - full * P));
       const hn::RebindToSigned<D> di;
+      const size_t P = hn::Lanes(d_) / 4;
+      const auto columns = Widen(wv);
       const auto lane = hn::ShiftRight<2>(hn::Iota(di, 0));
-      // The columns spread over the lanes once per span (at most four vectors: yOffset <= 8).
-      hn::Vec<D> spread[4];
-      for (size_t g = 0; g < groups; ++g)
+      hn::Vec<D> spread[4];  // yOffset <= 8 columns: at most four vectors
+      for (size_t g = 0; g < Groups(span); ++g)
         spread[g] = hn::TableLookupLanes(columns, hn::IndicesFromVec(d_, hn::Add(lane, hn::Set(di, int32_t(g * P)))));
-      for (uint32_t y = 0; y < span.ny; ++y) {
-        T* cell = sums + 4 * (span.firstPixel + y * width);
-        const auto rowWeight = hn::TableLookupLanes(wv, hn::IndicesFromVec(df, hn::Set(dfi, int32_t(yOffset + y))));
-        const auto weightY = Widen(rowWeight);
-        for (size_t g = 0; g < groups; ++g, cell += N) {
-          const auto sum = hn::Mul(hn::Mul(spread[g], weightY), c);
-          if (g < full) hn::StoreU(hn::Add(hn::LoadU(d_, cell), sum), d_, cell);
-          else hn::BlendedStore(hn::Add(hn::MaskedLoad(tail, d_, cell), sum), tail, d_, cell);
-        }
-      }
+      AddRows(sums, width, span, spread, [&](uint32_t y) {
+        return Widen(hn::TableLookupLanes(wv, hn::IndicesFromVec(df, hn::Set(dfi, int32_t(yOffset + y)))));
+      });
     }
   }
 
@@ -117,6 +92,29 @@ class SpanAccumulator {
   using M = hn::Mask<D>;
   using I = decltype(hn::IndicesFromVec(D(), hn::Zero(hn::RebindToSigned<D>())));
 
+  // Vectors of P pixels a footprint row takes.
+  size_t Groups(const SplatSpan& span) const {
+    const size_t P = hn::Lanes(d_) / 4;
+    return (span.nx + P - 1) / P;
+  }
+  // Every row's sums from the spread column weights (Groups(span) vectors) and rowWeight(y),
+  // the row's weight on every lane: two multiplies and an add per vector, the last one masked.
+  template <class RowWeight>
+  void AddRows(T* sums, size_t width, const SplatSpan& span, const hn::Vec<D>* spread, RowWeight rowWeight) const {
+    const size_t N = hn::Lanes(d_), P = N / 4;
+    const auto c = Colour(span);
+    const size_t groups = Groups(span), full = span.nx / P;
+    const auto tail = hn::FirstN(d_, 4 * (span.nx - full * P));
+    for (uint32_t y = 0; y < span.ny; ++y) {
+      T* cell = sums + 4 * (span.firstPixel + y * width);
+      const auto weightY = rowWeight(y);
+      for (size_t g = 0; g < groups; ++g, cell += N) {
+        const auto sum = hn::Mul(hn::Mul(spread[g], weightY), c);
+        if (g < full) hn::StoreU(hn::Add(hn::LoadU(d_, cell), sum), d_, cell);
+        else hn::BlendedStore(hn::Add(hn::MaskedLoad(tail, d_, cell), sum), tail, d_, cell);
+      }
+    }
+  }
   // (r, g, b, 1) repeated over the lanes.
   hn::Vec<D> Colour(const SplatSpan& span) const {
     return hn::IfThenElse(isR_, hn::Set(d_, T(span.r)),

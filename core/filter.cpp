@@ -48,14 +48,6 @@ float FilterEvaluator::operator()(float x) const {
   return 0.0f;
 }
 
-void FilterEvaluator::Row(const float* x, size_t n, float* out) const {
-  if (filter_.type == FilterType::kGaussian) {
-    GaussianWeights(gaussAlpha_, gaussOffset_, filter_.radius, x, n, out);
-    return;
-  }
-  for (size_t i = 0; i < n; ++i) out[i] = (*this)(x[i]);
-}
-
 float EvalFilter(const FilterDesc& filter, float x) { return FilterEvaluator(filter)(x); }
 
 float FilterRadius(const FilterDesc& filter) { return filter.radius; }

@@ -20,14 +20,13 @@ namespace wf {
 float EvalFilter(const FilterDesc& filter, float x);
 
 /// A filter with its per-filter constants computed once, for evaluating many offsets (the film
-/// evaluates one per pixel row and column of every splat). (*this)(x) == EvalFilter(filter, x)
+/// evaluates one per pixel row and column of every splat; for the gaussian it reads the
+/// constants and evaluates the same formula on lanes). (*this)(x) == EvalFilter(filter, x)
 /// bitwise, since EvalFilter is implemented with it.
 class FilterEvaluator {
  public:
   explicit FilterEvaluator(const FilterDesc& filter);
   float operator()(float x) const;
-  /// out[i] = (*this)(x[i]) for i in [0, n), bit for bit, in one SIMD call for the gaussian.
-  void Row(const float* x, size_t n, float* out) const;
   /// The gaussian's constants: weight = max(0, exp(alpha x^2) - offset) for |x| <= radius.
   float GaussAlpha() const { return gaussAlpha_; }
   float GaussOffset() const { return gaussOffset_; }

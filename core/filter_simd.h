@@ -1,7 +1,7 @@
 #pragma once
-// The gaussian filter's weights on SIMD lanes (Highway dynamic dispatch): the film evaluates a
-// sample's row and column of weights in one call, and FilterEvaluator evaluates single offsets
-// through the same call, so the two agree bit for bit.
+// The gaussian filter's weights on SIMD lanes (Highway dynamic dispatch), for FilterEvaluator:
+// the formula is core/filter_gaussian-inl.h's, which the film's fused splat evaluates too, so a
+// single weight and the film's agree bit for bit.
 
 #include <cstddef>
 

@@ -1,5 +1,7 @@
 #include "core/simd_math.h"
 
+#include <string>
+
 namespace wf {
 
 namespace detail {
@@ -22,7 +24,14 @@ const char* SimdMathName(SimdMath mode) {
   return "?";
 }
 
-const char* SimdMathChoices() { return "exact, highway, approx"; }
+const char* SimdMathChoices() {
+  static const std::string choices = [] {
+    std::string list;
+    for (SimdMath m : kModes) list += (list.empty() ? "" : ", ") + std::string(SimdMathName(m));
+    return list;
+  }();
+  return choices.c_str();
+}
 
 bool ParseSimdMath(std::string_view name, SimdMath* mode) {
   for (SimdMath m : kModes)

@@ -1,7 +1,6 @@
 #include "kernels/sample_lights.h"
 
 #include <algorithm>
-#include <memory>
 
 #include "core/parallel.h"
 #include "core/rng_simd.h"
@@ -15,8 +14,7 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
                   uint64_t seed, ShadowQueue* s) {
   const size_t nEmitters = t.emitters.size();
   ParallelChunks(q.size, kLightChunk, [&](size_t b, size_t e) {
-    thread_local std::unique_ptr<LightLaneBuffers> buffers(new LightLaneBuffers);
-    LightLaneBuffers& lb = *buffers;
+    LightLaneBuffers lb;  // 5 KB: the choices per entry, not the vertices
     // The chunk's random numbers in one SIMD call (entries that need none draw them too).
     uint32_t pixel[kLightChunk], sample[kLightChunk], group[kLightChunk];
     float u0[kLightChunk];

@@ -33,11 +33,8 @@ rounds=${ROUNDS:-7} reps=${REPS:-3} render_runs=${RENDER_RUNS:-5} tolerance=${TO
 scenes=("$here/data/bench/embree_cornell.xml" "$here/data/scenes/cbox/cbox.xml")
 mkdir -p "$work" "$lean"
 
-calc() { awk "BEGIN { print $1 }"; }
-median() {
-  printf "%s\n" "$@" | sort -g |
-      awk '{ v[NR] = $1 } END { print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
+# shellcheck source=tools/speed_common.sh
+source "$here/tools/speed_common.sh"
 # The spread of the arguments: interquartile range over median, in percent.
 spread() {
   printf "%s\n" "$@" | sort -g |

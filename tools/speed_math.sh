@@ -28,28 +28,18 @@ done
 [ -d "$nori/scenes/pa5" ] || { echo "speed_math: Nori scenes not found at $nori" >&2; exit 2; }
 mkdir -p "$work"
 
-scenes=(cbox veach table)
+# shellcheck source=tools/speed_common.sh
+source "$here/tools/speed_common.sh"
+knob_scene_table
+scenes=("${knob_scenes[@]}")
 modes=(exact highway approx)
-declare -A xml res
-xml[cbox]=$nori/scenes/pa5/cbox/cbox_mis.xml; res[cbox]=160x120
-xml[veach]=$nori/scenes/pa5/veach_mi/veach_mis.xml; res[veach]=192x128
-xml[table]=$nori/scenes/pa5/table/table_mis.xml; res[table]=160x120
-
-calc() { awk "BEGIN { print $1 }"; }
-median() { printf "%s\n" "$@" | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
-relmse() { "$build/tools/imgdiff" "$1" "$2" | awk '$1=="all"{print $4}'; }
-
-for s in "${scenes[@]}"; do
-  [ -f "$work/$s-ref.exr" ] || "$render" -q --seed 999 --spp "$ref_spp" --resolution "${res[$s]}" "${xml[$s]}" \
-      --output "$work/$s-ref.exr" >/dev/null
-done
 
 # Renders: the render's own time (build excluded), the image kept per scene and mode.
 declare -A times
 for ((k = 1; k <= repeats; ++k)); do
   for s in "${scenes[@]}"; do
     for m in "${modes[@]}"; do
-      line=$("$render" -q --threads 2 --spp "$knob_spp" --resolution "${res[$s]}" "${xml[$s]}" --math "$m" \
+      line=$("$render" -q --threads 2 --spp "$knob_spp" --resolution "${knob_res[$s]}" "${knob_xml[$s]}" --math "$m" \
              --output "$work/math-$s-$m.exr")
       times[$s,$m]+="$(echo "$line" | sed -E 's/.*: ([0-9.]+) s render.*/\1/') "
     done

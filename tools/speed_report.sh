@@ -29,13 +29,11 @@ scene=$here/data/bench/embree_cornell.xml
 
 # Seconds of a whole command (wall clock).
 wall() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N); calc "$t1 - $t0"; }
-# Arithmetic on floats (awk: no dependency beyond the base system).
-calc() { awk "BEGIN { print $1 }"; }
+# shellcheck source=tools/speed_common.sh
+source "$here/tools/speed_common.sh"
 # Paths per second from the render's own line.
 paths_per_s() { sed -E 's/.* ([0-9.]+) M samples\/s.*/\1/'; }
 
-# Median of the arguments (numbers).
-median() { printf "%s\n" "$@" | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 
 tutorial() {
   echo "## Embree's tutorial vs ours (embree_cornell, 512x512, 8 bounces, no roulette; median of 3 interleaved runs)"
@@ -116,26 +114,18 @@ knobs() {
                "film-float:--film-float" "offset-1e-4:--fixed-offset 1e-4"
                "offset-1e-2:--fixed-offset 1e-2" "stream-1024:--stream 1024" "stream-65536:--stream 65536" "packets:--packets")
   printf "%-14s" "knob"
-  for name in cbox veach table; do printf " %10s %10s" "$name s" "relMSE"; done
+  for name in "${knob_scenes[@]}"; do printf " %10s %10s" "$name s" "relMSE"; done
   echo
-  declare -A ref res
-  res[cbox]=160x120; res[veach]=192x128; res[table]=160x120
-  local xml_cbox=$nori/scenes/pa5/cbox/cbox_mis.xml xml_veach=$nori/scenes/pa5/veach_mi/veach_mis.xml
-  local xml_table=$nori/scenes/pa5/table/table_mis.xml
-  for name in cbox veach table; do
-    local xml="xml_$name"
-    [ -f "$work/$name-ref.exr" ] || "$render" -q --seed 999 --spp "$ref_spp" --resolution "${res[$name]}" "${!xml}" \
-        --output "$work/$name-ref.exr" >/dev/null
-  done
+  knob_scene_table
   for k in "${knobs[@]}"; do
     local kname=${k%%:*} args=${k#*:}
     printf "%-14s" "$kname"
-    for name in cbox veach table; do
-      local xml="xml_$name" line secs rel
+    for name in "${knob_scenes[@]}"; do
+      local line secs rel
       # shellcheck disable=SC2086
-      line=$("$render" -q --spp "$knob_spp" --resolution "${res[$name]}" "${!xml}" $args --output "$work/knob.exr")
+      line=$("$render" -q --spp "$knob_spp" --resolution "${knob_res[$name]}" "${knob_xml[$name]}" $args --output "$work/knob.exr")
       secs=$(echo "$line" | sed -E 's/.*: ([0-9.]+) s render.*/\1/')
-      rel=$("$build/tools/imgdiff" "$work/knob.exr" "$work/$name-ref.exr" | awk '$1=="all"{print $4}')
+      rel=$(relmse "$work/knob.exr" "$work/$name-ref.exr")
       printf " %10s %10.5f" "$secs" "$rel"
     done
     echo
