@@ -142,7 +142,10 @@ void BsdfScatterLanesImpl(const uint32_t* entries, size_t padded, const PathMode
     }
     const V wr = hn::Mul(hn::Load(d, b.wR + j), scale), wg = hn::Mul(hn::Load(d, b.wG + j), scale),
             wb = hn::Mul(hn::Load(d, b.wB + j), scale);
-    const auto cont = hn::AndNot(hn::Or(black(wr, wg, wb), hn::Not(finite(wr, wg, wb))), go);
+    // A path whose throughput becomes exactly zero (a red wall after a green one) ends here: all
+    // it could add later is zero, so tracing it on would only cost rays.
+    const V nbR = hn::Mul(betaR, wr), nbG = hn::Mul(betaG, wg), nbB = hn::Mul(betaB, wb);
+    const auto cont = hn::AndNot(hn::Or(black(nbR, nbG, nbB), hn::Not(finite(wr, wg, wb))), go);
     // The world direction: ToWorld(wo) normalised (s x + t y) + n z, times 1 / length.
     const V nx = Fetch(d, di, run, idx, e0, q->nsX.data()), ny = Fetch(d, di, run, idx, e0, q->nsY.data()),
             nz = Fetch(d, di, run, idx, e0, q->nsZ.data());
@@ -168,9 +171,9 @@ void BsdfScatterLanesImpl(const uint32_t* entries, size_t padded, const PathMode
     Put(d, di, run, idx, e0, hn::IfThenElse(cont, dy, Fetch(d, di, run, idx, e0, q->dirY.data())), q->dirY.data());
     Put(d, di, run, idx, e0, hn::IfThenElse(cont, dz, Fetch(d, di, run, idx, e0, q->dirZ.data())), q->dirZ.data());
     Put(d, di, run, idx, e0, hn::IfThenElse(cont, inf, hn::Set(d, -1.0f)), q->tfar.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Mul(betaR, wr), betaR), q->betaR.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Mul(betaG, wg), betaG), q->betaG.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Mul(betaB, wb), betaB), q->betaB.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, nbR, betaR), q->betaR.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, nbG, betaG), q->betaG.data());
+    Put(d, di, run, idx, e0, hn::IfThenElse(cont, nbB, betaB), q->betaB.data());
     const V eta = Fetch(d, di, run, idx, e0, q->eta.data());
     Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Mul(eta, hn::Load(d, b.eta + j)), eta), q->eta.data());
     Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Load(d, b.pdf + j), Fetch(d, di, run, idx, e0, q->prevPdf.data())),

@@ -36,7 +36,8 @@ void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, 
     size_t players = 0;
     for (size_t i = b; i < e; ++i) {
       float f = 0.0f;
-      if (r.geomId[i] != RayTracer::kInvalidId && r.tfar[i] > 0 && BouncesLeft(mode, r.depth[i])) {
+      if (r.geomId[i] != RayTracer::kInvalidId && r.tfar[i] > 0 && BouncesLeft(mode, r.depth[i]) &&
+          NextHitCounts(mode, r.depth[i], r.prevFlags[i])) {
         const float p = SurvivalProbability(r, i, mode);
         f = 1.0f;
         if (p < 1.0f) {

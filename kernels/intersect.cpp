@@ -211,6 +211,24 @@ void RayTracer::Intersect(RayQueue& q, size_t begin, size_t end, Coherence coher
     rtcIntersectNp(impl_->scene, &ctx, &rh, unsigned(n));
     return;
   }
+  if (impl_->api == TraceApi::kSingle) {
+    for (size_t i = begin; i < end; ++i) {
+      RTCRayHit h;
+      h.ray = MakeRay1({q.orgX[i], q.orgY[i], q.orgZ[i]}, {q.dirX[i], q.dirY[i], q.dirZ[i]}, q.tnear[i], q.tfar[i]);
+      h.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      h.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(impl_->scene, &ctx, &h);
+      q.tfar[i] = h.ray.tfar;
+      q.ngX[i] = h.hit.Ng_x;
+      q.ngY[i] = h.hit.Ng_y;
+      q.ngZ[i] = h.hit.Ng_z;
+      q.u[i] = h.hit.u;
+      q.v[i] = h.hit.v;
+      q.primId[i] = h.hit.primID;
+      q.geomId[i] = h.hit.geomID;
+    }
+    return;
+  }
   alignas(64) RTCRayHit16 p;
   alignas(64) int valid[16];
   for (size_t i = begin; i < end; i += 16) {
@@ -241,6 +259,15 @@ void RayTracer::Occluded(ShadowQueue& q, size_t begin, size_t end, Coherence coh
   if (impl_->api == TraceApi::kStream) {
     RTCRayNp r = BindRays(q, impl_->constants, begin);
     rtcOccludedNp(impl_->scene, &ctx, &r, unsigned(n));
+    return;
+  }
+  if (impl_->api == TraceApi::kSingle) {
+    for (size_t i = begin; i < end; ++i) {
+      if (!(q.tnear[i] <= q.tfar[i])) continue;  // inactive entry, as the stream call skips it
+      RTCRay r1 = MakeRay1({q.orgX[i], q.orgY[i], q.orgZ[i]}, {q.dirX[i], q.dirY[i], q.dirZ[i]}, q.tnear[i], q.tfar[i]);
+      rtcOccluded1(impl_->scene, &ctx, &r1);
+      q.tfar[i] = r1.tfar;
+    }
     return;
   }
   alignas(64) RTCRay16 p;

@@ -13,8 +13,10 @@ namespace wf {
 
 /// How rays are handed to Embree. kStream: rtcIntersectNp / rtcOccludedNp straight on the SoA
 /// columns (no copies). kPacket16: copy 16 rays at a time into RTCRayHit16 and call
-/// rtcIntersect16 / rtcOccluded16. Both give identical hits; they differ in speed.
-enum class TraceApi { kStream, kPacket16 };
+/// rtcIntersect16 / rtcOccluded16. kSingle: rtcIntersect1 / rtcOccluded1 per ray (Embree's
+/// single-ray traversal, which its own path tracer uses). All give identical hits; they differ
+/// in speed.
+enum class TraceApi { kStream, kPacket16, kSingle };
 
 /// Whether rays of a batch are coherent (camera and point-light shadow rays) or not (bounces).
 /// Embree picks its traversal by this flag; the wrong one costs throughput.

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "kernels/emitter_hits.h"
+#include "kernels/queues.h"
 
 namespace wf {
 
@@ -20,11 +21,21 @@ struct PathMode {
   /// A vertex at depth d (0 = the camera ray's hit) scatters, by light sampling or by
   /// continuing, only while d < maxDepth; at d == maxDepth it only adds what it emits.
   int maxDepth = -1;
+  /// Whether rays can hit an emitter (the scene has area lights). Without, a ray whose hit
+  /// could only add emission (from depth maxDepth - 1) is not traced. Set from the scene.
+  bool emittersToHit = true;
 };
 
 /// Whether a path vertex at `depth` may still scatter (sample lights, continue).
 inline bool BouncesLeft(const PathMode& mode, uint32_t depth) {
   return mode.maxDepth < 0 || int(depth) < mode.maxDepth;
+}
+
+/// Whether a path leaving a vertex at `depth` (flags: what that vertex sampled) has anything to
+/// gain from its next hit: scattering there, or emission that the integrator counts.
+inline bool NextHitCounts(const PathMode& mode, uint32_t depth, uint32_t flags) {
+  if (mode.maxDepth < 0 || int(depth) + 1 < mode.maxDepth) return true;
+  return mode.emittersToHit && (mode.emission != EmissionWeight::kAfterDelta || (flags & kPrevDelta));
 }
 
 /// Russian roulette starts at this vertex depth (Nori: after 3 bounces).

@@ -82,6 +82,8 @@ void AddPathStages(Plan& p, const SceneFeatures& f) {
   }
   if (lights) p.bounce.push_back({Stage::kTraceShadowRays, Coherence::kIncoherent});
   p.bounce.push_back({Stage::kContinuePaths});
+  if (m.maxDepth >= 0 && !m.emittersToHit)
+    p.skipped.push_back("the rays leaving the last scattering vertex: no area emitters for them to hit");
 }
 
 }  // namespace
@@ -104,6 +106,7 @@ Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
     p.bounce = {trace, resolve, {Stage::kSampleSimpleLight}, {Stage::kTraceShadowRays, Coherence::kCoherent}};
     p.maxBounces = 1;
   } else if (PathModeFor(integrator, p.mode)) {
+    p.mode.emittersToHit = features.hasAreaEmitters;
     AddPathStages(p, features);
     return p;
   } else {

@@ -58,3 +58,4 @@ set_tests_properties(render_math_cli_test PROPERTIES LABELS image TIMEOUT 60)
 add_test(NAME speed_lean_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_lean_cli_test.sh
          ${CMAKE_SOURCE_DIR}/tools/speed_lean.sh)
 set_tests_properties(speed_lean_cli_test PROPERTIES LABELS fast TIMEOUT 20)
+wf_add_test(NAME path_termination_test SOURCES path_termination_test.cpp LIBS kernels LABEL fast)

@@ -4,7 +4,7 @@
 //                                    render gave it (1 spp frame, second bounce by default)
 //   frame/<integrator>/<scene>       a whole frame at 1 spp: paths/s, rays/s
 //   embree/<integrator>/<scene>      only the Embree calls of that frame, on its very rays
-//   intersect_<kind>/<api>/<scene>   camera, first-bounce and shadow rays: stream vs packet16
+//   intersect_<kind>/<api>/<scene>   camera, first-bounce and shadow rays: stream, packet16 and single-ray calls
 //   camera_rays/<scene>              camera ray generation alone
 // After the run a table gives each frame's time over its bare Embree time (the overhead of
 // everything that is not traversal). Usage: bench [scene.xml ...] [--benchmark_filter=...];
@@ -217,7 +217,8 @@ void RegisterAll(const std::vector<std::string>& scenes) {
                                                       {"shadow", RayKind::kShadow},
                                                       {"bounce_occluded", RayKind::kBounceOcclusion}};
     for (auto [kindName, kind] : kinds)
-      for (auto [apiName, api] : {std::pair{"stream", TraceApi::kStream}, std::pair{"packet16", TraceApi::kPacket16}})
+      for (auto [apiName, api] : {std::pair{"stream", TraceApi::kStream}, std::pair{"packet16", TraceApi::kPacket16},
+                                   std::pair{"single", TraceApi::kSingle}})
         benchmark::RegisterBenchmark(("intersect_" + std::string(kindName) + "/" + apiName + "/" + name).c_str(),
                                      BenchIntersect, path, api, kind)
             ->Unit(benchmark::kMillisecond);
