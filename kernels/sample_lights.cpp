@@ -13,18 +13,29 @@ namespace wf {
 void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& slots, const PathMode& mode,
                   uint64_t seed, ShadowQueue* s) {
   const size_t nEmitters = t.emitters.size();
+  // One point light (the common benchmark case) needs no random numbers: the choice of light
+  // and the point on it are fixed. The numbers are keyed by pixel, sample and dimension, so
+  // not drawing them changes no other value.
+  const bool random = nEmitters > 1 || std::any_of(t.lights.flags.begin(), t.lights.flags.end(),
+                                                   [](uint32_t f) { return !(f & kLightPoint); });
   ParallelChunks(q.size, kLightChunk, [&](size_t b, size_t e) {
     LightLaneBuffers lb;  // 5 KB: the choices per entry, not the vertices
-    // The chunk's random numbers in one SIMD call (entries that need none draw them too).
-    uint32_t pixel[kLightChunk], sample[kLightChunk], group[kLightChunk];
     float u0[kLightChunk];
-    for (size_t i = b; i < e; ++i) {
-      const uint32_t k = q.slot[i];
-      pixel[i - b] = slots.pixel[k];
-      sample[i - b] = slots.sample[k];
-      group[i - b] = LightGroup(q.depth[i]);
+    if (random) {
+      // The chunk's random numbers in one SIMD call (entries that need none draw them too).
+      uint32_t pixel[kLightChunk], sample[kLightChunk], group[kLightChunk];
+      for (size_t i = b; i < e; ++i) {
+        const uint32_t k = q.slot[i];
+        pixel[i - b] = slots.pixel[k];
+        sample[i - b] = slots.sample[k];
+        group[i - b] = LightGroup(q.depth[i]);
+      }
+      Uniform4Batch(seed, pixel, sample, group, e - b, u0, lb.u1, lb.u2, nullptr);
+    } else {
+      std::fill_n(u0, e - b, 0.0f);
+      std::fill_n(lb.u1, e - b, 0.0f);
+      std::fill_n(lb.u2, e - b, 0.0f);
     }
-    Uniform4Batch(seed, pixel, sample, group, e - b, u0, lb.u1, lb.u2, nullptr);
     // Per entry, which light (or none), then which of its records (an area light's triangle,
     // u1 reused for the point on it): two short loops of independent lookups whose cache
     // misses overlap. The lanes gather the records.
