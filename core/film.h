@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/aligned_allocator.h"
 #include "core/film_splat_simd.h"
 #include "core/filter.h"
 #include "core/image.h"
@@ -140,8 +141,8 @@ class Film {
   uint64_t rejected_ = 0;
 
   // Sums as (r, g, b, w) per pixel, row-major over the crop; only one of the two is used.
-  std::vector<double> sumsDouble_;
-  std::vector<float> sumsFloat_;
+  std::vector<double, AlignedAllocator<double>> sumsDouble_;
+  std::vector<float, AlignedAllocator<float>> sumsFloat_;
 
   // Per-batch scratch, kept to avoid reallocating every batch.
   std::vector<int32_t> firstBand_;    // first band a sample reaches, or kSkipped / kRejected

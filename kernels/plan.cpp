@@ -80,7 +80,11 @@ void AddPathStages(Plan& p, const SceneFeatures& f) {
       p.skipped.push_back(fmt::format("bsdf {}: not compiled into this build", BsdfTypeName(type)));
     else p.skipped.push_back(fmt::format("bsdf {}: not in the scene", BsdfTypeName(type)));
   }
-  if (lights) p.bounce.push_back({Stage::kTraceShadowRays, Coherence::kIncoherent});
+  // Shadow rays from the camera's hits start at neighbouring points (pixel order) and end on
+  // one light: Embree's coherent mode traces them about twice as fast (40 against 80 M rays/s
+  // on cbox, 52 against 140 on veach); from later bounces they are scattered (the scheduler
+  // makes every bounce after the first incoherent, where the coherent mode would cost 35-50%).
+  if (lights) p.bounce.push_back({Stage::kTraceShadowRays, Coherence::kCoherent});
   p.bounce.push_back({Stage::kContinuePaths});
   if (m.maxDepth >= 0 && !m.emittersToHit)
     p.skipped.push_back("the rays leaving the last scattering vertex: no area emitters for them to hit");
@@ -127,7 +131,9 @@ std::string DescribePlan(const Plan& p) {
     if (st.stage == Stage::kTraceClosest)
       extra = st.coherence == Coherence::kCoherent ? " (coherent at the camera, then incoherent)" : " (incoherent)";
     if (st.stage == Stage::kTraceShadowRays)
-      extra = st.coherence == Coherence::kCoherent ? " (coherent)" : " (incoherent)";
+      extra = st.coherence == Coherence::kIncoherent ? " (incoherent)"
+              : p.maxBounces > 1                     ? " (coherent from the camera's hits, then incoherent)"
+                                                     : " (coherent)";
     if (st.stage == Stage::kBsdf) extra = std::string(" ") + BsdfTypeName(st.bsdf);
     s += fmt::format("    {}{}\n", StageName(st.stage), extra);
   }
