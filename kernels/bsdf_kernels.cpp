@@ -18,27 +18,12 @@ namespace {
 void Gather(const SceneTables& t, uint64_t seed, const uint32_t* entries, size_t m, size_t padded,
             const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, uint32_t* lanes, float* u3,
             BsdfLaneBuffers& b) {
-  // Per entry what needs a table: the random-number key and the BSDF's parameters.
-  uint32_t pixel[kBsdfChunk], sample[kBsdfChunk], group[kBsdfChunk];
-  for (size_t j = 0; j < padded; ++j) {
-    const uint32_t i = entries[j < m ? j : m - 1];
-    lanes[j] = i;
-    const uint32_t k = q.slot[i];
-    pixel[j] = slots.pixel[k];
-    sample[j] = slots.sample[k];
-    group[j] = BsdfGroup(q.depth[i]);
-    const BsdfDesc& bsdf = t.bsdfs[size_t(t.meshes[q.geomId[i]].bsdf)];
-    const Color3 c = bsdf.type == BsdfType::kMicrofacet ? bsdf.kd : bsdf.albedo;
-    b.colR[j] = c.r;
-    b.colG[j] = c.g;
-    b.colB[j] = c.b;
-    b.alpha[j] = bsdf.alpha;
-    b.intIOR[j] = bsdf.intIOR;
-    b.extIOR[j] = bsdf.extIOR;
-  }
-  // Random numbers for the whole chunk in one SIMD call, then the directions on lanes.
-  Uniform4Batch(seed, pixel, sample, group, padded, b.u1, b.u2, u3, nullptr);
-  BsdfGatherLanes(lanes, padded, q, shadows, &b);
+  for (size_t j = 0; j < padded; ++j) lanes[j] = entries[j < m ? j : m - 1];
+  // Directions, parameters and random-number keys on lanes, then the chunk's random numbers
+  // in one SIMD call.
+  BsdfRngKeys keys;
+  BsdfGatherLanes(lanes, padded, t, slots, q, shadows, &b, &keys);
+  Uniform4Batch(seed, keys.pixel, keys.sample, keys.group, padded, b.u1, b.u2, u3, nullptr);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "hwy/highway.h"
 #include "kernels/bsdf_queue_lanes.h"
 #include "kernels/ray_offset-inl.h"
+#include "kernels/sample_dims.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -51,16 +52,32 @@ HWY_INLINE bool IsRun(const uint32_t* e, size_t j, size_t N) {
   return N == 1 || (e[j + N - 1] != e[j + N - 2] && e[j + N - 1] - e[j] == N - 1);
 }
 
-void BsdfGatherLanesImpl(const uint32_t* entries, size_t padded, const RayQueue& q, const ShadowQueue* shadows,
-                         BsdfLaneBuffers* b) {
+void BsdfGatherLanesImpl(const uint32_t* entries, size_t padded, const SceneTables& t, const SampleSlots& slots,
+                         const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys) {
   const hn::ScalableTag<float> d;
   const hn::RebindToSigned<decltype(d)> di;
+  const hn::RebindToUnsigned<decltype(d)> du;
   using V = hn::Vec<decltype(d)>;
   const size_t N = hn::Lanes(d);
   for (size_t j = 0; j < padded; j += N) {
     const bool run = IsRun(entries, j, N);
-    const auto idx = hn::BitCast(di, hn::LoadU(hn::RebindToUnsigned<decltype(d)>(), entries + j));
+    const auto idx = hn::BitCast(di, hn::LoadU(du, entries + j));
     const uint32_t e0 = entries[j];
+    // The random-number keys: the sample's pixel and index through its slot, the bounce's group.
+    const auto slot = hn::BitCast(di, Fetch(du, di, run, idx, e0, q.slot.data()));
+    hn::Store(hn::GatherIndex(du, slots.pixel.data(), slot), du, keys->pixel + j);
+    hn::Store(hn::GatherIndex(du, slots.sample.data(), slot), du, keys->sample + j);
+    const auto depth = Fetch(du, di, run, idx, e0, q.depth.data());
+    static_assert(BsdfGroup(5) == BsdfGroup(0) + 2 * 5, "the group below is BsdfGroup(depth)");
+    hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depth, depth)), du, keys->group + j);
+    // The parameters of the hit mesh's BSDF.
+    const auto bsdf = hn::BitCast(di, hn::GatherIndex(du, t.meshBsdf.data(), hn::BitCast(di, Fetch(du, di, run, idx, e0, q.geomId.data()))));
+    hn::Store(hn::GatherIndex(d, t.bsdfColour[0].data(), bsdf), d, b->colR + j);
+    hn::Store(hn::GatherIndex(d, t.bsdfColour[1].data(), bsdf), d, b->colG + j);
+    hn::Store(hn::GatherIndex(d, t.bsdfColour[2].data(), bsdf), d, b->colB + j);
+    hn::Store(hn::GatherIndex(d, t.bsdfAlpha.data(), bsdf), d, b->alpha + j);
+    hn::Store(hn::GatherIndex(d, t.bsdfIntIOR.data(), bsdf), d, b->intIOR + j);
+    hn::Store(hn::GatherIndex(d, t.bsdfExtIOR.data(), bsdf), d, b->extIOR + j);
     const V nx = Fetch(d, di, run, idx, e0, q.nsX.data()), ny = Fetch(d, di, run, idx, e0, q.nsY.data()),
             nz = Fetch(d, di, run, idx, e0, q.nsZ.data());
     V s[3], t[3];
@@ -193,9 +210,9 @@ namespace wf {
 HWY_EXPORT(BsdfGatherLanesImpl);
 HWY_EXPORT(BsdfScatterLanesImpl);
 
-void BsdfGatherLanes(const uint32_t* entries, size_t padded, const RayQueue& q, const ShadowQueue* shadows,
-                     BsdfLaneBuffers* b) {
-  HWY_DYNAMIC_DISPATCH(BsdfGatherLanesImpl)(entries, padded, q, shadows, b);
+void BsdfGatherLanes(const uint32_t* entries, size_t padded, const SceneTables& t, const SampleSlots& slots,
+                     const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys) {
+  HWY_DYNAMIC_DISPATCH(BsdfGatherLanesImpl)(entries, padded, t, slots, q, shadows, b, keys);
 }
 void BsdfScatterLanes(const uint32_t* entries, size_t padded, const PathMode& mode, const float* u3,
                       const BsdfLaneBuffers& b, RayQueue* q, ShadowQueue* shadows) {

@@ -10,13 +10,21 @@
 #include "kernels/bsdf_lanes.h"
 #include "kernels/path_mode.h"
 #include "kernels/queues.h"
+#include "kernels/scene_tables.h"
 
 namespace wf {
 
-/// wi = -ray direction and (when shadows is not null) wl = shadow-ray direction, in the frame
-/// of the entry's shading normal, into b's wi / wl buffers, for lanes [0, padded).
-void BsdfGatherLanes(const uint32_t* entries, size_t padded, const RayQueue& q, const ShadowQueue* shadows,
-                     BsdfLaneBuffers* b);
+/// The random-number keys of the entries' BSDF samples (pixel, sample, dimension group).
+struct BsdfRngKeys {
+  alignas(64) uint32_t pixel[kBsdfChunk], sample[kBsdfChunk], group[kBsdfChunk];
+};
+
+/// For lanes [0, padded): wi = -ray direction and (when shadows is not null) wl = shadow-ray
+/// direction, in the frame of the entry's shading normal, into b's wi / wl buffers; the
+/// parameters of the entry's BSDF into b's colour / alpha / IOR buffers; its random-number keys
+/// into keys.
+void BsdfGatherLanes(const uint32_t* entries, size_t padded, const SceneTables& t, const SampleSlots& slots,
+                     const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys);
 
 /// For lanes [0, padded): when shadows is not null, completes the entry's light sample
 /// (throughput x f x |cos| x Le/pdf x MIS weight, or deactivates it); then writes the entry's

@@ -62,7 +62,17 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
     t.meshes.push_back(v);
   }
   t.bsdfs = scene.bsdfs;
-  for (const MeshView& v : t.meshes) t.meshBsdfType.push_back(uint8_t(t.bsdfs[size_t(v.bsdf)].type));
+  for (const MeshView& v : t.meshes) {
+    t.meshBsdfType.push_back(uint8_t(t.bsdfs[size_t(v.bsdf)].type));
+    t.meshBsdf.push_back(uint32_t(v.bsdf));
+  }
+  for (const BsdfDesc& b : t.bsdfs) {
+    const Color3 c = b.type == BsdfType::kMicrofacet ? b.kd : b.albedo;
+    for (int k = 0; k < 3; ++k) t.bsdfColour[k].push_back(c[k]);
+    t.bsdfAlpha.push_back(b.alpha);
+    t.bsdfIntIOR.push_back(b.intIOR);
+    t.bsdfExtIOR.push_back(b.extIOR);
+  }
   for (const EmitterDesc& e : scene.emitters) {
     EmitterView v;
     v.type = e.type;

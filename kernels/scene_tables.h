@@ -52,6 +52,10 @@ struct SceneTables {
   std::vector<EmitterView> emitters;
   /// BsdfType of each mesh's BSDF (by geomID): one load for the per-type classification.
   std::vector<uint8_t> meshBsdfType;
+  /// Each mesh's index into bsdfs (by geomID), and per BSDF the parameters its kernel reads
+  /// (colour: the albedo, or kd for microfacet), as columns the BSDF kernels gather on lanes.
+  std::vector<uint32_t> meshBsdf;
+  std::vector<float> bsdfColour[3], bsdfAlpha, bsdfIntIOR, bsdfExtIOR;
   /// Lights are picked uniformly (Nori): probability 1 / emitters.size().
   float emitterPickPdf = 0;
   LightTable lights;
