@@ -34,12 +34,18 @@ void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, 
     alignas(64) float survive[kContinueChunk], u[kContinueChunk];
     uint32_t player[kContinueChunk];
     size_t players = 0;
+    // Which entries go on, in a pass of its own without branches (roulette's bookkeeping
+    // below would keep the compiler from vectorising it).
     for (size_t i = b; i < e; ++i) {
-      float f = 0.0f;
-      if (r.geomId[i] != RayTracer::kInvalidId && r.tfar[i] > 0 && BouncesLeft(mode, r.depth[i]) &&
-          NextHitCounts(mode, r.depth[i], r.prevFlags[i])) {
+      const uint32_t depth = r.depth[i];
+      const bool alive = (r.geomId[i] != RayTracer::kInvalidId) & (r.tfar[i] > 0) & BouncesLeft(mode, depth) &
+                         NextHitCounts(mode, depth, r.prevFlags[i]);
+      factor[i - b] = alive ? 1.0f : 0.0f;
+    }
+    if (mode.russianRoulette)
+      for (size_t i = b; i < e; ++i) {
+        if (factor[i - b] == 0.0f) continue;
         const float p = SurvivalProbability(r, i, mode);
-        f = 1.0f;
         if (p < 1.0f) {
           const uint32_t k = r.slot[i];
           pixel[players] = slots.pixel[k];
@@ -49,8 +55,6 @@ void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, 
           player[players++] = uint32_t(i - b);
         }
       }
-      factor[i - b] = f;
-    }
     if (players > 0) {
       // Whole vectors (padding repeats the last player): no scalar Philox for the tail.
       const size_t padded = RoundUpToLanes(players);
