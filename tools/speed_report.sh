@@ -12,7 +12,7 @@
 #              (tools/speed_lean.sh; builds the second configuration once, a few minutes)
 # Usage: tools/speed_report.sh [BUILD_DIR] [SECTION...]   (default: build, all sections)
 # Environment: NORI (../shared/nori), WORK (references and temporaries, /tmp/speed-report),
-#   REF_SPP (knob references, 4096), KNOB_SPP (64).
+#   REF_SPP (knob references, 4096), KNOB_SPP (64), TUTORIAL_ROUNDS (5).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$(cd "${1:-$here/build}" && pwd)
@@ -36,10 +36,11 @@ paths_per_s() { sed -E 's/.* ([0-9.]+) M samples\/s.*/\1/'; }
 
 
 tutorial() {
-  echo "## Embree's tutorial vs ours (embree_cornell, 512x512, 8 bounces, no roulette; median of 3 interleaved runs)"
+  local rounds=${TUTORIAL_ROUNDS:-5}
+  echo "## Embree's tutorial vs ours (embree_cornell, 512x512, 8 bounces, no roulette; median of $rounds interleaved runs)"
   if ! command -v pathtracer >/dev/null; then echo "pathtracer not installed (apt-get install embree-tools)"; return; fi
   local fps=() one=() two=() k
-  for k in 1 2 3; do
+  for ((k = 0; k < rounds; ++k)); do
     # Interleaved, so a change in the machine's load falls on all three alike.
     fps+=("$(cd "$work" && pathtracer -c /usr/share/doc/embree3/models/cornell_box.ecs --size 512 512 --spp 1 \
              --max-path-length 8 --benchmark 5 10 --legacy --threads 1 2>&1 | awk '/BENCHMARK_RENDER_AVG /{print $2}')")
