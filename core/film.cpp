@@ -160,13 +160,15 @@ void Film::SplatSpans(T* sums, const SplatSpan* spans, size_t count) const {
     // A box weighs 0 or 1, and a footprint is one pixel but at exact edges: a direct add per
     // pixel (w * r with w = 1 is r, so the sums are those of the weighted path, bitwise).
     const size_t width = static_cast<size_t>(Width());
+    const float r = filter_.radius;
+    auto box = [r](float x) { return std::fabs(x) <= r ? T(1) : T(0); };  // FilterEvaluator's box, inline
     for (size_t k = 0; k < count; ++k) {
       const SplatSpan& sp = spans[k];
       for (uint32_t iy = 0; iy < sp.ny; ++iy) {
-        const T wy = static_cast<T>(evalFilter_((float(sp.y0 + int32_t(iy)) + 0.5f) - sp.py));
+        const T wy = box((float(sp.y0 + int32_t(iy)) + 0.5f) - sp.py);
         T* row = sums + 4 * (sp.firstPixel + iy * width);
         for (uint32_t ix = 0; ix < sp.nx; ++ix) {
-          const T w = static_cast<T>(evalFilter_((float(sp.x0 + int32_t(ix)) + 0.5f) - sp.px)) * wy;
+          const T w = box((float(sp.x0 + int32_t(ix)) + 0.5f) - sp.px) * wy;
           if (w == 0) continue;
           T* p = row + 4 * ix;
           p[0] += w * static_cast<T>(sp.r);

@@ -7,6 +7,7 @@
 
 #include "core/warp-inl.h"
 #include "hwy/highway.h"
+#include "kernels/intersect.h"
 #include "kernels/light_lanes.h"
 #include "kernels/ray_offset-inl.h"
 
@@ -23,6 +24,43 @@ HWY_INLINE V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
 template <class V>
 HWY_INLINE V Interpolate(V a, V b, V c, V b0, V b1, V b2) {
   return hn::Add(hn::Add(hn::Mul(a, b0), hn::Mul(b, b1)), hn::Mul(c, b2));
+}
+
+void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float* u0, const SceneTables& t,
+                          int maxDepth, LightLaneBuffers* b) {
+  const hn::ScalableTag<float> d;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  const hn::RebindToSigned<decltype(d)> di;
+  const size_t N = hn::Lanes(d);
+  const uint32_t emitters = uint32_t(t.emitters.size());
+  if (emitters == 0) {  // nothing to sample: every lane inactive
+    for (size_t j = 0; j < n; j += N) {
+      hn::Store(hn::Zero(du), du, b->emitter + j);
+      hn::Store(hn::Zero(du), du, b->flags + j);
+      hn::Store(hn::Zero(du), du, b->record + j);
+    }
+    return;
+  }
+  const auto invalid = hn::Set(du, RayTracer::kInvalidId);
+  const auto lastEmitter = hn::Set(di, int32_t(emitters) - 1);
+  const auto count = hn::Set(d, float(emitters));
+  for (size_t j = 0; j < n; j += N) {
+    const size_t i = base + j;
+    const auto inRange = hn::FirstN(du, n - j);
+    const auto geom = hn::LoadU(du, q.geomId.data() + i);
+    const auto hit = hn::And(inRange, hn::Ne(geom, invalid));
+    const auto safeGeom = hn::BitCast(di, hn::IfThenElseZero(hit, geom));
+    auto active = hn::And(hit, hn::Eq(hn::GatherIndex(du, t.meshDelta.data(), safeGeom), hn::Zero(du)));
+    if (maxDepth >= 0)  // BouncesLeft
+      active = hn::And(active, hn::Lt(hn::LoadU(du, q.depth.data() + i), hn::Set(du, uint32_t(maxDepth))));
+    // min(size_t(u0 * emitters), emitters - 1), as the scalar pick.
+    const auto pick = hn::Min(hn::ConvertTo(di, hn::Mul(hn::Load(d, u0 + j), count)), lastEmitter);
+    const auto em = hn::BitCast(du, hn::IfThenElseZero(hn::RebindMask(di, active), pick));
+    const auto emFlags = hn::GatherIndex(du, t.lights.flags.data(), hn::BitCast(di, em));
+    hn::Store(em, du, b->emitter + j);
+    hn::Store(hn::IfThenElseZero(active, hn::Or(emFlags, hn::Set(du, kLightActive))), du, b->flags + j);
+    hn::Store(hn::GatherIndex(du, t.lights.first.data(), hn::BitCast(di, em)), du, b->record + j);
+  }
 }
 
 void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& lights, float emitterPickPdf,
@@ -128,6 +166,12 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace wf {
 HWY_EXPORT(LightLanesImpl);
+HWY_EXPORT(LightChoiceLanesImpl);
+
+void LightChoiceLanes(const RayQueue& q, size_t base, size_t n, const float* u0, const SceneTables& t,
+                      int maxDepth, LightLaneBuffers* b) {
+  HWY_DYNAMIC_DISPATCH(LightChoiceLanesImpl)(q, base, n, u0, t, maxDepth, b);
+}
 
 void LightLanes(const LightLaneBuffers& b, size_t n, const LightTable& lights, float emitterPickPdf,
                 const RayQueue& q, size_t base, ShadowQueue* s) {

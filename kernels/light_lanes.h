@@ -29,6 +29,14 @@ struct LightLaneBuffers {
   alignas(64) uint32_t flags[kLightChunk];             ///< kLightActive | the emitter's flags
 };
 
+/// For lanes [0, RoundUpToLanes(n)) of entries [base, base + n) of q: whether the entry
+/// samples a light (it hit a surface, bounces are left below maxDepth (-1: no cap), its BSDF is
+/// not delta), which emitter u0 picks (uniformly among `emitters`), the flags and the
+/// emitter's first record, into b. Lanes past n are inactive. An area light's triangle is
+/// left to the caller (record += its index, u1 reused).
+void LightChoiceLanes(const RayQueue& q, size_t base, size_t n, const float* u0, const SceneTables& t,
+                      int maxDepth, LightLaneBuffers* b);
+
 /// Finishes the shadow rays of entries [base, base + n) of q (n <= kLightChunk, buffers
 /// indexed from 0) into the same entries of s, as SampleLights documents: gathers each lane's
 /// record and emitter values from `lights`, then the geometry on full vectors.

@@ -16,11 +16,12 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
   // One point light (the common benchmark case) needs no random numbers: the choice of light
   // and the point on it are fixed. The numbers are keyed by pixel, sample and dimension, so
   // not drawing them changes no other value.
-  const bool random = nEmitters > 1 || std::any_of(t.lights.flags.begin(), t.lights.flags.end(),
-                                                   [](uint32_t f) { return !(f & kLightPoint); });
+  const bool areaLights = std::any_of(t.lights.flags.begin(), t.lights.flags.end(),
+                                      [](uint32_t f) { return !(f & kLightPoint); });
+  const bool random = nEmitters > 1 || areaLights;
   ParallelChunks(q.size, kLightChunk, [&](size_t b, size_t e) {
     LightLaneBuffers lb;  // 5 KB: the choices per entry, not the vertices
-    float u0[kLightChunk];
+    alignas(64) float u0[kLightChunk];
     if (random) {
       // The chunk's random numbers in one SIMD call (entries that need none draw them too).
       uint32_t pixel[kLightChunk], sample[kLightChunk], group[kLightChunk];
@@ -36,35 +37,17 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
       std::fill_n(lb.u1, e - b, 0.0f);
       std::fill_n(lb.u2, e - b, 0.0f);
     }
-    // Per entry, which light (or none), then which of its records (an area light's triangle,
-    // u1 reused for the point on it): two short loops of independent lookups whose cache
-    // misses overlap. The lanes gather the records.
+    // Per entry, which light (or none) on lanes; then, for area lights, which of its
+    // triangles (u1 reused for the point on it): a short scalar loop of independent lookups
+    // whose cache misses overlap. The lanes then gather the records.
+    const size_t padded = RoundUpToLanes(e - b);
+    for (size_t j = e - b; j < padded; ++j) u0[j] = lb.u1[j] = lb.u2[j] = 0.0f;  // padding samples nothing
+    LightChoiceLanes(q, b, e - b, u0, t, mode.maxDepth, &lb);
+    if (areaLights)
+      for (size_t j = 0; j < e - b; ++j)
+        if ((lb.flags[j] & (kLightActive | kLightPoint)) == kLightActive)
+          lb.record[j] += uint32_t(t.emitters[lb.emitter[j]].triangles->SampleReuse(lb.u1[j]));
     const LightTable& lights = t.lights;
-    for (size_t i = b; i < e; ++i) {
-      const size_t j = i - b;
-      const uint32_t g = q.geomId[i];
-      lb.flags[j] = 0;
-      lb.emitter[j] = 0;
-      if (g == RayTracer::kInvalidId || nEmitters == 0 || !BouncesLeft(mode, q.depth[i]) ||
-          IsDeltaBsdf(BsdfType(t.meshBsdfType[g])))
-        continue;
-      const uint32_t em = uint32_t(std::min(size_t(u0[j] * float(nEmitters)), nEmitters - 1));
-      lb.emitter[j] = em;
-      lb.flags[j] = kLightActive | lights.flags[em];
-    }
-    for (size_t j = 0; j < e - b; ++j) {
-      const uint32_t em = lb.emitter[j];
-      lb.record[j] = lights.first[em];
-      if ((lb.flags[j] & (kLightActive | kLightPoint)) == kLightActive)
-        lb.record[j] += uint32_t(t.emitters[em].triangles->SampleReuse(lb.u1[j]));
-    }
-    // Whole vectors: padding lanes sample nothing.
-    for (size_t j = e - b; j < RoundUpToLanes(e - b); ++j) {
-      lb.flags[j] = 0;
-      lb.emitter[j] = 0;
-      lb.record[j] = 0;
-      lb.u1[j] = lb.u2[j] = 0.0f;
-    }
     LightLanes(lb, e - b, lights, t.emitterPickPdf, q, b, s);
   });
   s->size = q.size;

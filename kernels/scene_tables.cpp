@@ -65,6 +65,7 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
   for (const MeshView& v : t.meshes) {
     t.meshBsdfType.push_back(uint8_t(t.bsdfs[size_t(v.bsdf)].type));
     t.meshBsdf.push_back(uint32_t(v.bsdf));
+    t.meshDelta.push_back(IsDeltaBsdf(t.bsdfs[size_t(v.bsdf)].type) ? 1u : 0u);
   }
   for (const BsdfDesc& b : t.bsdfs) {
     const Color3 c = b.type == BsdfType::kMicrofacet ? b.kd : b.albedo;

@@ -55,6 +55,8 @@ struct SceneTables {
   /// Each mesh's index into bsdfs (by geomID), and per BSDF the parameters its kernel reads
   /// (colour: the albedo, or kd for microfacet), as columns the BSDF kernels gather on lanes.
   std::vector<uint32_t> meshBsdf;
+  /// Per mesh 1 when its BSDF is delta (no light sampling at its hits), else 0: for lanes.
+  std::vector<uint32_t> meshDelta;
   std::vector<float> bsdfColour[3], bsdfAlpha, bsdfIntIOR, bsdfExtIOR;
   /// Lights are picked uniformly (Nori): probability 1 / emitters.size().
   float emitterPickPdf = 0;
