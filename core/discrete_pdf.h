@@ -31,10 +31,14 @@ class DiscretePdf {
   /// As Sample, and rewrites u to a fresh uniform value in [0,1) for reuse.
   size_t SampleReuse(float& u) const;
   const std::vector<float>& Cdf() const { return cdf_; }
-
- private:
+  /// The guide table and its cell count (empty and 0 up to kCountBelow entries): SIMD versions
+  /// of Sample walk the same table, so they give the same answers.
+  const std::vector<uint32_t>& Guide() const { return guide_; }
+  float GuideScale() const { return guideScale_; }
   /// Up to this many entries Sample counts bounds instead of using a guide table.
   static constexpr size_t kCountBelow = 16;
+
+ private:
   /// Guide cells per entry, at least (the cell count is a power of two).
   static constexpr size_t kGuideCellsPerEntry = 2;
   /// The guide cell of u: floor(u * cells), exact, clamped to [0, cells - 1] (NaN to 0).

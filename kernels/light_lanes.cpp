@@ -7,6 +7,7 @@
 
 #include "core/warp-inl.h"
 #include "hwy/highway.h"
+#include "core/discrete_pdf.h"
 #include "kernels/intersect.h"
 #include "kernels/light_lanes.h"
 #include "kernels/ray_offset-inl.h"
@@ -24,6 +25,66 @@ HWY_INLINE V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
 template <class V>
 HWY_INLINE V Interpolate(V a, V b, V c, V b0, V b1, V b2) {
   return hn::Add(hn::Add(hn::Mul(a, b0), hn::Mul(b, b1)), hn::Mul(c, b2));
+}
+
+// DiscretePdf::SampleReuse on lanes, for the lanes in `area` (emitter em, sample u): the
+// triangle index, returned, and the reused sample, stored to u1out for those lanes. The same
+// float operations as the scalar function, so the same answers: count the bounds below u for
+// up to kCountBelow triangles, else walk the guide table three steps (the rare longer range
+// finishes in the scalar function).
+template <class D, class VI>
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const LightTable& lt, VI em, hn::Mask<D> area,
+                                                           hn::Vec<D> u, const SceneTables& t, float* u1out) {
+  const hn::RebindToUnsigned<D> du;
+  const hn::RebindToSigned<D> di;
+  const size_t N = hn::Lanes(d);
+  const auto areaU = hn::RebindMask(du, area);
+  const auto n = hn::IfThenElseZero(areaU, hn::GatherIndex(du, lt.triangles.data(), em));
+  const auto cdf0 = hn::BitCast(di, hn::GatherIndex(du, lt.cdfFirst.data(), em));
+  auto cdfAt = [&](hn::Vec<decltype(du)> k) { return hn::GatherIndex(d, lt.cdf.data(), hn::Add(cdf0, hn::BitCast(di, k))); };
+  const auto one = hn::Set(du, 1u);
+  auto i = hn::Zero(du);
+  const auto counted = hn::And(areaU, hn::Lt(n, hn::Set(du, uint32_t(DiscretePdf::kCountBelow + 1))));
+  if (!hn::AllFalse(du, counted)) {
+    const uint32_t most = hn::GetLane(hn::MaxOfLanes(du, hn::IfThenElseZero(counted, n)));
+    for (uint32_t k = 1; k < most; ++k) {
+      const auto kk = hn::Set(du, k);
+      const auto use = hn::And(counted, hn::Lt(kk, n));
+      const auto c = hn::GatherIndex(d, lt.cdf.data(), hn::Add(cdf0, hn::BitCast(di, hn::IfThenElseZero(use, kk))));
+      i = hn::Add(i, hn::IfThenElseZero(hn::And(use, hn::RebindMask(du, hn::Not(hn::Lt(u, c)))), one));
+    }
+  }
+  const auto guided = hn::AndNot(counted, areaU);
+  if (!hn::AllFalse(du, guided)) {
+    const auto g0 = hn::BitCast(di, hn::GatherIndex(du, lt.guideFirst.data(), em));
+    const auto x = hn::Mul(u, hn::GatherIndex(d, lt.guideScale.data(), em));
+    const auto last = hn::GatherIndex(du, lt.guideLastCell.data(), em);
+    // CellOf: floor(x) clamped to the last cell, 0 for negative and NaN x.
+    const auto cell = hn::IfThenElseZero(hn::RebindMask(du, hn::Ge(x, hn::Zero(d))),
+                                         hn::Min(hn::BitCast(du, hn::ConvertTo(di, x)), last));
+    const auto k = hn::BitCast(di, hn::IfThenElseZero(guided, cell));
+    auto gi = hn::GatherIndex(du, lt.guide.data(), hn::Add(g0, k));
+    const auto hi = hn::GatherIndex(du, lt.guide.data(), hn::Add(hn::Add(g0, k), hn::Set(di, 1)));
+    for (int step = 0; step < 3; ++step)
+      gi = hn::Add(gi, hn::IfThenElseZero(hn::And(hn::Lt(gi, hi), hn::RebindMask(du, hn::Not(hn::Lt(u, cdfAt(hn::Add(gi, one)))))), one));
+    const auto longer = hn::And(guided, hn::And(hn::Lt(gi, hi), hn::RebindMask(du, hn::Not(hn::Lt(u, cdfAt(hn::Add(gi, one)))))));
+    if (!hn::AllFalse(du, longer)) {
+      HWY_ALIGN uint32_t lanes[hn::MaxLanes(du)], ems[hn::MaxLanes(du)];
+      HWY_ALIGN float us[hn::MaxLanes(d)];
+      hn::Store(gi, du, lanes);
+      hn::Store(hn::BitCast(du, em), du, ems);
+      hn::Store(u, d, us);
+      for (size_t l = 0; l < N; ++l)
+        if (hn::ExtractLane(hn::VecFromMask(du, longer), l)) lanes[l] = uint32_t(t.emitters[ems[l]].triangles->Sample(us[l]));
+      gi = hn::Load(du, lanes);
+    }
+    i = hn::IfThenElse(guided, gi, i);
+  }
+  // The reuse: (u - cdf[i]) / pmf(i), kept below 1.
+  const auto lo = cdfAt(i), w = hn::Sub(cdfAt(hn::Add(i, one)), lo);
+  const auto reused = hn::IfThenElseZero(hn::Gt(w, hn::Zero(d)), hn::Min(hn::Div(hn::Sub(u, lo), w), hn::Set(d, 0x1.fffffep-1f)));
+  hn::Store(hn::IfThenElse(area, reused, u), d, u1out);
+  return i;
 }
 
 void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float* u0, const SceneTables& t,
@@ -59,7 +120,14 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
     const auto emFlags = hn::GatherIndex(du, t.lights.flags.data(), hn::BitCast(di, em));
     hn::Store(em, du, b->emitter + j);
     hn::Store(hn::IfThenElseZero(active, hn::Or(emFlags, hn::Set(du, kLightActive))), du, b->flags + j);
-    hn::Store(hn::GatherIndex(du, t.lights.first.data(), hn::BitCast(di, em)), du, b->record + j);
+    auto record = hn::GatherIndex(du, t.lights.first.data(), hn::BitCast(di, em));
+    const auto area = hn::AndNot(hn::TestBit(emFlags, hn::Set(du, kLightPoint)), active);
+    if (!hn::AllFalse(du, area)) {
+      const auto u = hn::Load(d, b->u1 + j);
+      const auto tri = ChooseTriangle(d, t.lights, hn::BitCast(di, em), hn::RebindMask(d, area), u, t, b->u1 + j);
+      record = hn::Add(record, hn::IfThenElseZero(area, tri));
+    }
+    hn::Store(record, du, b->record + j);
   }
 }
 

@@ -32,8 +32,8 @@ struct LightLaneBuffers {
 /// For lanes [0, RoundUpToLanes(n)) of entries [base, base + n) of q: whether the entry
 /// samples a light (it hit a surface, bounces are left below maxDepth (-1: no cap), its BSDF is
 /// not delta), which emitter u0 picks (uniformly among `emitters`), the flags and the
-/// emitter's first record, into b. Lanes past n are inactive. An area light's triangle is
-/// left to the caller (record += its index, u1 reused).
+/// emitter's first record, into b; for an area light also its triangle (record += its index,
+/// chosen by b's u1 as DiscretePdf::SampleReuse, which rewrites u1). Lanes past n are inactive.
 void LightChoiceLanes(const RayQueue& q, size_t base, size_t n, const float* u0, const SceneTables& t,
                       int maxDepth, LightLaneBuffers* b);
 

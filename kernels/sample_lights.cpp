@@ -37,16 +37,11 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
       std::fill_n(lb.u1, e - b, 0.0f);
       std::fill_n(lb.u2, e - b, 0.0f);
     }
-    // Per entry, which light (or none) on lanes; then, for area lights, which of its
-    // triangles (u1 reused for the point on it): a short scalar loop of independent lookups
-    // whose cache misses overlap. The lanes then gather the records.
+    // Per entry on lanes: which light (or none) and, for an area light, which of its
+    // triangles (u1 reused for the point on it). Then the lanes gather the records.
     const size_t padded = RoundUpToLanes(e - b);
     for (size_t j = e - b; j < padded; ++j) u0[j] = lb.u1[j] = lb.u2[j] = 0.0f;  // padding samples nothing
     LightChoiceLanes(q, b, e - b, u0, t, mode.maxDepth, &lb);
-    if (areaLights)
-      for (size_t j = 0; j < e - b; ++j)
-        if ((lb.flags[j] & (kLightActive | kLightPoint)) == kLightActive)
-          lb.record[j] += uint32_t(t.emitters[lb.emitter[j]].triangles->SampleReuse(lb.u1[j]));
     const LightTable& lights = t.lights;
     LightLanes(lb, e - b, lights, t.emitterPickPdf, q, b, s);
   });

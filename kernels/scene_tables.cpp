@@ -34,7 +34,20 @@ LightTable MakeLightTable(const SceneTables& t) {
     }
     lt.flags.push_back(flags);
     lt.area.push_back(em.area);
+    const DiscretePdf* pdf = em.type == EmitterType::kArea ? em.triangles : nullptr;
+    lt.triangles.push_back(pdf ? uint32_t(pdf->Size()) : 0u);
+    lt.cdfFirst.push_back(uint32_t(lt.cdf.size()));
+    lt.guideFirst.push_back(uint32_t(lt.guide.size()));
+    lt.guideScale.push_back(pdf ? pdf->GuideScale() : 0.0f);
+    lt.guideLastCell.push_back(pdf && pdf->Guide().size() >= 2 ? uint32_t(pdf->Guide().size() - 2) : 0u);
+    if (pdf) {
+      lt.cdf.insert(lt.cdf.end(), pdf->Cdf().begin(), pdf->Cdf().end());
+      lt.guide.insert(lt.guide.end(), pdf->Guide().begin(), pdf->Guide().end());
+    }
   }
+  // Gathers of lanes that choose no triangle still read entry 0.
+  if (lt.cdf.empty()) lt.cdf.assign(2, 0.0f);
+  if (lt.guide.empty()) lt.guide.assign(2, 0u);
   // Lanes that sample nothing still gather record 0 and emitter 0.
   if (lt.records.empty()) record();
   if (lt.first.empty()) {
@@ -42,6 +55,8 @@ LightTable MakeLightTable(const SceneTables& t) {
     lt.flags.push_back(0);
     for (auto& c : lt.le) c.push_back(0.0f);
     lt.area.push_back(0.0f);
+    for (auto* v : {&lt.triangles, &lt.cdfFirst, &lt.guideFirst, &lt.guideLastCell}) v->push_back(0);
+    lt.guideScale.push_back(0.0f);
   }
   return lt;
 }

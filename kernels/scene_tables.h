@@ -43,6 +43,13 @@ struct LightTable {
   std::vector<uint32_t> flags;   ///< per emitter: kLightPoint / kLightNormals bits (light_lanes.h)
   std::vector<float> le[3];      ///< per emitter: area radiance or point intensity
   std::vector<float> area;       ///< per emitter: area lights' total area
+  /// The area lights' triangle choice (DiscretePdf), concatenated for gathers: per emitter its
+  /// triangle count, the offsets of its cdf (count + 1 values) and guide table, the guide's
+  /// cell count and last cell (0 without a guide).
+  std::vector<float> cdf;
+  std::vector<uint32_t> guide;
+  std::vector<uint32_t> triangles, cdfFirst, guideFirst, guideLastCell;
+  std::vector<float> guideScale;
 };
 
 /// Everything kernels read about the scene.
