@@ -10,6 +10,7 @@
 #include "core/discrete_pdf.h"
 #include "kernels/intersect.h"
 #include "kernels/light_lanes.h"
+#include "kernels/sample_dims.h"
 #include "kernels/ray_offset-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -85,6 +86,23 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const LightTable
   const auto reused = hn::IfThenElseZero(hn::Gt(w, hn::Zero(d)), hn::Min(hn::Div(hn::Sub(u, lo), w), hn::Set(d, 0x1.fffffep-1f)));
   hn::Store(hn::IfThenElse(area, reused, u), d, u1out);
   return i;
+}
+
+void LightRngKeyLanesImpl(const RayQueue& q, size_t base, size_t n, const SampleSlots& slots, uint32_t* pixel,
+                          uint32_t* sample, uint32_t* group) {
+  const hn::ScalableTag<uint32_t> du;
+  const hn::RebindToSigned<decltype(du)> di;
+  const size_t N = hn::Lanes(du);
+  for (size_t j = 0; j < n; j += N) {
+    const auto inRange = hn::FirstN(du, n - j);
+    const auto slot = hn::BitCast(di, hn::IfThenElse(inRange, hn::LoadU(du, q.slot.data() + base + j),
+                                                     hn::Set(du, q.slot[base])));
+    hn::Store(hn::GatherIndex(du, slots.pixel.data(), slot), du, pixel + j);
+    hn::Store(hn::GatherIndex(du, slots.sample.data(), slot), du, sample + j);
+    const auto depth = hn::LoadU(du, q.depth.data() + base + j);
+    static_assert(LightGroup(5) == LightGroup(0) + 2 * 5, "the group below is LightGroup(depth)");
+    hn::Store(hn::Add(hn::Set(du, LightGroup(0)), hn::Add(depth, depth)), du, group + j);
+  }
 }
 
 void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float* u0, const SceneTables& t,
@@ -235,6 +253,12 @@ HWY_AFTER_NAMESPACE();
 namespace wf {
 HWY_EXPORT(LightLanesImpl);
 HWY_EXPORT(LightChoiceLanesImpl);
+HWY_EXPORT(LightRngKeyLanesImpl);
+
+void LightRngKeyLanes(const RayQueue& q, size_t base, size_t n, const SampleSlots& slots, uint32_t* pixel,
+                      uint32_t* sample, uint32_t* group) {
+  HWY_DYNAMIC_DISPATCH(LightRngKeyLanesImpl)(q, base, n, slots, pixel, sample, group);
+}
 
 void LightChoiceLanes(const RayQueue& q, size_t base, size_t n, const float* u0, const SceneTables& t,
                       int maxDepth, LightLaneBuffers* b) {

@@ -6,7 +6,6 @@
 #include "core/rng_simd.h"
 #include "kernels/intersect.h"
 #include "kernels/light_lanes.h"
-#include "kernels/sample_dims.h"
 
 namespace wf {
 
@@ -24,13 +23,8 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
     alignas(64) float u0[kLightChunk];
     if (random) {
       // The chunk's random numbers in one SIMD call (entries that need none draw them too).
-      uint32_t pixel[kLightChunk], sample[kLightChunk], group[kLightChunk];
-      for (size_t i = b; i < e; ++i) {
-        const uint32_t k = q.slot[i];
-        pixel[i - b] = slots.pixel[k];
-        sample[i - b] = slots.sample[k];
-        group[i - b] = LightGroup(q.depth[i]);
-      }
+      alignas(64) uint32_t pixel[kLightChunk], sample[kLightChunk], group[kLightChunk];
+      LightRngKeyLanes(q, b, e - b, slots, pixel, sample, group);
       Uniform4Batch(seed, pixel, sample, group, e - b, u0, lb.u1, lb.u2, nullptr);
     } else {
       std::fill_n(u0, e - b, 0.0f);
