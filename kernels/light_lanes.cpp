@@ -40,6 +40,23 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const LightTable
   const hn::RebindToSigned<D> di;
   const size_t N = hn::Lanes(d);
   const auto areaU = hn::RebindMask(du, area);
+  // Every area lane on one emitter of few triangles (a scene with one small light): its cdf
+  // fits a register, so the bounds broadcast and the reuse permutes instead of gathering.
+  const uint32_t first = uint32_t(hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(hn::RebindMask(di, area), em))));
+  const bool uniform = hn::AllTrue(du, hn::Or(hn::Not(areaU), hn::Eq(hn::BitCast(du, em), hn::Set(du, first))));
+  if (uniform && N == 16 && lt.triangles[first] < 16) {
+    const uint32_t count = lt.triangles[first], base = lt.cdfFirst[first];
+    const auto cdf = hn::LoadU(d, lt.cdf.data() + base);  // count + 1 <= 16 values (padded table)
+    auto i = hn::Zero(du);
+    for (uint32_t k = 1; k < count; ++k)
+      i = hn::Add(i, hn::IfThenElseZero(hn::RebindMask(du, hn::Not(hn::Lt(u, hn::Set(d, lt.cdf[base + k])))), hn::Set(du, 1u)));
+    i = hn::IfThenElseZero(areaU, i);
+    const auto lo = hn::TableLookupLanes(cdf, hn::IndicesFromVec(d, hn::BitCast(di, i)));
+    const auto w = hn::Sub(hn::TableLookupLanes(cdf, hn::IndicesFromVec(d, hn::BitCast(di, hn::Add(i, hn::Set(du, 1u))))), lo);
+    const auto reused = hn::IfThenElseZero(hn::Gt(w, hn::Zero(d)), hn::Min(hn::Div(hn::Sub(u, lo), w), hn::Set(d, 0x1.fffffep-1f)));
+    hn::Store(hn::IfThenElse(area, reused, u), d, u1out);
+    return i;
+  }
   const auto n = hn::IfThenElseZero(areaU, hn::GatherIndex(du, lt.triangles.data(), em));
   const auto cdf0 = hn::BitCast(di, hn::GatherIndex(du, lt.cdfFirst.data(), em));
   auto cdfAt = [&](hn::Vec<decltype(du)> k) { return hn::GatherIndex(d, lt.cdf.data(), hn::Add(cdf0, hn::BitCast(di, k))); };
@@ -135,10 +152,13 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
     // min(size_t(u0 * emitters), emitters - 1), as the scalar pick.
     const auto pick = hn::Min(hn::ConvertTo(di, hn::Mul(hn::Load(d, u0 + j), count)), lastEmitter);
     const auto em = hn::BitCast(du, hn::IfThenElseZero(hn::RebindMask(di, active), pick));
-    const auto emFlags = hn::GatherIndex(du, t.lights.flags.data(), hn::BitCast(di, em));
+    // One light (the common case): its values broadcast instead of gathered.
+    const auto emFlags = emitters == 1 ? hn::Set(du, t.lights.flags[0])
+                                       : hn::GatherIndex(du, t.lights.flags.data(), hn::BitCast(di, em));
     hn::Store(em, du, b->emitter + j);
     hn::Store(hn::IfThenElseZero(active, hn::Or(emFlags, hn::Set(du, kLightActive))), du, b->flags + j);
-    auto record = hn::GatherIndex(du, t.lights.first.data(), hn::BitCast(di, em));
+    auto record = emitters == 1 ? hn::Set(du, t.lights.first[0])
+                                : hn::GatherIndex(du, t.lights.first.data(), hn::BitCast(di, em));
     const auto area = hn::AndNot(hn::TestBit(emFlags, hn::Set(du, kLightPoint)), active);
     if (!hn::AllFalse(du, area)) {
       const auto u = hn::Load(d, b->u1 + j);

@@ -45,8 +45,9 @@ LightTable MakeLightTable(const SceneTables& t) {
       lt.guide.insert(lt.guide.end(), pdf->Guide().begin(), pdf->Guide().end());
     }
   }
-  // Gathers of lanes that choose no triangle still read entry 0.
-  if (lt.cdf.empty()) lt.cdf.assign(2, 0.0f);
+  // Gathers of lanes that choose no triangle still read entry 0; a vector load of a small
+  // cdf may read 16 values from its first.
+  lt.cdf.resize(lt.cdf.size() + 16, 0.0f);
   if (lt.guide.empty()) lt.guide.assign(2, 0u);
   // Lanes that sample nothing still gather record 0 and emitter 0.
   if (lt.records.empty()) record();

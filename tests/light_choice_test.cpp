@@ -36,15 +36,16 @@ MeshDesc Strip(int n, int k, std::mt19937& rng) {
   return m;
 }
 
-TEST(LightChoice, LanesEqualTheScalarChoice) {
+// Emitters of the given triangle counts (plus a point light if asked), entries of random
+// hits, depths and samples: every lane's choice against the scalar one.
+void ExpectLanesEqualScalar(const std::vector<int>& sizes, bool pointLight) {
   std::mt19937 rng(7);
   SceneDesc scene;
   scene.bsdfs.resize(2);
   scene.bsdfs[1].type = BsdfType::kMirror;  // hits on it sample no light
-  const int sizes[] = {1, 2, 5, 16, 17, 40, 1000};
-  for (int k = 0; k < int(std::size(sizes)); ++k) {
+  for (int k = 0; k < int(sizes.size()); ++k) {
     MeshDesc m = Strip(sizes[k], k, rng);
-    m.bsdf = k == 2 ? 1 : 0;
+    m.bsdf = k == 2 ? 1 : 0;  // (with one emitter, misses and the depth cap still vary)
     m.emitter = int(scene.emitters.size());
     EmitterDesc e;
     e.type = EmitterType::kArea;
@@ -53,10 +54,12 @@ TEST(LightChoice, LanesEqualTheScalarChoice) {
     scene.emitters.push_back(e);
     scene.meshes.push_back(std::move(m));
   }
-  EmitterDesc point;
-  point.type = EmitterType::kPoint;
-  point.power = Color3(1.0f);
-  scene.emitters.push_back(point);
+  if (pointLight) {
+    EmitterDesc point;
+    point.type = EmitterType::kPoint;
+    point.power = Color3(1.0f);
+    scene.emitters.push_back(point);
+  }
   const SceneTables t = MakeSceneTables(scene);
   const size_t emitters = t.emitters.size();
 
@@ -100,6 +103,18 @@ TEST(LightChoice, LanesEqualTheScalarChoice) {
       ASSERT_EQ(b.record[j], record);
       ASSERT_EQ(std::bit_cast<uint32_t>(b.u1[j]), std::bit_cast<uint32_t>(u)) << b.u1[j] << " vs " << u;
     }
+  }
+}
+
+TEST(LightChoice, LanesEqualTheScalarChoice) {
+  ExpectLanesEqualScalar({1, 2, 5, 16, 17, 40, 1000}, true);
+}
+
+// One small light: every lane on the same emitter (its cdf in a register).
+TEST(LightChoice, LanesEqualTheScalarChoiceForOneLight) {
+  for (int n : {1, 2, 15, 16, 17}) {
+    SCOPED_TRACE(n);
+    ExpectLanesEqualScalar({n}, false);
   }
 }
 

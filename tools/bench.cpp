@@ -230,20 +230,27 @@ class OverheadReporter : public benchmark::ConsoleReporter {
  public:
   // Colour only on a terminal (logs and tests read the plain table).
   OverheadReporter() : ConsoleReporter(isatty(fileno(stdout)) ? OO_Defaults : OO_Tabular) {}
+  // With --benchmark_repetitions the table uses each benchmark's median (with
+  // --benchmark_enable_random_interleaving the frames and their Embree replays alternate, so a
+  // change in the machine's load falls on both).
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration && !r.error_occurred)
-        seconds_[r.benchmark_name()] = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
+    for (const Run& r : runs) {
+      if (r.error_occurred) continue;
+      const double t = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
+      if (r.run_type == Run::RT_Iteration) seconds_[r.run_name.str()] = t;
+      else if (r.aggregate_name == "median") medians_[r.run_name.str()] = t;
+    }
     ConsoleReporter::ReportRuns(runs);
   }
   void PrintOverheads() const {
+    const auto& seconds = medians_.empty() ? seconds_ : medians_;
     bool header = false;
-    for (const auto& [name, t] : seconds_) {
+    for (const auto& [name, t] : seconds) {
       if (name.rfind("frame/", 0) != 0) continue;
       std::string rest = name.substr(6);
       rest = rest.substr(0, rest.find("/manual_time"));
-      const auto e = seconds_.find("embree/" + rest);
-      if (e == seconds_.end()) continue;
+      const auto e = seconds.find("embree/" + rest);
+      if (e == seconds.end()) continue;
       if (!header) std::printf("\n%-40s %12s %12s %9s\n", "frame", "whole (ms)", "embree (ms)", "overhead");
       header = true;
       std::printf("%-40s %12.3f %12.3f %8.2fx\n", rest.c_str(), t * 1e3, e->second * 1e3, t / e->second);
@@ -251,7 +258,7 @@ class OverheadReporter : public benchmark::ConsoleReporter {
   }
 
  private:
-  std::map<std::string, double> seconds_;
+  std::map<std::string, double> seconds_, medians_;
 };
 
 }  // namespace

@@ -12,7 +12,7 @@
 #              (tools/speed_lean.sh; builds the second configuration once, a few minutes)
 # Usage: tools/speed_report.sh [BUILD_DIR] [SECTION...]   (default: build, all sections)
 # Environment: NORI (../shared/nori), WORK (references and temporaries, /tmp/speed-report),
-#   REF_SPP (knob references, 4096), KNOB_SPP (64), TUTORIAL_ROUNDS (5).
+#   REF_SPP (knob references, 4096), KNOB_SPP (64), TUTORIAL_ROUNDS (5), OVERHEAD_REPS (5).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$(cd "${1:-$here/build}" && pwd)
@@ -59,13 +59,14 @@ tutorial() {
 }
 
 overhead() {
-  echo "## Whole frames vs their bare Embree calls (bench, 1 thread, 1 spp, ~65536 paths)"
+  local reps=${OVERHEAD_REPS:-5}
+  echo "## Whole frames vs their bare Embree calls (bench, 1 thread, 1 spp, ~65536 paths; medians of $reps interleaved repetitions)"
   local scenes=("$scene" "$here/data/scenes/cbox/cbox.xml")
   for s in veach_mi/veach_mis.xml table/table_mis.xml; do
     [ -f "$nori/scenes/pa5/$s" ] && scenes+=("$nori/scenes/pa5/$s")
   done
-  "$build/tools/bench" "${scenes[@]}" --benchmark_filter='^(frame|embree)/' --benchmark_min_time=0.5 \
-      --benchmark_color=false 2>/dev/null | sed -n '/^frame  /,$p'
+  "$build/tools/bench" "${scenes[@]}" --benchmark_filter='^(frame|embree)/' --benchmark_min_time=0.2 \
+      --benchmark_repetitions="$reps" --benchmark_enable_random_interleaving=true --benchmark_color=false 2>/dev/null | sed -n '/^frame  /,$p'
 }
 
 stream() {
