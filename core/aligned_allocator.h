@@ -1,26 +1,43 @@
 #pragma once
-// A std::allocator that aligns to a cache line: big buffers that SIMD code reads and writes a
-// vector at a time (the film's sums) then never split a vector over two lines. (A plain
-// std::vector's large blocks come from mmap with a 16-byte header: every 64-byte vector of
-// such a buffer straddled two lines.)
+// Allocation of big SIMD buffers (the film's sums, queue and sample columns).
+//  - Aligned to a cache line: a vector of 64 bytes never straddles two lines. (A plain
+//    std::vector's large blocks come from mmap with a 16-byte header: every 64-byte vector of
+//    such a buffer straddled two lines.)
+//  - From 2 MB up, in transparent huge pages where the kernel offers them (madvise): a first
+//    touch of a 4 KB page costs 12-16 us on this VM, 1.2 us per 4 KB within a huge page, and a
+//    render touches ~25 MB of fresh buffers (~75 ms of a 2.5 s render on 4 KB pages).
+
+#include <sys/mman.h>
 
 #include <cstddef>
+#include <cstdlib>
 #include <new>
 
 namespace wf {
 
-template <typename T, size_t kAlign = 64>
+inline constexpr size_t kHugePage = size_t(2) << 20;
+
+/// At least `bytes` (rounded up to 64, or to 2 MB from 2 MB up), aligned to 64 (2 MB); free
+/// with std::free. Throws std::bad_alloc.
+inline void* AllocateAligned(size_t bytes) {
+  const bool huge = bytes >= kHugePage / 2;
+  const size_t align = huge ? kHugePage : 64;
+  const size_t rounded = (bytes + align - 1) / align * align;
+  void* p = std::aligned_alloc(align, rounded > 0 ? rounded : align);
+  if (!p) throw std::bad_alloc();
+  if (huge) madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without THP it changes nothing
+  return p;
+}
+
+/// A std::allocator over AllocateAligned.
+template <typename T>
 struct AlignedAllocator {
   using value_type = T;
   AlignedAllocator() = default;
   template <typename U>
-  AlignedAllocator(const AlignedAllocator<U, kAlign>&) {}  // NOLINT(google-explicit-constructor)
-  T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kAlign))); }
-  void deallocate(T* p, size_t) { ::operator delete(p, std::align_val_t(kAlign)); }
-  template <typename U>
-  struct rebind {
-    using other = AlignedAllocator<U, kAlign>;
-  };
+  AlignedAllocator(const AlignedAllocator<U>&) {}  // NOLINT(google-explicit-constructor)
+  T* allocate(size_t n) { return static_cast<T*>(AllocateAligned(n * sizeof(T))); }
+  void deallocate(T* p, size_t) { std::free(p); }
   friend bool operator==(const AlignedAllocator&, const AlignedAllocator&) { return true; }
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/aligned_allocator.h"
 #include "core/vec.h"
 
 namespace wf {
@@ -51,7 +52,7 @@ class Image {
   size_t Index(int x, int y) const { return 3 * (static_cast<size_t>(y) * width_ + x); }
 
   int width_ = 0, height_ = 0;
-  std::vector<float> data_;
+  std::vector<float, AlignedAllocator<float>> data_;  // big images: huge pages, see there
 };
 
 /// Reads an .exr (R,G,B channels, or Y as grey; half, float or uint; alpha ignored; the image is

@@ -10,6 +10,8 @@
 #include <memory>
 #include <new>
 
+#include "core/aligned_allocator.h"
+
 namespace wf {
 
 /// Widest SIMD vector we target (AVX-512: 16 floats). Capacities are multiples of this.
@@ -32,9 +34,7 @@ class Column {
   void Reserve(size_t capacity) {
     const size_t n = RoundUpToLanes(capacity);
     if (n <= capacity_) return;
-    void* p = std::aligned_alloc(64, (n * sizeof(T) + 63) / 64 * 64);
-    if (!p) throw std::bad_alloc();
-    data_.reset(static_cast<T*>(p));
+    data_.reset(static_cast<T*>(AllocateAligned(n * sizeof(T))));
     capacity_ = n;
   }
   void Fill(T value, size_t count) {
