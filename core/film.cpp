@@ -318,10 +318,10 @@ Image Film::WeightedSum() const {
   return image;
 }
 
-std::vector<double> Film::WeightSum() const {
-  std::vector<double> weights(static_cast<size_t>(Width()) * Height());
+std::vector<float> Film::WeightSum() const {
+  std::vector<float> weights(static_cast<size_t>(Width()) * Height());
   for (int y = 0; y < Height(); ++y)
-    for (int x = 0; x < Width(); ++x) weights[static_cast<size_t>(y) * Width() + x] = SumsAt(x, y).w;
+    for (int x = 0; x < Width(); ++x) weights[static_cast<size_t>(y) * Width() + x] = static_cast<float>(SumsAt(x, y).w);
   return weights;
 }
 

@@ -91,8 +91,8 @@ class Film {
   Image Develop() const;
   /// Sum of w * L per channel, rounded to float (for writing partial renders).
   Image WeightedSum() const;
-  /// Sum of w per pixel of the crop, row-major.
-  std::vector<double> WeightSum() const;
+  /// Sum of w per pixel of the crop, row-major, rounded to float (what partial renders keep).
+  std::vector<float> WeightSum() const;
   /// The exact sums of pixel (x, y) of the crop (0 <= x < Width(), 0 <= y < Height()).
   PixelSums SumsAt(int x, int y) const;
 

@@ -67,8 +67,7 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   r.renderSeconds = SecondsSince(t1);
   r.queueBytes = pool.Sets() * streamSize * WavefrontQueues::BytesPerPath() + capacity * SampleSlots::BytesPerEntry();
   r.image = film.Develop();
-  const std::vector<double> w = film.WeightSum();
-  r.weights.assign(w.begin(), w.end());
+  r.weights = film.WeightSum();
   r.samples = done;
   r.plannedSamples = total;
   r.closestRays = counters.closestRays;
