@@ -33,6 +33,12 @@ HWY_INLINE V Interpolate(V a, V b, V c, V b0, V b1, V b2) {
 // float operations as the scalar function, so the same answers: count the bounds below u for
 // up to kCountBelow triangles, else walk the guide table three steps (the rare longer range
 // finishes in the scalar function).
+// SampleReuse's rewritten sample: (u - cdf[i]) / pmf(i), kept below 1 (0 for an empty interval).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V ReusedSample(D d, V u, V lo, V w) {
+  return hn::IfThenElseZero(hn::Gt(w, hn::Zero(d)), hn::Min(hn::Div(hn::Sub(u, lo), w), hn::Set(d, 0x1.fffffep-1f)));
+}
+
 template <class D, class VI>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const LightTable& lt, VI em, hn::Mask<D> area,
                                                            hn::Vec<D> u, const SceneTables& t, float* u1out) {
@@ -42,10 +48,10 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const LightTable
   const auto areaU = hn::RebindMask(du, area);
   // Every area lane on one emitter of few triangles (a scene with one small light): its cdf
   // fits a register, so the bounds broadcast and the reuse permutes instead of gathering.
-  const uint32_t first = uint32_t(hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(hn::RebindMask(di, area), em))));
-  const bool uniform = hn::AllTrue(du, hn::Or(hn::Not(areaU), hn::Eq(hn::BitCast(du, em), hn::Set(du, first))));
-  if (uniform && N == 16 && lt.triangles[first] < 16) {
-    const uint32_t count = lt.triangles[first], base = lt.cdfFirst[first];
+  const uint32_t em0 = uint32_t(hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(hn::RebindMask(di, area), em))));
+  const bool uniform = hn::AllTrue(du, hn::Or(hn::Not(areaU), hn::Eq(hn::BitCast(du, em), hn::Set(du, em0))));
+  if (uniform && N == 16 && lt.triangles[em0] < 16) {
+    const uint32_t count = lt.triangles[em0], base = lt.cdfFirst[em0];
     const auto cdf = hn::LoadU(d, lt.cdf.data() + base);  // count + 1 <= 16 values (padded table)
     auto i = hn::Zero(du);
     for (uint32_t k = 1; k < count; ++k)
@@ -53,8 +59,7 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const LightTable
     i = hn::IfThenElseZero(areaU, i);
     const auto lo = hn::TableLookupLanes(cdf, hn::IndicesFromVec(d, hn::BitCast(di, i)));
     const auto w = hn::Sub(hn::TableLookupLanes(cdf, hn::IndicesFromVec(d, hn::BitCast(di, hn::Add(i, hn::Set(du, 1u))))), lo);
-    const auto reused = hn::IfThenElseZero(hn::Gt(w, hn::Zero(d)), hn::Min(hn::Div(hn::Sub(u, lo), w), hn::Set(d, 0x1.fffffep-1f)));
-    hn::Store(hn::IfThenElse(area, reused, u), d, u1out);
+    hn::Store(hn::IfThenElse(area, ReusedSample(d, u, lo, w), u), d, u1out);
     return i;
   }
   const auto n = hn::IfThenElseZero(areaU, hn::GatherIndex(du, lt.triangles.data(), em));
@@ -77,15 +82,17 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const LightTable
     const auto g0 = hn::BitCast(di, hn::GatherIndex(du, lt.guideFirst.data(), em));
     const auto x = hn::Mul(u, hn::GatherIndex(d, lt.guideScale.data(), em));
     const auto last = hn::GatherIndex(du, lt.guideLastCell.data(), em);
+    // A table without a guide (not normalised) is left to the scalar function.
+    const auto noGuide = hn::And(guided, hn::Eq(last, hn::Set(du, LightTable::kNoGuide)));
     // CellOf: floor(x) clamped to the last cell, 0 for negative and NaN x.
-    const auto cell = hn::IfThenElseZero(hn::RebindMask(du, hn::Ge(x, hn::Zero(d))),
+    const auto cell = hn::IfThenElseZero(hn::AndNot(noGuide, hn::RebindMask(du, hn::Ge(x, hn::Zero(d)))),
                                          hn::Min(hn::BitCast(du, hn::ConvertTo(di, x)), last));
     const auto k = hn::BitCast(di, hn::IfThenElseZero(guided, cell));
     auto gi = hn::GatherIndex(du, lt.guide.data(), hn::Add(g0, k));
     const auto hi = hn::GatherIndex(du, lt.guide.data(), hn::Add(hn::Add(g0, k), hn::Set(di, 1)));
     for (int step = 0; step < 3; ++step)
       gi = hn::Add(gi, hn::IfThenElseZero(hn::And(hn::Lt(gi, hi), hn::RebindMask(du, hn::Not(hn::Lt(u, cdfAt(hn::Add(gi, one)))))), one));
-    const auto longer = hn::And(guided, hn::And(hn::Lt(gi, hi), hn::RebindMask(du, hn::Not(hn::Lt(u, cdfAt(hn::Add(gi, one)))))));
+    const auto longer = hn::Or(noGuide, hn::And(guided, hn::And(hn::Lt(gi, hi), hn::RebindMask(du, hn::Not(hn::Lt(u, cdfAt(hn::Add(gi, one))))))));
     if (!hn::AllFalse(du, longer)) {
       HWY_ALIGN uint32_t lanes[hn::MaxLanes(du)], ems[hn::MaxLanes(du)];
       HWY_ALIGN float us[hn::MaxLanes(d)];
@@ -98,10 +105,8 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const LightTable
     }
     i = hn::IfThenElse(guided, gi, i);
   }
-  // The reuse: (u - cdf[i]) / pmf(i), kept below 1.
   const auto lo = cdfAt(i), w = hn::Sub(cdfAt(hn::Add(i, one)), lo);
-  const auto reused = hn::IfThenElseZero(hn::Gt(w, hn::Zero(d)), hn::Min(hn::Div(hn::Sub(u, lo), w), hn::Set(d, 0x1.fffffep-1f)));
-  hn::Store(hn::IfThenElse(area, reused, u), d, u1out);
+  hn::Store(hn::IfThenElse(area, ReusedSample(d, u, lo, w), u), d, u1out);
   return i;
 }
 

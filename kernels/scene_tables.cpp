@@ -39,7 +39,10 @@ LightTable MakeLightTable(const SceneTables& t) {
     lt.cdfFirst.push_back(uint32_t(lt.cdf.size()));
     lt.guideFirst.push_back(uint32_t(lt.guide.size()));
     lt.guideScale.push_back(pdf ? pdf->GuideScale() : 0.0f);
-    lt.guideLastCell.push_back(pdf && pdf->Guide().size() >= 2 ? uint32_t(pdf->Guide().size() - 2) : 0u);
+    lt.guideLastCell.push_back(!pdf                       ? 0u
+                               : pdf->Guide().size() >= 2 ? uint32_t(pdf->Guide().size() - 2)
+                               : pdf->Size() > DiscretePdf::kCountBelow ? LightTable::kNoGuide
+                                                                         : 0u);
     if (pdf) {
       lt.cdf.insert(lt.cdf.end(), pdf->Cdf().begin(), pdf->Cdf().end());
       lt.guide.insert(lt.guide.end(), pdf->Guide().begin(), pdf->Guide().end());
@@ -48,7 +51,7 @@ LightTable MakeLightTable(const SceneTables& t) {
   // Gathers of lanes that choose no triangle still read entry 0; a vector load of a small
   // cdf may read 16 values from its first.
   lt.cdf.resize(lt.cdf.size() + 16, 0.0f);
-  if (lt.guide.empty()) lt.guide.assign(2, 0u);
+  lt.guide.resize(lt.guide.size() + 2, 0u);  // a lane without a guide still reads two entries
   // Lanes that sample nothing still gather record 0 and emitter 0.
   if (lt.records.empty()) record();
   if (lt.first.empty()) {

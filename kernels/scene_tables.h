@@ -45,7 +45,8 @@ struct LightTable {
   std::vector<float> area;       ///< per emitter: area lights' total area
   /// The area lights' triangle choice (DiscretePdf), concatenated for gathers: per emitter its
   /// triangle count, the offsets of its cdf (count + 1 values) and guide table, the guide's
-  /// cell count and last cell (0 without a guide).
+  /// cell count and last cell (kNoGuide where the table has none; 0 for non-area emitters).
+  static constexpr uint32_t kNoGuide = 0xFFFFFFFFu;
   std::vector<float> cdf;
   std::vector<uint32_t> guide;
   std::vector<uint32_t> triangles, cdfFirst, guideFirst, guideLastCell;

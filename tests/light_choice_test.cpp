@@ -38,13 +38,18 @@ MeshDesc Strip(int n, int k, std::mt19937& rng) {
 
 // Emitters of the given triangle counts (plus a point light if asked), entries of random
 // hits, depths and samples: every lane's choice against the scalar one.
-void ExpectLanesEqualScalar(const std::vector<int>& sizes, bool pointLight) {
+void ExpectLanesEqualScalar(const std::vector<int>& sizes, bool pointLight, bool normalised = true) {
   std::mt19937 rng(7);
   SceneDesc scene;
   scene.bsdfs.resize(2);
   scene.bsdfs[1].type = BsdfType::kMirror;  // hits on it sample no light
   for (int k = 0; k < int(sizes.size()); ++k) {
     MeshDesc m = Strip(sizes[k], k, rng);
+    if (!normalised) {  // weights appended but never normalised: no guide table
+      DiscretePdf raw;
+      for (size_t t = 0; t < m.TriangleCount(); ++t) raw.Append(m.triangleAreas.Pmf(t) * 3.0f);
+      m.triangleAreas = raw;
+    }
     m.bsdf = k == 2 ? 1 : 0;  // (with one emitter, misses and the depth cap still vary)
     m.emitter = int(scene.emitters.size());
     EmitterDesc e;
@@ -108,6 +113,11 @@ void ExpectLanesEqualScalar(const std::vector<int>& sizes, bool pointLight) {
 
 TEST(LightChoice, LanesEqualTheScalarChoice) {
   ExpectLanesEqualScalar({1, 2, 5, 16, 17, 40, 1000}, true);
+}
+
+// Tables made in code without Normalize have no guide: those lanes take the scalar path.
+TEST(LightChoice, LanesEqualTheScalarChoiceWithoutGuideTables) {
+  ExpectLanesEqualScalar({3, 40, 100}, true, false);
 }
 
 // One small light: every lane on the same emitter (its cdf in a register).
