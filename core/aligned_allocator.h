@@ -3,9 +3,11 @@
 //  - Aligned to a cache line: a vector of 64 bytes never straddles two lines. (A plain
 //    std::vector's large blocks come from mmap with a 16-byte header: every 64-byte vector of
 //    such a buffer straddled two lines.)
-//  - From 2 MB up, in transparent huge pages where the kernel offers them (madvise): a first
-//    touch of a 4 KB page costs 12-16 us on this VM, 1.2 us per 4 KB within a huge page, and a
-//    render touches ~25 MB of fresh buffers (~75 ms of a 2.5 s render on 4 KB pages).
+//  - From 1 MB up, rounded up to whole 2 MB transparent huge pages where the kernel offers them
+//    (madvise): a first touch of a 4 KB page costs 12-16 us on this VM, 1.2 us per 4 KB within
+//    a huge page, and a render touches ~25 MB of fresh buffers (~75 ms of a 2.5 s render on
+//    4 KB pages). The wavefront's 1 MB sample columns are the reason for 1 MB, not 2: they
+//    then take twice their size in memory, the price of ~1800 faults fewer.
 
 #include <sys/mman.h>
 
@@ -17,10 +19,10 @@ namespace wf {
 
 inline constexpr size_t kHugePage = size_t(2) << 20;
 
-/// At least `bytes` (rounded up to 64, or to 2 MB from 2 MB up), aligned to 64 (2 MB); free
-/// with std::free. Throws std::bad_alloc.
+/// At least `bytes` (rounded up to 64, or from 1 MB up to a multiple of 2 MB), aligned to 64
+/// (2 MB); free with std::free. Throws std::bad_alloc.
 inline void* AllocateAligned(size_t bytes) {
-  const bool huge = bytes >= kHugePage / 2;
+  const bool huge = bytes >= kHugePage / 2;  // from 1 MB
   const size_t align = huge ? kHugePage : 64;
   const size_t rounded = (bytes + align - 1) / align * align;
   void* p = std::aligned_alloc(align, rounded > 0 ? rounded : align);

@@ -36,8 +36,7 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
     const size_t padded = RoundUpToLanes(e - b);
     for (size_t j = e - b; j < padded; ++j) u0[j] = lb.u1[j] = lb.u2[j] = 0.0f;  // padding samples nothing
     LightChoiceLanes(q, b, e - b, u0, t, mode.maxDepth, &lb);
-    const LightTable& lights = t.lights;
-    LightLanes(lb, e - b, lights, t.emitterPickPdf, q, b, s);
+    LightLanes(lb, e - b, t.lights, t.emitterPickPdf, q, b, s);
   });
   s->size = q.size;
 }
