@@ -160,8 +160,7 @@ void Film::SplatSpans(T* sums, const SplatSpan* spans, size_t count) const {
     // A box weighs 0 or 1, and a footprint is one pixel but at exact edges: a direct add per
     // pixel (w * r with w = 1 is r, so the sums are those of the weighted path, bitwise).
     const size_t width = static_cast<size_t>(Width());
-    const float r = filter_.radius;
-    auto box = [r](float x) { return std::fabs(x) <= r ? T(1) : T(0); };  // FilterEvaluator's box, inline
+    auto box = [r = filter_.radius](float x) { return static_cast<T>(BoxFilterWeight(x, r)); };
     for (size_t k = 0; k < count; ++k) {
       const SplatSpan& sp = spans[k];
       for (uint32_t iy = 0; iy < sp.ny; ++iy) {

@@ -43,7 +43,7 @@ float FilterEvaluator::operator()(float x) const {
     case FilterType::kTent:
       return std::fmax(0.0f, 1.0f - ax / r);
     case FilterType::kBox:
-      return 1.0f;
+      return BoxFilterWeight(x, r);
   }
   return 0.0f;
 }

@@ -4,6 +4,7 @@
 // separable product EvalFilter(dx) * EvalFilter(dy). Filters are not normalised: the film
 // divides by the sum of weights, so only their shape matters.
 
+#include <cmath>
 #include <cstddef>
 
 #include "scene/scene_desc.h"
@@ -18,6 +19,9 @@ namespace wf {
 ///  - tent:     max(0, 1 - |x| / r);
 ///  - box:      1 for |x| <= r.
 float EvalFilter(const FilterDesc& filter, float x);
+
+/// The box filter's weight (EvalFilter's box case, inline for the film's direct box sums).
+inline float BoxFilterWeight(float x, float radius) { return std::fabs(x) <= radius ? 1.0f : 0.0f; }
 
 /// A filter with its per-filter constants computed once, for evaluating many offsets (the film
 /// evaluates one per pixel row and column of every splat; for the gaussian it reads the

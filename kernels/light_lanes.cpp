@@ -1,6 +1,7 @@
-// The SIMD pass of light sampling: for every lane, the point on its light, the direction and
-// distance to it, the solid-angle pdf, Le / pdf and the offset shadow-ray origin, in the same
-// operations and order as the scalar formulas (so the lanes equal them bit for bit).
+// Light sampling on SIMD lanes: the random-number keys; which light and which of its
+// triangles each entry samples; then the point on the light, the direction and distance to
+// it, the solid-angle pdf, Le / pdf and the offset shadow-ray origin. Each in the same
+// operations and order as the scalar formulas, so the lanes equal them bit for bit.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernels/light_lanes.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
@@ -40,8 +41,9 @@ HWY_INLINE V ReusedSample(D d, V u, V lo, V w) {
 }
 
 template <class D, class VI>
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const LightTable& lt, VI em, hn::Mask<D> area,
-                                                           hn::Vec<D> u, const SceneTables& t, float* u1out) {
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const SceneTables& t, VI em, hn::Mask<D> area,
+                                                           hn::Vec<D> u, float* u1out) {
+  const LightTable& lt = t.lights;
   const hn::RebindToUnsigned<D> du;
   const hn::RebindToSigned<D> di;
   const size_t N = hn::Lanes(d);
@@ -167,7 +169,7 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
     const auto area = hn::AndNot(hn::TestBit(emFlags, hn::Set(du, kLightPoint)), active);
     if (!hn::AllFalse(du, area)) {
       const auto u = hn::Load(d, b->u1 + j);
-      const auto tri = ChooseTriangle(d, t.lights, hn::BitCast(di, em), hn::RebindMask(d, area), u, t, b->u1 + j);
+      const auto tri = ChooseTriangle(d, t, hn::BitCast(di, em), hn::RebindMask(d, area), u, b->u1 + j);
       record = hn::Add(record, hn::IfThenElseZero(area, tri));
     }
     hn::Store(record, du, b->record + j);

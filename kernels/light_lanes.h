@@ -1,8 +1,8 @@
 #pragma once
-// Lane buffers of the light-sampling stage: what the scalar pass chooses per entry (which
-// emitter, which of its triangles), for the SIMD pass that gathers the triangle's vertices and
-// the emission from the light table and does the geometry (points, normals, distances, pdfs,
-// offsets) on full vectors.
+// The light-sampling stage on SIMD lanes, in three passes over a chunk: the random-number
+// keys; the choice per entry (which emitter, which of its triangles) into LightLaneBuffers;
+// then the geometry (points, normals, distances, pdfs, offsets), gathering the chosen
+// records and the emission from the light table.
 
 #include <cstddef>
 #include <cstdint>
@@ -20,7 +20,7 @@ inline constexpr uint32_t kLightActive = 1u;   ///< the entry samples a light
 inline constexpr uint32_t kLightPoint = 2u;    ///< a point light at p0
 inline constexpr uint32_t kLightNormals = 4u;  ///< the triangle has vertex normals n0..n2
 
-/// Per entry, what the scalar pass chose: the light and its record (LightTable), and the
+/// Per entry, what the choice pass chose: the light and its record (LightTable), and the
 /// samples left for the point on it.
 struct LightLaneBuffers {
   alignas(64) float u1[kLightChunk], u2[kLightChunk];  ///< u1 after the triangle choice's reuse

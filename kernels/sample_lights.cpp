@@ -21,20 +21,17 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
   ParallelChunks(q.size, kLightChunk, [&](size_t b, size_t e) {
     LightLaneBuffers lb;  // 5 KB: the choices per entry, not the vertices
     alignas(64) float u0[kLightChunk];
+    // Lanes past the chunk's entries, and every lane without random numbers, sample at 0.
+    const size_t drawn = random ? e - b : 0;
     if (random) {
       // The chunk's random numbers in one SIMD call (entries that need none draw them too).
       alignas(64) uint32_t pixel[kLightChunk], sample[kLightChunk], group[kLightChunk];
       LightRngKeyLanes(q, b, e - b, slots, pixel, sample, group);
       Uniform4Batch(seed, pixel, sample, group, e - b, u0, lb.u1, lb.u2, nullptr);
-    } else {
-      std::fill_n(u0, e - b, 0.0f);
-      std::fill_n(lb.u1, e - b, 0.0f);
-      std::fill_n(lb.u2, e - b, 0.0f);
     }
+    for (size_t j = drawn; j < RoundUpToLanes(e - b); ++j) u0[j] = lb.u1[j] = lb.u2[j] = 0.0f;
     // Per entry on lanes: which light (or none) and, for an area light, which of its
     // triangles (u1 reused for the point on it). Then the lanes gather the records.
-    const size_t padded = RoundUpToLanes(e - b);
-    for (size_t j = e - b; j < padded; ++j) u0[j] = lb.u1[j] = lb.u2[j] = 0.0f;  // padding samples nothing
     LightChoiceLanes(q, b, e - b, u0, t, mode.maxDepth, &lb);
     LightLanes(lb, e - b, t.lights, t.emitterPickPdf, q, b, s);
   });

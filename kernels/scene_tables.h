@@ -32,8 +32,9 @@ struct EmitterView {
 };
 
 /// What light sampling gathers on SIMD lanes, laid out for gathers: one record per emissive
-/// triangle (and one per point light), and a few values per emitter. Built once per render;
-/// the scalar pass of light sampling only picks a record per entry, the lanes fetch it.
+/// triangle (and one per point light), a few values per emitter, and the area lights'
+/// triangle-choice tables. Built once per render; light sampling's lanes pick a record per
+/// entry from it and gather the record.
 struct LightTable {
   /// Floats per record: the vertices p0, p1, p2 (x, y, z each), then the vertex normals n0, n1,
   /// n2 (zeros when the mesh has none); a point light's record holds its position as p0.
