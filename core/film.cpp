@@ -249,6 +249,10 @@ void Film::SplatAllBands(T* sums, const Batch& batch) {
   }
 }
 
+bool Film::ParallelBands(size_t n) const {
+  return n >= kSerialBelow && tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1;
+}
+
 size_t Film::SplatBatch(const float* x, const float* y, const float* r, const float* g, const float* b,
                         size_t n) {
   size_t rejected = 0;
@@ -257,10 +261,7 @@ size_t Film::SplatBatch(const float* x, const float* y, const float* r, const fl
     const Batch batch{x + start, y + start, r + start, g + start, b + start};
     // One thread, or too few samples for tasks: no bands (the same sums, bitwise).
     const bool inOrder =
-        schedule_ == BandSchedule::kInOrder ||
-        (schedule_ == BandSchedule::kParallel &&
-         (count < kSerialBelow ||
-          tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) == 1));
+        schedule_ == BandSchedule::kInOrder || (schedule_ == BandSchedule::kParallel && !ParallelBands(count));
     if (inOrder) {
       rejected += precision_ == FilmPrecision::kDouble ? SplatInOrder(sumsDouble_.data(), batch, count)
                                                       : SplatInOrder(sumsFloat_.data(), batch, count);

@@ -81,6 +81,16 @@ class Film {
   /// Bitwise deterministic for a given sample order (see the file comment).
   size_t SplatBatch(const float* x, const float* y, const float* r, const float* g, const float* b,
                     size_t n);
+  /// SplatBatch for a batch in a render's canonical order (kernels/work_range.h): sample i is
+  /// item first + i of the sequence that visits the pixels of `window` row by row, once per
+  /// sample index, and lies in its pixel. The sums and the rejected count are bitwise those of
+  /// SplatBatch. Under the gaussian filter every pixel gathers the samples that reach it
+  /// (core/film_grid_simd.h), several times faster than scattering footprints; another filter,
+  /// a window that is not the crop, or a sample beyond its pixel's reach takes SplatBatch.
+  size_t SplatGrid(const CropWindow& window, uint64_t first, const float* x, const float* y, const float* r,
+                   const float* g, const float* b, size_t n);
+  /// Samples SplatGrid gathered per pixel (not sent on to SplatBatch) since construction.
+  uint64_t GridSamples() const { return gridSamples_; }
   /// One sample; the same result as a batch of one. Returns false if it was rejected.
   bool Splat(float x, float y, Color3 radiance);
 
@@ -122,6 +132,11 @@ class Film {
   template <typename T>
   void SplatSpans(T* sums, const SplatSpan* spans, size_t count) const;
   size_t MaxFootprint() const;
+  // The window of pixel offsets a sample may reach on each axis ([dmin, dmax], from its pixel),
+  // or false when the grid gather does not apply (not a gaussian, or too wide a window).
+  bool GridWindow(int* dmin, int* dmax) const;
+  // Whether bands may run as parallel tasks for a batch of n samples (else in order here).
+  bool ParallelBands(size_t n) const;
   template <typename T>
   void SplatBand(T* sums, const Batch& batch, int band) const;
   template <typename T>
@@ -139,6 +154,7 @@ class Film {
   int bandCount_;
   BandSchedule schedule_ = BandSchedule::kParallel;
   uint64_t rejected_ = 0;
+  uint64_t gridSamples_ = 0;
 
   // Sums as (r, g, b, w) per pixel, row-major over the crop; only one of the two is used.
   std::vector<double, AlignedAllocator<double>> sumsDouble_;

@@ -172,8 +172,9 @@ void RunWavefront(const Plan& plan, const StageInputs& in, uint64_t first, size_
   for (const PlanStep& s : plan.finish)
     if (s.stage == Stage::kSplat) {
       if (in.onSamples && *in.onSamples) (*in.onSamples)(*slots);
-      film->SplatBatch(slots->filmX.data(), slots->filmY.data(), slots->radianceR.data(), slots->radianceG.data(),
-                       slots->radianceB.data(), slots->size);
+      film->SplatGrid(CropWindow{in.work.x0, in.work.y0, in.work.x1, in.work.y1}, first, slots->filmX.data(),
+                      slots->filmY.data(), slots->radianceR.data(), slots->radianceG.data(), slots->radianceB.data(),
+                      slots->size);
     }
 }
 

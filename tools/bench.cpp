@@ -131,7 +131,9 @@ void BenchStage(benchmark::State& state, std::string path, size_t index) {
     state.ResumeTiming();
     if (snap.step.stage == Stage::kSplat) {
       const SampleSlots& s = work.slots;
-      film.SplatBatch(s.filmX.data(), s.filmY.data(), s.radianceR.data(), s.radianceG.data(), s.radianceB.data(), s.size);
+      const WorkRange& wr = ctx.inputs.work;  // the frame's first (and only) wavefront, as RunWavefront splats it
+      film.SplatGrid(CropWindow{wr.x0, wr.y0, wr.x1, wr.y1}, 0, s.filmX.data(), s.filmY.data(), s.radianceR.data(),
+                     s.radianceG.data(), s.radianceB.data(), s.size);
     } else {
       SerialRegion serial;  // as the scheduler runs it: one stream on this thread
       RunStage(snap.step, ctx.plan, snap.bounce, ctx.inputs, 0, n, work, counters);

@@ -1,0 +1,81 @@
+// Film::SplatGrid: the film's sums for a batch in a render's canonical order, gathered per
+// pixel (core/film_grid_simd.h) in bands of rows.
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/film.h"
+#include "core/film_grid_simd.h"
+
+namespace wf {
+namespace {
+
+// Output rows per task: the ring refills K - 1 source rows at a band's start, 12% of 32.
+constexpr int kGridBandRows = 32;
+
+}  // namespace
+
+bool Film::GridWindow(int* dmin, int* dmax) const {
+  if (filter_.type != FilterType::kGaussian) return false;
+  // A sample at p in pixel s (s <= p <= s + 1) reaches pixels ceil(p - 0.5 - r) ..
+  // floor(p - 0.5 + r): offsets from ceil(-0.5 - r) to the largest integer below r + 0.5 (r +
+  // 0.5 itself at p = s + 1). Rounding can move a bound by one; GridRunFits checks every sample.
+  *dmin = static_cast<int>(std::ceil(-0.5 - double(radius_)));
+  *dmax = static_cast<int>(std::floor(0.5 + double(radius_)));
+  return *dmax - *dmin + 1 <= kMaxGridWindow;
+}
+
+size_t Film::SplatGrid(const CropWindow& window, uint64_t first, const float* x, const float* y, const float* r,
+                       const float* g, const float* b, size_t n) {
+  GridGeometry geo{Width(), Height(), crop_.x0, crop_.y0, 0, 0};
+  const bool sameWindow = window.x0 == crop_.x0 && window.y0 == crop_.y0 && window.x1 == crop_.x1 &&
+                          window.y1 == crop_.y1;
+  if (!sameWindow || !GridWindow(&geo.dmin, &geo.dmax)) return SplatBatch(x, y, r, g, b, n);
+  const GaussianParams params{evalFilter_.GaussAlpha(), evalFilter_.GaussOffset(), filter_.radius};
+  const uint64_t pixels = uint64_t(Width()) * uint64_t(Height());
+  size_t rejected = 0;
+  // One run per sample layer the batch touches, in batch order: a pixel gets a layer's
+  // contributions before the next layer's, as in batch order.
+  for (size_t done = 0; done < n;) {
+    const size_t begin = size_t((first + done) % pixels);
+    const size_t count = size_t(std::min<uint64_t>(n - done, pixels - begin));
+    const GridRun run{x + done, y + done, r + done, g + done, b + done, begin, begin + count};
+    size_t bad = 0;
+    if (!GridRunFits(run, geo, radius_, &bad)) {
+      rejected += SplatBatch(run.x, run.y, run.r, run.g, run.b, count);  // counts its own rejects
+      done += count;
+      continue;
+    }
+    rejected += bad;
+    rejected_ += bad;
+    gridSamples_ += count;
+    // Output rows the run reaches, in bands; every band adds a pixel's sources in the same
+    // order, so any split or order of bands gives the same sums.
+    const int rowA = int(begin / size_t(Width())), rowB = int((begin + count - 1) / size_t(Width()));
+    const int rowLo = std::max(0, rowA + geo.dmin), rowHi = std::min(Height(), rowB + geo.dmax + 1);
+    const int bands = (rowHi - rowLo + kGridBandRows - 1) / kGridBandRows;
+    auto band = [&](int k) {
+      const int y0 = rowLo + k * kGridBandRows, y1 = std::min(rowHi, y0 + kGridBandRows);
+      if (precision_ == FilmPrecision::kDouble) GridGaussianRows(sumsDouble_.data(), run, geo, params, y0, y1);
+      else GridGaussianRows(sumsFloat_.data(), run, geo, params, y0, y1);
+    };
+    if (schedule_ == BandSchedule::kParallel && ParallelBands(count)) {
+      tbb::parallel_for(tbb::blocked_range<int>(0, bands, 1), [&](const tbb::blocked_range<int>& range) {
+        for (int k = range.begin(); k < range.end(); ++k) band(k);
+      });
+    } else if (schedule_ == BandSchedule::kSerialReverse) {
+      for (int k = bands - 1; k >= 0; --k) band(k);
+    } else if (schedule_ == BandSchedule::kSerialForward) {
+      for (int k = 0; k < bands; ++k) band(k);
+    } else if (rowLo < rowHi) {  // one thread: all rows at once, no ring refills
+      if (precision_ == FilmPrecision::kDouble) GridGaussianRows(sumsDouble_.data(), run, geo, params, rowLo, rowHi);
+      else GridGaussianRows(sumsFloat_.data(), run, geo, params, rowLo, rowHi);
+    }
+    done += count;
+  }
+  return rejected;
+}
+
+}  // namespace wf

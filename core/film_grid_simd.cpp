@@ -1,0 +1,317 @@
+// Per-target bodies of GridRunFits and GridGaussianRows (Highway's skeleton pattern, as
+// core/film_splat_simd.cpp).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "core/film_grid_simd.cpp"
+#include <hwy/foreach_target.h>  // must come before highway.h
+
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <type_traits>
+#include <vector>
+
+#include "core/aligned_allocator.h"
+#include "core/film_grid_simd.h"
+#include "core/filter_gaussian-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace wf {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// N lanes of col[i, i + N), reading nothing at or past col[n] (the lanes there are 0).
+template <class D>
+HWY_INLINE hn::Vec<D> LoadBounded(D d, const float* col, size_t i, size_t n) {
+  const size_t N = hn::Lanes(d);
+  if (i + N <= n) return hn::LoadU(d, col + i);
+  HWY_ALIGN float tmp[HWY_MAX_BYTES / sizeof(float)] = {};
+  std::copy(col + i, col + n, tmp);
+  return hn::Load(d, tmp);
+}
+
+// Film.cpp's CeilToInt and FloorToInt on lanes: truncate, then step where the truncation went
+// the wrong way (the int compared as a float, as the scalar comparison does).
+template <class DF, class DI>
+HWY_INLINE hn::Vec<DI> CeilLanes(DF df, DI di, hn::Vec<DF> v) {
+  const auto t = hn::ConvertTo(di, v);
+  return hn::Sub(t, hn::VecFromMask(di, hn::RebindMask(di, hn::Lt(hn::ConvertTo(df, t), v))));
+}
+template <class DF, class DI>
+HWY_INLINE hn::Vec<DI> FloorLanes(DF df, DI di, hn::Vec<DF> v) {
+  const auto t = hn::ConvertTo(di, v);
+  return hn::Add(t, hn::VecFromMask(di, hn::RebindMask(di, hn::Gt(hn::ConvertTo(df, t), v))));
+}
+
+// One vector of a run's samples: position, radiance, whether it is a valid sample, and its
+// footprint's bounds on each axis (full-image pixels; meaningful where valid).
+template <class DF>
+struct SampleLanes {
+  using DI = hn::RebindToSigned<DF>;
+  hn::Vec<DF> px, py, r, g, b;
+  hn::Mask<DF> valid;
+  hn::Vec<DI> x0, x1, y0, y1;
+
+  SampleLanes(DF df, const GridRun& run, size_t i, size_t lanes, float radius) {
+    const DI di;
+    const size_t n = run.end - run.begin;
+    px = LoadBounded(df, run.x, i, n);
+    py = LoadBounded(df, run.y, i, n);
+    r = LoadBounded(df, run.r, i, n);
+    g = LoadBounded(df, run.g, i, n);
+    b = LoadBounded(df, run.b, i, n);
+    const auto inf = hn::Set(df, HUGE_VALF), zero = hn::Zero(df), big = hn::Set(df, FLT_MAX);
+    auto component = [&](hn::Vec<DF> v) { return hn::And(hn::Ge(v, zero), hn::Le(v, big)); };
+    valid = hn::And(hn::And(hn::FirstN(df, lanes), hn::And(hn::Lt(hn::Abs(px), inf), hn::Lt(hn::Abs(py), inf))),
+                    hn::And(component(r), hn::And(component(g), component(b))));
+    // As Film::FootprintOf: (p - 0.5) - radius and (p - 0.5) + radius. Lanes not valid may hold
+    // anything; every use masks them.
+    const auto half = hn::Set(df, 0.5f), rad = hn::Set(df, radius);
+    const auto qx = hn::IfThenElseZero(valid, hn::Sub(px, half)), qy = hn::IfThenElseZero(valid, hn::Sub(py, half));
+    x0 = CeilLanes(df, di, hn::Sub(qx, rad));
+    x1 = FloorLanes(df, di, hn::Add(qx, rad));
+    y0 = CeilLanes(df, di, hn::Sub(qy, rad));
+    y1 = FloorLanes(df, di, hn::Add(qy, rad));
+  }
+};
+
+bool GridRunFitsImpl(const GridRun& run, const GridGeometry& geo, float radius, size_t* rejected) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const size_t N = hn::Lanes(df);
+  const size_t W = size_t(geo.width);
+  const auto iota = hn::Iota(di, 0);
+  size_t bad = 0;
+  // Row by row, so a vector's pixels share a row.
+  for (size_t p = run.begin; p < run.end;) {
+    const size_t row = p / W, rowEnd = std::min(run.end, (row + 1) * W);
+    const auto sy = hn::Set(di, geo.y0 + int32_t(row));
+    for (; p < rowEnd; p += std::min(N, rowEnd - p)) {
+      const size_t lanes = std::min(N, rowEnd - p);
+      const SampleLanes<decltype(df)> s(df, run, p - run.begin, lanes, radius);
+      bad += lanes - hn::CountTrue(df, s.valid);
+      // Compared with the window's ends (small numbers), never subtracted from the bounds, which
+      // saturate for positions far away.
+      const auto sx = hn::Add(hn::Set(di, geo.x0 + int32_t(p % W)), iota);
+      const auto lo = hn::Set(di, geo.dmin), hi = hn::Set(di, geo.dmax);
+      const auto outside = hn::Or(hn::Or(hn::Lt(s.x0, hn::Add(sx, lo)), hn::Gt(s.x1, hn::Add(sx, hi))),
+                                  hn::Or(hn::Lt(s.y0, hn::Add(sy, lo)), hn::Gt(s.y1, hn::Add(sy, hi))));
+      if (!hn::AllFalse(df, hn::And(s.valid, hn::RebindMask(df, outside)))) return false;
+    }
+  }
+  *rejected += bad;
+  return true;
+}
+
+// K source rows of weights and radiance, a ring: row sy sits in slot sy mod K. Each slot holds
+// 3 + 2K arrays (r, g, b, the K column weights, the K row weights) of `stride` values; crop
+// column c is at index pad + c, and the pads hold zeros (no sample there).
+template <typename T>
+class SourceRing {
+ public:
+  SourceRing(const GridGeometry& geo, size_t lanes)
+      : k_(geo.dmax - geo.dmin + 1),
+        pad_(size_t(std::max(geo.dmax, -geo.dmin))),
+        stride_((size_t(geo.width) + 2 * pad_ + 2 * lanes + lanes - 1) / lanes * lanes) {
+    thread_local std::vector<T, AlignedAllocator<T>> storage;
+    storage.resize(size_t(k_) * (3 + 2 * size_t(k_)) * stride_);
+    data_ = storage.data();
+  }
+  int K() const { return k_; }
+  size_t Pad() const { return pad_; }
+  size_t Stride() const { return stride_; }
+  // The slot holding row sy, at crop column 0 of its first array (a division: once per row).
+  T* Slot(int sy) { return data_ + size_t(sy % k_) * (3 + 2 * size_t(k_)) * stride_ + pad_; }
+  // Array a of a slot.
+  T* Array(T* slot, int a) const { return slot + size_t(a) * stride_; }
+  const T* Array(const T* slot, int a) const { return slot + size_t(a) * stride_; }
+  static constexpr int kR = 0, kG = 1, kB = 2, kColumns = 3;
+  int RowWeights() const { return kColumns + k_; }
+
+ private:
+  int k_;
+  size_t pad_, stride_;
+  T* data_;
+};
+
+// The lanes a ring row is filled with: whole float vectors, whose halves widen to two vectors
+// of doubles (one exp per float lane, not per double lane), or as many float lanes as T lanes
+// where a vector holds one lane.
+template <typename T>
+struct FillTags {
+  using DT = hn::ScalableTag<T>;
+  static constexpr bool kSplit = sizeof(T) == sizeof(double) && hn::MaxLanes(hn::ScalableTag<float>()) >= 2;
+  using DF = std::conditional_t<kSplit, hn::ScalableTag<float>, hn::Rebind<float, DT>>;
+};
+
+// Float lanes converted to T and stored.
+template <typename T, class DF>
+HWY_INLINE void StoreAs(DF df, hn::Vec<DF> v, T* dst) {
+  const hn::ScalableTag<T> dt;
+  if constexpr (sizeof(T) == sizeof(float)) {
+    hn::StoreU(v, dt, dst);
+#if HWY_TARGET != HWY_SCALAR  // no UpperHalf there (and no split)
+  } else if constexpr (FillTags<T>::kSplit) {
+    const hn::Half<DF> dh;
+    hn::StoreU(hn::PromoteTo(dt, hn::LowerHalf(dh, v)), dt, dst);
+    hn::StoreU(hn::PromoteTo(dt, hn::UpperHalf(dh, v)), dt, dst + hn::Lanes(dt));
+#endif
+  } else {
+    (void)df;
+    hn::StoreU(hn::PromoteTo(dt, v), dt, dst);
+  }
+}
+
+// Row sy of the run into its ring slot: for each sample the gaussian weights of the K columns
+// and K rows of its window, zero outside its footprint; radiance and weights zero for pixels
+// without a (valid) sample.
+template <typename T>
+void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, const GaussianParams& g, int sy) {
+  const typename FillTags<T>::DF df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const size_t N = hn::Lanes(df);
+  const int K = ring.K();
+  const int64_t W = geo.width, rowFirst = int64_t(sy) * W;
+  const int64_t cLo = std::max<int64_t>(0, int64_t(run.begin) - rowFirst);
+  const int64_t cHi = std::min<int64_t>(W, int64_t(run.end) - rowFirst);
+  const size_t pad = ring.Pad(), stride = ring.Stride();
+  T* slot = ring.Slot(sy);
+  T* const red = ring.Array(slot, SourceRing<T>::kR);
+  T* const green = ring.Array(slot, SourceRing<T>::kG);
+  T* const blue = ring.Array(slot, SourceRing<T>::kB);
+  T* const columns = ring.Array(slot, SourceRing<T>::kColumns);
+  T* const rows = ring.Array(slot, ring.RowWeights());
+  for (int a = 0; a < ring.RowWeights() + K; ++a) {
+    T* base = ring.Array(slot, a) - pad;
+    std::fill(base, base + pad + size_t(cLo), T(0));
+    std::fill(base + pad + size_t(cHi), base + stride, T(0));
+  }
+  const auto iota = hn::Iota(di, 0);
+  const auto half = hn::Set(df, 0.5f);
+  const auto syFull = hn::Set(di, geo.y0 + sy);
+  for (int64_t c = cLo; c < cHi; c += int64_t(N)) {
+    const size_t lanes = size_t(std::min<int64_t>(int64_t(N), cHi - c));
+    const SampleLanes<decltype(df)> s(df, run, size_t(rowFirst + c) - run.begin, lanes, g.radius);
+    const auto sxFull = hn::Add(hn::Set(di, geo.x0 + int32_t(c)), iota);
+    StoreAs(df, hn::IfThenElseZero(s.valid, s.r), red + c);
+    StoreAs(df, hn::IfThenElseZero(s.valid, s.g), green + c);
+    StoreAs(df, hn::IfThenElseZero(s.valid, s.b), blue + c);
+    for (int k = 0; k < K; ++k) {
+      // The weights of pixel (window start + k) on each axis: (pixel + 0.5) - p, as the scatter.
+      const auto x = hn::Add(sxFull, hn::Set(di, geo.dmin + k));
+      const auto y = hn::Add(syFull, hn::Set(di, geo.dmin + k));
+      // Int comparisons are Lt and Gt only in this Highway.
+      const auto inX = hn::RebindMask(df, hn::Not(hn::Or(hn::Lt(x, s.x0), hn::Gt(x, s.x1))));
+      const auto inY = hn::RebindMask(df, hn::Not(hn::Or(hn::Lt(y, s.y0), hn::Gt(y, s.y1))));
+      const auto wx = GaussianWeightLanes(df, g.alpha, g.offset, g.radius, hn::Sub(hn::Add(hn::ConvertTo(df, x), half), s.px));
+      const auto wy = GaussianWeightLanes(df, g.alpha, g.offset, g.radius, hn::Sub(hn::Add(hn::ConvertTo(df, y), half), s.py));
+      StoreAs(df, hn::IfThenElseZero(hn::And(s.valid, inX), wx), columns + size_t(k) * stride + c);
+      StoreAs(df, hn::IfThenElseZero(hn::And(s.valid, inY), wy), rows + size_t(k) * stride + c);
+    }
+  }
+}
+
+// The sums of kV vectors of output pixels of row Y from X0 on (cells[v]: the v-th vector's
+// sums, (r, g, b, w) interleaved): loaded once, then every source in row-major order adds
+// (wx * wy) * (r, g, b, 1), as the scatter does, then stored.
+template <int kV, class D, typename T>
+HWY_INLINE void GatherPixels(D d, const SourceRing<T>& ring, T* const* slots, const GridGeometry& geo, int Y, int syLo,
+                             int syHi, size_t X0, T* const* cells) {
+  const size_t N = hn::Lanes(d), stride = ring.Stride();
+  hn::Vec<D> sr[kV], sg[kV], sb[kV], sw[kV];
+  for (int v = 0; v < kV; ++v) hn::LoadInterleaved4(d, cells[v], sr[v], sg[v], sb[v], sw[v]);
+  for (int sy = syLo; sy <= syHi; ++sy) {
+    T* const slot = slots[sy - syLo];
+    const T* wy = ring.Array(slot, ring.RowWeights() + (Y - sy - geo.dmin)) + X0;
+    const T* r = ring.Array(slot, SourceRing<T>::kR) + X0;
+    const T* g = ring.Array(slot, SourceRing<T>::kG) + X0;
+    const T* b = ring.Array(slot, SourceRing<T>::kB) + X0;
+    // Source column X + j takes its column weight for offset -j: array kColumns - j - dmin,
+    // which steps back one array (stride values) per step of j.
+    const T* wx = ring.Array(slot, SourceRing<T>::kColumns + geo.dmax - geo.dmin) + X0;
+    for (int j = -geo.dmax; j <= -geo.dmin; ++j, wx -= stride) {
+      for (int v = 0; v < kV; ++v) {
+        const size_t o = size_t(v) * N;
+        const auto w = hn::Mul(hn::LoadU(d, wx + o + j), hn::LoadU(d, wy + o + j));
+        sr[v] = hn::Add(sr[v], hn::Mul(w, hn::LoadU(d, r + o + j)));
+        sg[v] = hn::Add(sg[v], hn::Mul(w, hn::LoadU(d, g + o + j)));
+        sb[v] = hn::Add(sb[v], hn::Mul(w, hn::LoadU(d, b + o + j)));
+        sw[v] = hn::Add(sw[v], w);
+      }
+    }
+  }
+  for (int v = 0; v < kV; ++v) hn::StoreInterleaved4(sr[v], sg[v], sb[v], sw[v], d, cells[v]);
+}
+
+template <typename T>
+void GridGaussianRowsT(T* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g, int rowBegin,
+                       int rowEnd) {
+  const hn::ScalableTag<T> d;
+  const size_t N = hn::Lanes(d);
+  SourceRing<T> ring(geo, 2 * N);  // FillRow writes up to 2N lanes at a time
+  const int W = geo.width;
+  const int rowA = int(run.begin / size_t(W)), rowB = int((run.end - 1) / size_t(W));
+  int next = std::max({rowBegin - geo.dmax, rowA, 0});  // the next source row to fill
+  HWY_ALIGN T tail[4 * HWY_MAX_BYTES / sizeof(T)];
+  for (int Y = rowBegin; Y < rowEnd; ++Y) {
+    // Sources of row Y: rows Y - dmax .. Y - dmin that the run has.
+    const int syLo = std::max({Y - geo.dmax, rowA, 0}), syHi = std::min({Y - geo.dmin, rowB, geo.height - 1});
+    for (; next <= syHi; ++next) FillRow(ring, run, geo, g, next);
+    if (syLo > syHi) continue;
+    T* slots[kMaxGridWindow];
+    for (int sy = syLo; sy <= syHi; ++sy) slots[sy - syLo] = ring.Slot(sy);
+    T* row = sums + 4 * size_t(Y) * size_t(W);
+    // Two vectors of pixels at a time where the row has them: each pixel's additions form one
+    // dependent chain (their order is fixed), so independent chains side by side keep the adder
+    // busy.
+    int X0 = 0;
+    for (; X0 + 2 * int(N) <= W; X0 += 2 * int(N)) {
+      T* cells[2] = {row + 4 * size_t(X0), row + 4 * (size_t(X0) + N)};
+      GatherPixels<2>(d, ring, slots, geo, Y, syLo, syHi, size_t(X0), cells);
+    }
+    for (; X0 < W; X0 += int(N)) {
+      // A partial last vector works on a copy: the lanes past the row are the next row's pixels.
+      const size_t valid = std::min(N, size_t(W - X0));
+      T* cell = row + 4 * size_t(X0);
+      if (valid < N) {
+        std::fill(tail, tail + 4 * N, T(0));
+        std::copy(cell, cell + 4 * valid, tail);
+        cell = tail;
+      }
+      GatherPixels<1>(d, ring, slots, geo, Y, syLo, syHi, size_t(X0), &cell);
+      if (valid < N) std::copy(tail, tail + 4 * valid, row + 4 * size_t(X0));
+    }
+  }
+}
+
+void GridDoubleImpl(double* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g, int rowBegin,
+                    int rowEnd) {
+  GridGaussianRowsT(sums, run, geo, g, rowBegin, rowEnd);
+}
+void GridFloatImpl(float* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g, int rowBegin,
+                   int rowEnd) {
+  GridGaussianRowsT(sums, run, geo, g, rowBegin, rowEnd);
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace wf
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace wf {
+HWY_EXPORT(GridRunFitsImpl);
+HWY_EXPORT(GridDoubleImpl);
+HWY_EXPORT(GridFloatImpl);
+bool GridRunFits(const GridRun& run, const GridGeometry& geo, float radius, size_t* rejected) {
+  return HWY_DYNAMIC_DISPATCH(GridRunFitsImpl)(run, geo, radius, rejected);
+}
+void GridGaussianRows(double* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g,
+                      int rowBegin, int rowEnd) {
+  HWY_DYNAMIC_DISPATCH(GridDoubleImpl)(sums, run, geo, g, rowBegin, rowEnd);
+}
+void GridGaussianRows(float* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g,
+                      int rowBegin, int rowEnd) {
+  HWY_DYNAMIC_DISPATCH(GridFloatImpl)(sums, run, geo, g, rowBegin, rowEnd);
+}
+}  // namespace wf
+#endif  // HWY_ONCE
