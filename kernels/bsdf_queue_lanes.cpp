@@ -40,10 +40,23 @@ HWY_INLINE hn::Vec<D> Fetch(D d, DI, bool run, const hn::Vec<DI>& idx, uint32_t 
   if (run) return hn::LoadU(d, reinterpret_cast<const hn::TFromD<D>*>(col) + first);
   return hn::GatherIndex(d, reinterpret_cast<const hn::TFromD<D>*>(col), idx);
 }
+// The way back: a plain store for consecutive entries, else one scalar store per lane. AVX-512's
+// scatter is the slow part on this machine (veach's mixed materials: the diffuse kernel ran at
+// 30 M items/s with it, 50-54 without; the gather is not the problem). Padding lanes repeat
+// the last entry with the same values, so the order of the stores does not matter.
 template <class D, class DI, class T>
-HWY_INLINE void Put(D d, DI, bool run, const hn::Vec<DI>& idx, uint32_t first, hn::Vec<D> v, T* col) {
-  if (run) hn::StoreU(v, d, reinterpret_cast<hn::TFromD<D>*>(col) + first);
-  else hn::ScatterIndex(v, d, reinterpret_cast<hn::TFromD<D>*>(col), idx);
+HWY_INLINE void Put(D d, DI di, bool run, const hn::Vec<DI>& idx, uint32_t first, hn::Vec<D> v, T* col) {
+  using L = hn::TFromD<D>;
+  L* out = reinterpret_cast<L*>(col);
+  if (run) {
+    hn::StoreU(v, d, out + first);
+    return;
+  }
+  HWY_ALIGN int32_t e[HWY_MAX_BYTES / sizeof(int32_t)];
+  HWY_ALIGN L lanes[HWY_MAX_BYTES / sizeof(L)];
+  hn::Store(idx, di, e);
+  hn::Store(v, d, lanes);
+  for (size_t l = 0; l < hn::Lanes(d); ++l) out[e[l]] = lanes[l];
 }
 
 // Whether lanes [j, j + N) hold consecutive entries. Real entries increase strictly and the
