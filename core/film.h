@@ -84,9 +84,10 @@ class Film {
   /// SplatBatch for a batch in a render's canonical order (kernels/work_range.h): sample i is
   /// item first + i of the sequence that visits the pixels of `window` row by row, once per
   /// sample index, and lies in its pixel. The sums and the rejected count are bitwise those of
-  /// SplatBatch. Under the gaussian filter every pixel gathers the samples that reach it
-  /// (core/film_grid_simd.h), several times faster than scattering footprints; another filter,
-  /// a window that is not the crop, or a sample beyond its pixel's reach takes SplatBatch.
+  /// SplatBatch. Under the gaussian and box filters every pixel gathers the samples that reach
+  /// it (core/film_grid_simd.h), several times faster than scattering footprints; another
+  /// filter, a window that is not the crop, or a sample beyond its pixel's reach (for the box
+  /// of radius 0.5, one exactly on its pixel's top or left edge) takes SplatBatch.
   size_t SplatGrid(const CropWindow& window, uint64_t first, const float* x, const float* y, const float* r,
                    const float* g, const float* b, size_t n);
   /// Samples SplatGrid gathered per pixel (not sent on to SplatBatch) since construction.
@@ -133,7 +134,7 @@ class Film {
   void SplatSpans(T* sums, const SplatSpan* spans, size_t count) const;
   size_t MaxFootprint() const;
   // The window of pixel offsets a sample may reach on each axis ([dmin, dmax], from its pixel),
-  // or false when the grid gather does not apply (not a gaussian, or too wide a window).
+  // or false when the grid gather does not apply (not a gaussian or box, or too wide a window).
   bool GridWindow(int* dmin, int* dmax) const;
   // Whether bands may run as parallel tasks for a batch of n samples (else in order here).
   bool ParallelBands(size_t n) const;

@@ -18,11 +18,13 @@ constexpr int kGridBandRows = 32;
 }  // namespace
 
 bool Film::GridWindow(int* dmin, int* dmax) const {
-  if (filter_.type != FilterType::kGaussian) return false;
-  // A sample at p in pixel s (s <= p <= s + 1) reaches pixels ceil(p - 0.5 - r) ..
-  // floor(p - 0.5 + r): offsets from ceil(-0.5 - r) to the largest integer below r + 0.5 (r +
-  // 0.5 itself at p = s + 1). Rounding can move a bound by one; GridRunFits checks every sample.
-  *dmin = static_cast<int>(std::ceil(-0.5 - double(radius_)));
+  if (filter_.type != FilterType::kGaussian && filter_.type != FilterType::kBox) return false;
+  // A sample at p in pixel s reaches pixels ceil(p - 0.5 - r) .. floor(p - 0.5 + r). Inside the
+  // pixel (s < p < s + 1) that is offsets floor(-0.5 - r) + 1 .. floor(0.5 + r), the upper one
+  // including p = s + 1, where s + u rounds up for u within half an ulp of 1 (for the box of
+  // radius 0.5 it is the only case reaching a second pixel, so it must not send a run to the
+  // scatter). A sample exactly at p = s may reach one more pixel: GridRunFits finds it.
+  *dmin = static_cast<int>(std::floor(-0.5 - double(radius_))) + 1;
   *dmax = static_cast<int>(std::floor(0.5 + double(radius_)));
   return *dmax - *dmin + 1 <= kMaxGridWindow;
 }
@@ -33,7 +35,8 @@ size_t Film::SplatGrid(const CropWindow& window, uint64_t first, const float* x,
   const bool sameWindow = window.x0 == crop_.x0 && window.y0 == crop_.y0 && window.x1 == crop_.x1 &&
                           window.y1 == crop_.y1;
   if (!sameWindow || !GridWindow(&geo.dmin, &geo.dmax)) return SplatBatch(x, y, r, g, b, n);
-  const GaussianParams params{evalFilter_.GaussAlpha(), evalFilter_.GaussOffset(), filter_.radius};
+  const GridFilter params{filter_.type == FilterType::kBox ? GridFilter::Kind::kBox : GridFilter::Kind::kGaussian,
+                          evalFilter_.GaussAlpha(), evalFilter_.GaussOffset(), filter_.radius};
   const uint64_t pixels = uint64_t(Width()) * uint64_t(Height());
   size_t rejected = 0;
   // One run per sample layer the batch touches, in batch order: a pixel gets a layer's
@@ -58,8 +61,8 @@ size_t Film::SplatGrid(const CropWindow& window, uint64_t first, const float* x,
     const int bands = (rowHi - rowLo + kGridBandRows - 1) / kGridBandRows;
     auto band = [&](int k) {
       const int y0 = rowLo + k * kGridBandRows, y1 = std::min(rowHi, y0 + kGridBandRows);
-      if (precision_ == FilmPrecision::kDouble) GridGaussianRows(sumsDouble_.data(), run, geo, params, y0, y1);
-      else GridGaussianRows(sumsFloat_.data(), run, geo, params, y0, y1);
+      if (precision_ == FilmPrecision::kDouble) GridFilterRows(sumsDouble_.data(), run, geo, params, y0, y1);
+      else GridFilterRows(sumsFloat_.data(), run, geo, params, y0, y1);
     };
     if (schedule_ == BandSchedule::kParallel && ParallelBands(count)) {
       tbb::parallel_for(tbb::blocked_range<int>(0, bands, 1), [&](const tbb::blocked_range<int>& range) {
@@ -70,8 +73,8 @@ size_t Film::SplatGrid(const CropWindow& window, uint64_t first, const float* x,
     } else if (schedule_ == BandSchedule::kSerialForward) {
       for (int k = 0; k < bands; ++k) band(k);
     } else if (rowLo < rowHi) {  // one thread: all rows at once, no ring refills
-      if (precision_ == FilmPrecision::kDouble) GridGaussianRows(sumsDouble_.data(), run, geo, params, rowLo, rowHi);
-      else GridGaussianRows(sumsFloat_.data(), run, geo, params, rowLo, rowHi);
+      if (precision_ == FilmPrecision::kDouble) GridFilterRows(sumsDouble_.data(), run, geo, params, rowLo, rowHi);
+      else GridFilterRows(sumsFloat_.data(), run, geo, params, rowLo, rowHi);
     }
     done += count;
   }

@@ -1,4 +1,4 @@
-// Per-target bodies of GridRunFits and GridGaussianRows (Highway's skeleton pattern, as
+// Per-target bodies of GridRunFits and GridFilterRows (Highway's skeleton pattern, as
 // core/film_splat_simd.cpp).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "core/film_grid_simd.cpp"
@@ -166,7 +166,7 @@ HWY_INLINE void StoreAs(DF df, hn::Vec<DF> v, T* dst) {
 // and K rows of its window, zero outside its footprint; radiance and weights zero for pixels
 // without a (valid) sample.
 template <typename T>
-void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, const GaussianParams& g, int sy) {
+void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int sy) {
   const typename FillTags<T>::DF df;
   const hn::RebindToSigned<decltype(df)> di;
   const size_t N = hn::Lanes(df);
@@ -188,10 +188,17 @@ void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, c
   }
   const auto iota = hn::Iota(di, 0);
   const auto half = hn::Set(df, 0.5f);
+  const auto one = hn::Set(df, 1.0f), radius = hn::Set(df, f.radius);
+  // The filter's weight at offset x: the gaussian's formula (core/filter_gaussian-inl.h), or
+  // the box's BoxFilterWeight.
+  auto weight = [&](hn::Vec<decltype(df)> x) {
+    if (f.kind == GridFilter::Kind::kBox) return hn::IfThenElseZero(hn::Le(hn::Abs(x), radius), one);
+    return GaussianWeightLanes(df, f.alpha, f.offset, f.radius, x);
+  };
   const auto syFull = hn::Set(di, geo.y0 + sy);
   for (int64_t c = cLo; c < cHi; c += int64_t(N)) {
     const size_t lanes = size_t(std::min<int64_t>(int64_t(N), cHi - c));
-    const SampleLanes<decltype(df)> s(df, run, size_t(rowFirst + c) - run.begin, lanes, g.radius);
+    const SampleLanes<decltype(df)> s(df, run, size_t(rowFirst + c) - run.begin, lanes, f.radius);
     const auto sxFull = hn::Add(hn::Set(di, geo.x0 + int32_t(c)), iota);
     StoreAs(df, hn::IfThenElseZero(s.valid, s.r), red + c);
     StoreAs(df, hn::IfThenElseZero(s.valid, s.g), green + c);
@@ -203,8 +210,8 @@ void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, c
       // Int comparisons are Lt and Gt only in this Highway.
       const auto inX = hn::RebindMask(df, hn::Not(hn::Or(hn::Lt(x, s.x0), hn::Gt(x, s.x1))));
       const auto inY = hn::RebindMask(df, hn::Not(hn::Or(hn::Lt(y, s.y0), hn::Gt(y, s.y1))));
-      const auto wx = GaussianWeightLanes(df, g.alpha, g.offset, g.radius, hn::Sub(hn::Add(hn::ConvertTo(df, x), half), s.px));
-      const auto wy = GaussianWeightLanes(df, g.alpha, g.offset, g.radius, hn::Sub(hn::Add(hn::ConvertTo(df, y), half), s.py));
+      const auto wx = weight(hn::Sub(hn::Add(hn::ConvertTo(df, x), half), s.px));
+      const auto wy = weight(hn::Sub(hn::Add(hn::ConvertTo(df, y), half), s.py));
       StoreAs(df, hn::IfThenElseZero(hn::And(s.valid, inX), wx), columns + size_t(k) * stride + c);
       StoreAs(df, hn::IfThenElseZero(hn::And(s.valid, inY), wy), rows + size_t(k) * stride + c);
     }
@@ -244,7 +251,7 @@ HWY_INLINE void GatherPixels(D d, const SourceRing<T>& ring, T* const* slots, co
 }
 
 template <typename T>
-void GridGaussianRowsT(T* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g, int rowBegin,
+void GridFilterRowsT(T* sums, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int rowBegin,
                        int rowEnd) {
   const hn::ScalableTag<T> d;
   const size_t N = hn::Lanes(d);
@@ -256,7 +263,7 @@ void GridGaussianRowsT(T* sums, const GridRun& run, const GridGeometry& geo, con
   for (int Y = rowBegin; Y < rowEnd; ++Y) {
     // Sources of row Y: rows Y - dmax .. Y - dmin that the run has.
     const int syLo = std::max({Y - geo.dmax, rowA, 0}), syHi = std::min({Y - geo.dmin, rowB, geo.height - 1});
-    for (; next <= syHi; ++next) FillRow(ring, run, geo, g, next);
+    for (; next <= syHi; ++next) FillRow(ring, run, geo, f, next);
     if (syLo > syHi) continue;
     T* slots[kMaxGridWindow];
     for (int sy = syLo; sy <= syHi; ++sy) slots[sy - syLo] = ring.Slot(sy);
@@ -284,13 +291,13 @@ void GridGaussianRowsT(T* sums, const GridRun& run, const GridGeometry& geo, con
   }
 }
 
-void GridDoubleImpl(double* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g, int rowBegin,
+void GridDoubleImpl(double* sums, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int rowBegin,
                     int rowEnd) {
-  GridGaussianRowsT(sums, run, geo, g, rowBegin, rowEnd);
+  GridFilterRowsT(sums, run, geo, f, rowBegin, rowEnd);
 }
-void GridFloatImpl(float* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g, int rowBegin,
+void GridFloatImpl(float* sums, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int rowBegin,
                    int rowEnd) {
-  GridGaussianRowsT(sums, run, geo, g, rowBegin, rowEnd);
+  GridFilterRowsT(sums, run, geo, f, rowBegin, rowEnd);
 }
 
 }  // namespace HWY_NAMESPACE
@@ -305,13 +312,13 @@ HWY_EXPORT(GridFloatImpl);
 bool GridRunFits(const GridRun& run, const GridGeometry& geo, float radius, size_t* rejected) {
   return HWY_DYNAMIC_DISPATCH(GridRunFitsImpl)(run, geo, radius, rejected);
 }
-void GridGaussianRows(double* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g,
+void GridFilterRows(double* sums, const GridRun& run, const GridGeometry& geo, const GridFilter& f,
                       int rowBegin, int rowEnd) {
-  HWY_DYNAMIC_DISPATCH(GridDoubleImpl)(sums, run, geo, g, rowBegin, rowEnd);
+  HWY_DYNAMIC_DISPATCH(GridDoubleImpl)(sums, run, geo, f, rowBegin, rowEnd);
 }
-void GridGaussianRows(float* sums, const GridRun& run, const GridGeometry& geo, const GaussianParams& g,
+void GridFilterRows(float* sums, const GridRun& run, const GridGeometry& geo, const GridFilter& f,
                       int rowBegin, int rowEnd) {
-  HWY_DYNAMIC_DISPATCH(GridFloatImpl)(sums, run, geo, g, rowBegin, rowEnd);
+  HWY_DYNAMIC_DISPATCH(GridFloatImpl)(sums, run, geo, f, rowBegin, rowEnd);
 }
 }  // namespace wf
 #endif  // HWY_ONCE

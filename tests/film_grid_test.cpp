@@ -26,18 +26,19 @@ FilterDesc Gaussian(float radius, float stddev = 0.5f) {
 }
 
 // Items [first, first + n) of the canonical order over `window`: item k at pixel k mod the
-// window's pixel count, row-major, somewhere in that pixel, including its edges (offsets 0,
-// 0.5, the float below 1, and 1 - 1e-8, which rounds to the next pixel's edge). One sample in
-// 50 is invalid (NaN, negative or infinite radiance, or a NaN position).
+// window's pixel count, row-major, somewhere in that pixel, including its edges (offset 0.5,
+// the float below 1, 1 - 1e-8, which rounds to the next pixel's edge, and with leftEdges 0,
+// which may reach beyond the gather's window). One sample in 50 is invalid (NaN, negative or
+// infinite radiance, or a NaN position).
 struct GridSamples {
   std::vector<float> x, y, r, g, b;
   size_t Size() const { return x.size(); }
 };
-GridSamples MakeGridSamples(const CropWindow& window, uint64_t first, size_t n, uint32_t seed) {
+GridSamples MakeGridSamples(const CropWindow& window, uint64_t first, size_t n, uint32_t seed, bool leftEdges = false) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  const float edges[] = {0.0f, 0.5f, std::nextafter(1.0f, 0.0f), 1.0f - 1e-8f};
-  auto offset = [&]() { return u(rng) < 0.2f ? edges[rng() % 4] : u(rng); };
+  std::uniform_real_distribution<float> u(std::nextafter(0.0f, 1.0f), 1.0f);
+  const float edges[] = {0.5f, std::nextafter(1.0f, 0.0f), 1.0f - 1e-8f, 0.0f};
+  auto offset = [&]() { return u(rng) < 0.2f ? edges[rng() % (leftEdges ? 4 : 3)] : u(rng); };
   const uint64_t pixels = uint64_t(window.Width()) * uint64_t(window.Height());
   GridSamples s;
   for (uint64_t k = first; k < first + n; ++k) {
@@ -77,10 +78,12 @@ struct Case {
   size_t n;
 };
 
+enum class Path { kGathered, kScattered, kEither };
+
 // The grid gather and the scatter on the same batch, cut into `chunk`-sized consecutive calls.
 void ExpectGridEqualsBatch(const Case& c, const FilterDesc& f, FilmPrecision p, BandSchedule schedule, size_t chunk,
-                           bool expectGathered) {
-  const GridSamples s = MakeGridSamples(c.crop, c.first, c.n, uint32_t(c.first + c.n));
+                           Path path, bool leftEdges = false) {
+  const GridSamples s = MakeGridSamples(c.crop, c.first, c.n, uint32_t(c.first + c.n), leftEdges);
   Film batch(c.fullWidth, c.fullHeight, c.crop, f, p), grid(c.fullWidth, c.fullHeight, c.crop, f, p);
   batch.SetBandSchedule(schedule);
   grid.SetBandSchedule(schedule);
@@ -90,15 +93,15 @@ void ExpectGridEqualsBatch(const Case& c, const FilterDesc& f, FilmPrecision p, 
     batchRejected += batch.SplatBatch(&s.x[i], &s.y[i], &s.r[i], &s.g[i], &s.b[i], m);
     gridRejected += grid.SplatGrid(c.crop, c.first + i, &s.x[i], &s.y[i], &s.r[i], &s.g[i], &s.b[i], m);
   }
-  const std::string what = "radius " + std::to_string(f.radius) + " precision " + std::to_string(int(p)) +
+  const std::string what = "filter " + std::to_string(int(f.type)) + " radius " + std::to_string(f.radius) + " precision " + std::to_string(int(p)) +
                            " schedule " + std::to_string(int(schedule)) + " first " + std::to_string(c.first) +
                            " n " + std::to_string(c.n) + " chunk " + std::to_string(chunk);
   EXPECT_TRUE(SameSums(batch, grid)) << what;
   if (c.n >= 1000) EXPECT_GT(batchRejected, 0u) << what;  // one in 50 is invalid
   EXPECT_EQ(gridRejected, batchRejected) << what;
   EXPECT_EQ(grid.RejectedSamples(), batch.RejectedSamples()) << what;
-  if (expectGathered) EXPECT_EQ(grid.GridSamples(), c.n) << what;
-  else EXPECT_EQ(grid.GridSamples(), 0u) << what;
+  if (path == Path::kGathered) EXPECT_EQ(grid.GridSamples(), c.n) << what;
+  if (path == Path::kScattered) EXPECT_EQ(grid.GridSamples(), 0u) << what;
 }
 
 TEST(FilmGridTest, GatherEqualsScatterBitwise) {
@@ -109,33 +112,42 @@ TEST(FilmGridTest, GatherEqualsScatterBitwise) {
       {80, 60, {13, 7, 58, 49}, 3 * 45 * 42 - 17, 4000},  // a crop, the batch across a seam
   };
   for (const Case& c : cases)
-    for (float radius : {1.5f, 2.0f, 2.5f, 3.0f})
-      for (FilmPrecision p : {FilmPrecision::kDouble, FilmPrecision::kFloat})
-        ExpectGridEqualsBatch(c, Gaussian(radius), p, BandSchedule::kParallel, c.n, true);
+    for (FilterType type : {FilterType::kGaussian, FilterType::kBox})
+      for (float radius : {0.5f, 1.5f, 2.0f, 2.5f, 3.0f})
+        for (FilmPrecision p : {FilmPrecision::kDouble, FilmPrecision::kFloat}) {
+          FilterDesc f = Gaussian(radius);
+          f.type = type;
+          ExpectGridEqualsBatch(c, f, p, BandSchedule::kParallel, c.n, Path::kGathered);
+          // Samples exactly on a pixel's left or top edge as well: their runs may take the
+          // scatter (the gaussian of radius 2 keeps them), the sums are the same either way.
+          ExpectGridEqualsBatch(c, f, p, BandSchedule::kParallel, c.n,
+                                type == FilterType::kGaussian && radius == 2.0f ? Path::kGathered : Path::kEither,
+                                /*leftEdges=*/true);
+        }
 }
 
 TEST(FilmGridTest, BandsChunksAndThreadsGiveTheSameSums) {
   const Case c{160, 120, {0, 0, 160, 120}, 160 * 120 - 500, 2 * 160 * 120};
   for (BandSchedule schedule :
        {BandSchedule::kParallel, BandSchedule::kSerialForward, BandSchedule::kSerialReverse, BandSchedule::kInOrder})
-    ExpectGridEqualsBatch(c, Gaussian(2.0f), FilmPrecision::kDouble, schedule, c.n, true);
+    ExpectGridEqualsBatch(c, Gaussian(2.0f), FilmPrecision::kDouble, schedule, c.n, Path::kGathered);
   // Wavefront-sized pieces, some ending mid-row.
-  ExpectGridEqualsBatch(c, Gaussian(2.0f), FilmPrecision::kDouble, BandSchedule::kParallel, 1777, true);
+  ExpectGridEqualsBatch(c, Gaussian(2.0f), FilmPrecision::kDouble, BandSchedule::kParallel, 1777, Path::kGathered);
   for (int threads : {1, 2}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-    ExpectGridEqualsBatch(c, Gaussian(2.0f, 0.8f), FilmPrecision::kFloat, BandSchedule::kParallel, c.n, true);
+    ExpectGridEqualsBatch(c, Gaussian(2.0f, 0.8f), FilmPrecision::kFloat, BandSchedule::kParallel, c.n, Path::kGathered);
   }
 }
 
 TEST(FilmGridTest, OtherFiltersWindowsAndStraySamplesTakeTheScatter) {
   const Case c{50, 30, {0, 0, 50, 30}, 0, 50 * 30};
-  // A radius whose window exceeds the gather's, and filters it does not handle.
-  ExpectGridEqualsBatch(c, Gaussian(3.7f), FilmPrecision::kDouble, BandSchedule::kParallel, c.n, false);
-  for (FilterType type : {FilterType::kBox, FilterType::kTent, FilterType::kMitchell}) {
+  // A radius whose window exceeds the gather's, and filters it does not evaluate.
+  ExpectGridEqualsBatch(c, Gaussian(3.7f), FilmPrecision::kDouble, BandSchedule::kParallel, c.n, Path::kScattered);
+  for (FilterType type : {FilterType::kTent, FilterType::kMitchell}) {
     FilterDesc f;
     f.type = type;
-    f.radius = type == FilterType::kBox ? 0.5f : 2.0f;
-    ExpectGridEqualsBatch(c, f, FilmPrecision::kDouble, BandSchedule::kParallel, c.n, false);
+    f.radius = 2.0f;
+    ExpectGridEqualsBatch(c, f, FilmPrecision::kDouble, BandSchedule::kParallel, c.n, Path::kScattered);
   }
   // A window other than the film's crop.
   const GridSamples s = MakeGridSamples(CropWindow{0, 0, 50, 30}, 0, 1500, 3);
