@@ -4,8 +4,11 @@
 #define HWY_TARGET_INCLUDE "kernels/bsdf_queue_lanes.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
+#include <algorithm>
+
 #include "hwy/highway.h"
 #include "kernels/bsdf_queue_lanes.h"
+#include "kernels/entry_access-inl.h"
 #include "kernels/ray_offset-inl.h"
 #include "kernels/sample_dims.h"
 
@@ -33,38 +36,6 @@ HWY_INLINE V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
   return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
 }
 
-// Vectors of one column at the lanes' entries: a plain load where the entries are
-// consecutive (the common case: one BSDF type, few misses), else a gather.
-template <class D, class DI, class T>
-HWY_INLINE hn::Vec<D> Fetch(D d, DI, bool run, const hn::Vec<DI>& idx, uint32_t first, const T* col) {
-  if (run) return hn::LoadU(d, reinterpret_cast<const hn::TFromD<D>*>(col) + first);
-  return hn::GatherIndex(d, reinterpret_cast<const hn::TFromD<D>*>(col), idx);
-}
-// The way back: a plain store for consecutive entries, else one scalar store per lane. AVX-512's
-// scatter is the slow part on this machine (veach's mixed materials: the diffuse kernel ran at
-// 30 M items/s with it, 50-54 without; the gather is not the problem). Padding lanes repeat
-// the last entry with the same values, so the order of the stores does not matter.
-template <class D, class DI, class T>
-HWY_INLINE void Put(D d, DI di, bool run, const hn::Vec<DI>& idx, uint32_t first, hn::Vec<D> v, T* col) {
-  using L = hn::TFromD<D>;
-  L* out = reinterpret_cast<L*>(col);
-  if (run) {
-    hn::StoreU(v, d, out + first);
-    return;
-  }
-  HWY_ALIGN int32_t e[HWY_MAX_BYTES / sizeof(int32_t)];
-  HWY_ALIGN L lanes[HWY_MAX_BYTES / sizeof(L)];
-  hn::Store(idx, di, e);
-  hn::Store(v, d, lanes);
-  for (size_t l = 0; l < hn::Lanes(d); ++l) out[e[l]] = lanes[l];
-}
-
-// Whether lanes [j, j + N) hold consecutive entries. Real entries increase strictly and the
-// padding repeats the last one, so: the last two differ (no padding here) and the span is N-1.
-HWY_INLINE bool IsRun(const uint32_t* e, size_t j, size_t N) {
-  return N == 1 || (e[j + N - 1] != e[j + N - 2] && e[j + N - 1] - e[j] == N - 1);
-}
-
 void BsdfGatherLanesImpl(const uint32_t* entries, size_t padded, const SceneTables& t, const SampleSlots& slots,
                          const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys) {
   const hn::ScalableTag<float> d;
@@ -72,37 +43,37 @@ void BsdfGatherLanesImpl(const uint32_t* entries, size_t padded, const SceneTabl
   const hn::RebindToUnsigned<decltype(d)> du;
   using V = hn::Vec<decltype(d)>;
   const size_t N = hn::Lanes(d);
+  // Entries a two-vector window may read: every column of the queues has this many.
+  const size_t capacity = shadows ? std::min(q.orgX.Capacity(), shadows->orgX.Capacity()) : q.orgX.Capacity();
   for (size_t j = 0; j < padded; j += N) {
-    const bool run = IsRun(entries, j, N);
-    const auto idx = hn::BitCast(di, hn::LoadU(du, entries + j));
-    const uint32_t e0 = entries[j];
+    const EntryAccess<decltype(di)> a(di, entries, j, capacity);
     // The random-number keys: the sample's pixel and index through its slot, the bounce's group.
-    const auto slot = hn::BitCast(di, Fetch(du, di, run, idx, e0, q.slot.data()));
+    const auto slot = hn::BitCast(di, Fetch(du, a, q.slot.data()));
     hn::Store(hn::GatherIndex(du, slots.pixel.data(), slot), du, keys->pixel + j);
     hn::Store(hn::GatherIndex(du, slots.sample.data(), slot), du, keys->sample + j);
-    const auto depth = Fetch(du, di, run, idx, e0, q.depth.data());
+    const auto depth = Fetch(du, a, q.depth.data());
     static_assert(BsdfGroup(5) == BsdfGroup(0) + 2 * 5, "the group below is BsdfGroup(depth)");
     hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depth, depth)), du, keys->group + j);
     // The parameters of the hit mesh's BSDF.
-    const auto bsdf = hn::BitCast(di, hn::GatherIndex(du, t.meshBsdf.data(), hn::BitCast(di, Fetch(du, di, run, idx, e0, q.geomId.data()))));
+    const auto bsdf = hn::BitCast(di, hn::GatherIndex(du, t.meshBsdf.data(), hn::BitCast(di, Fetch(du, a, q.geomId.data()))));
     hn::Store(hn::GatherIndex(d, t.bsdfColour[0].data(), bsdf), d, b->colR + j);
     hn::Store(hn::GatherIndex(d, t.bsdfColour[1].data(), bsdf), d, b->colG + j);
     hn::Store(hn::GatherIndex(d, t.bsdfColour[2].data(), bsdf), d, b->colB + j);
     hn::Store(hn::GatherIndex(d, t.bsdfAlpha.data(), bsdf), d, b->alpha + j);
     hn::Store(hn::GatherIndex(d, t.bsdfIntIOR.data(), bsdf), d, b->intIOR + j);
     hn::Store(hn::GatherIndex(d, t.bsdfExtIOR.data(), bsdf), d, b->extIOR + j);
-    const V nx = Fetch(d, di, run, idx, e0, q.nsX.data()), ny = Fetch(d, di, run, idx, e0, q.nsY.data()),
-            nz = Fetch(d, di, run, idx, e0, q.nsZ.data());
+    const V nx = Fetch(d, a, q.nsX.data()), ny = Fetch(d, a, q.nsY.data()),
+            nz = Fetch(d, a, q.nsZ.data());
     V s[3], t[3];
     FrameLanes(d, nx, ny, nz, s, t);
-    const V vx = hn::Neg(Fetch(d, di, run, idx, e0, q.dirX.data())), vy = hn::Neg(Fetch(d, di, run, idx, e0, q.dirY.data())),
-            vz = hn::Neg(Fetch(d, di, run, idx, e0, q.dirZ.data()));
+    const V vx = hn::Neg(Fetch(d, a, q.dirX.data())), vy = hn::Neg(Fetch(d, a, q.dirY.data())),
+            vz = hn::Neg(Fetch(d, a, q.dirZ.data()));
     hn::Store(Dot3(vx, vy, vz, s[0], s[1], s[2]), d, b->wix + j);
     hn::Store(Dot3(vx, vy, vz, t[0], t[1], t[2]), d, b->wiy + j);
     hn::Store(Dot3(vx, vy, vz, nx, ny, nz), d, b->wiz + j);
     if (shadows) {
-      const V lx = Fetch(d, di, run, idx, e0, shadows->dirX.data()), ly = Fetch(d, di, run, idx, e0, shadows->dirY.data()),
-              lz = Fetch(d, di, run, idx, e0, shadows->dirZ.data());
+      const V lx = Fetch(d, a, shadows->dirX.data()), ly = Fetch(d, a, shadows->dirY.data()),
+              lz = Fetch(d, a, shadows->dirZ.data());
       hn::Store(Dot3(lx, ly, lz, s[0], s[1], s[2]), d, b->wlx + j);
       hn::Store(Dot3(lx, ly, lz, t[0], t[1], t[2]), d, b->wly + j);
       hn::Store(Dot3(lx, ly, lz, nx, ny, nz), d, b->wlz + j);
@@ -121,42 +92,41 @@ void BsdfScatterLanesImpl(const uint32_t* entries, size_t padded, const PathMode
   const hn::RebindToUnsigned<decltype(d)> du;
   using V = hn::Vec<decltype(d)>;
   const size_t N = hn::Lanes(d);
+  const size_t capacity = sh ? std::min(q->orgX.Capacity(), sh->orgX.Capacity()) : q->orgX.Capacity();
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), inf = hn::Set(d, HUGE_VALF);
   auto finite = [&](V r, V g, V bl) {
     return hn::And(hn::And(hn::Lt(hn::Abs(r), inf), hn::Lt(hn::Abs(g), inf)), hn::Lt(hn::Abs(bl), inf));
   };
   auto black = [&](V r, V g, V bl) { return hn::And(hn::And(hn::Eq(r, zero), hn::Eq(g, zero)), hn::Eq(bl, zero)); };
   for (size_t j = 0; j < padded; j += N) {
-    const bool run = IsRun(entries, j, N);
-    const auto idx = hn::BitCast(di, hn::LoadU(du, entries + j));
-    const uint32_t e0 = entries[j];
-    const V betaR = Fetch(d, di, run, idx, e0, q->betaR.data()), betaG = Fetch(d, di, run, idx, e0, q->betaG.data()),
-            betaB = Fetch(d, di, run, idx, e0, q->betaB.data());
+    const EntryAccess<decltype(di)> a(di, entries, j, capacity);
+    const V betaR = Fetch(d, a, q->betaR.data()), betaG = Fetch(d, a, q->betaG.data()),
+            betaB = Fetch(d, a, q->betaB.data());
     // The light sample: beta f contrib |cos| w, where w is the MIS weight (1 for point lights).
     if (sh) {
-      const auto active = hn::Le(Fetch(d, di, run, idx, e0, sh->tnear.data()), Fetch(d, di, run, idx, e0, sh->tfar.data()));
-      const V pdfLight = Fetch(d, di, run, idx, e0, sh->lightPdf.data());
+      const auto active = hn::Le(Fetch(d, a, sh->tnear.data()), Fetch(d, a, sh->tfar.data()));
+      const V pdfLight = Fetch(d, a, sh->lightPdf.data());
       const V bsdfPdf = hn::Load(d, b.pdfLight + j);
       V w = one;
       if (mode.misNextEvent)
         w = hn::IfThenElse(hn::Gt(pdfLight, zero), hn::Div(pdfLight, hn::Add(pdfLight, bsdfPdf)), one);
       const V k = hn::Mul(hn::Abs(hn::Load(d, b.wlz + j)), w);
-      const V oldR = Fetch(d, di, run, idx, e0, sh->contribR.data()), oldG = Fetch(d, di, run, idx, e0, sh->contribG.data()),
-              oldB = Fetch(d, di, run, idx, e0, sh->contribB.data());
+      const V oldR = Fetch(d, a, sh->contribR.data()), oldG = Fetch(d, a, sh->contribG.data()),
+              oldB = Fetch(d, a, sh->contribB.data());
       const V cr = hn::Mul(hn::Mul(hn::Mul(betaR, hn::Load(d, b.fR + j)), oldR), k);
       const V cg = hn::Mul(hn::Mul(hn::Mul(betaG, hn::Load(d, b.fG + j)), oldG), k);
       const V cb = hn::Mul(hn::Mul(hn::Mul(betaB, hn::Load(d, b.fB + j)), oldB), k);
       const auto bad = hn::And(active, hn::Or(black(cr, cg, cb), hn::Not(finite(cr, cg, cb))));
       const auto good = hn::AndNot(bad, active);
       // Active and useless: deactivated; inactive: written back unchanged.
-      Put(d, di, run, idx, e0, hn::IfThenElse(good, cr, hn::IfThenElse(active, zero, oldR)), sh->contribR.data());
-      Put(d, di, run, idx, e0, hn::IfThenElse(good, cg, hn::IfThenElse(active, zero, oldG)), sh->contribG.data());
-      Put(d, di, run, idx, e0, hn::IfThenElse(good, cb, hn::IfThenElse(active, zero, oldB)), sh->contribB.data());
+      Put(d, a, hn::IfThenElse(good, cr, hn::IfThenElse(active, zero, oldR)), sh->contribR.data());
+      Put(d, a, hn::IfThenElse(good, cg, hn::IfThenElse(active, zero, oldG)), sh->contribG.data());
+      Put(d, a, hn::IfThenElse(good, cb, hn::IfThenElse(active, zero, oldB)), sh->contribB.data());
       if (!hn::AllFalse(d, bad)) {
-        Put(d, di, run, idx, e0, hn::IfThenElse(bad, zero, Fetch(d, di, run, idx, e0, sh->tnear.data())), sh->tnear.data());
-        Put(d, di, run, idx, e0, hn::IfThenElse(bad, hn::Set(d, -1.0f), Fetch(d, di, run, idx, e0, sh->tfar.data())),
+        Put(d, a, hn::IfThenElse(bad, zero, Fetch(d, a, sh->tnear.data())), sh->tnear.data());
+        Put(d, a, hn::IfThenElse(bad, hn::Set(d, -1.0f), Fetch(d, a, sh->tfar.data())),
             sh->tfar.data());
-        Put(d, di, run, idx, e0, hn::IfThenElseZero(hn::Not(bad), pdfLight), sh->lightPdf.data());
+        Put(d, a, hn::IfThenElseZero(hn::Not(bad), pdfLight), sh->lightPdf.data());
       }
     }
     // The continuation, or the end of the path.
@@ -177,8 +147,8 @@ void BsdfScatterLanesImpl(const uint32_t* entries, size_t padded, const PathMode
     const V nbR = hn::Mul(betaR, wr), nbG = hn::Mul(betaG, wg), nbB = hn::Mul(betaB, wb);
     const auto cont = hn::AndNot(hn::Or(black(nbR, nbG, nbB), hn::Not(finite(wr, wg, wb))), go);
     // The world direction: ToWorld(wo) normalised (s x + t y) + n z, times 1 / length.
-    const V nx = Fetch(d, di, run, idx, e0, q->nsX.data()), ny = Fetch(d, di, run, idx, e0, q->nsY.data()),
-            nz = Fetch(d, di, run, idx, e0, q->nsZ.data());
+    const V nx = Fetch(d, a, q->nsX.data()), ny = Fetch(d, a, q->nsY.data()),
+            nz = Fetch(d, a, q->nsZ.data());
     V s[3], t[3];
     FrameLanes(d, nx, ny, nz, s, t);
     const V ox = hn::Load(d, b.wox + j), oy = hn::Load(d, b.woy + j), oz = hn::Load(d, b.woz + j);
@@ -187,30 +157,30 @@ void BsdfScatterLanesImpl(const uint32_t* entries, size_t padded, const PathMode
     const V wzw = hn::Add(hn::Add(hn::Mul(s[2], ox), hn::Mul(t[2], oy)), hn::Mul(nz, oz));
     const V inv = hn::Div(one, hn::Sqrt(Dot3(wxw, wyw, wzw, wxw, wyw, wzw)));
     const V dx = hn::Mul(wxw, inv), dy = hn::Mul(wyw, inv), dz = hn::Mul(wzw, inv);
-    const V px = Fetch(d, di, run, idx, e0, q->orgX.data()), py = Fetch(d, di, run, idx, e0, q->orgY.data()),
-            pz = Fetch(d, di, run, idx, e0, q->orgZ.data());
+    const V px = Fetch(d, a, q->orgX.data()), py = Fetch(d, a, q->orgY.data()),
+            pz = Fetch(d, a, q->orgZ.data());
     V rx, ry, rz;
-    OffsetRayOriginLanes(d, px, py, pz, Fetch(d, di, run, idx, e0, q->ngX.data()), Fetch(d, di, run, idx, e0, q->ngY.data()),
-                         Fetch(d, di, run, idx, e0, q->ngZ.data()), Fetch(d, di, run, idx, e0, q->pError.data()), dx, dy,
+    OffsetRayOriginLanes(d, px, py, pz, Fetch(d, a, q->ngX.data()), Fetch(d, a, q->ngY.data()),
+                         Fetch(d, a, q->ngZ.data()), Fetch(d, a, q->pError.data()), dx, dy,
                          dz, rx, ry, rz);
     // Ended paths keep everything but tfar (-1, which continue-paths drops).
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, rx, px), q->orgX.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, ry, py), q->orgY.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, rz, pz), q->orgZ.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, dx, Fetch(d, di, run, idx, e0, q->dirX.data())), q->dirX.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, dy, Fetch(d, di, run, idx, e0, q->dirY.data())), q->dirY.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, dz, Fetch(d, di, run, idx, e0, q->dirZ.data())), q->dirZ.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, inf, hn::Set(d, -1.0f)), q->tfar.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, nbR, betaR), q->betaR.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, nbG, betaG), q->betaG.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, nbB, betaB), q->betaB.data());
-    const V eta = Fetch(d, di, run, idx, e0, q->eta.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Mul(eta, hn::Load(d, b.eta + j)), eta), q->eta.data());
-    Put(d, di, run, idx, e0, hn::IfThenElse(cont, hn::Load(d, b.pdf + j), Fetch(d, di, run, idx, e0, q->prevPdf.data())),
+    Put(d, a, hn::IfThenElse(cont, rx, px), q->orgX.data());
+    Put(d, a, hn::IfThenElse(cont, ry, py), q->orgY.data());
+    Put(d, a, hn::IfThenElse(cont, rz, pz), q->orgZ.data());
+    Put(d, a, hn::IfThenElse(cont, dx, Fetch(d, a, q->dirX.data())), q->dirX.data());
+    Put(d, a, hn::IfThenElse(cont, dy, Fetch(d, a, q->dirY.data())), q->dirY.data());
+    Put(d, a, hn::IfThenElse(cont, dz, Fetch(d, a, q->dirZ.data())), q->dirZ.data());
+    Put(d, a, hn::IfThenElse(cont, inf, hn::Set(d, -1.0f)), q->tfar.data());
+    Put(d, a, hn::IfThenElse(cont, nbR, betaR), q->betaR.data());
+    Put(d, a, hn::IfThenElse(cont, nbG, betaG), q->betaG.data());
+    Put(d, a, hn::IfThenElse(cont, nbB, betaB), q->betaB.data());
+    const V eta = Fetch(d, a, q->eta.data());
+    Put(d, a, hn::IfThenElse(cont, hn::Mul(eta, hn::Load(d, b.eta + j)), eta), q->eta.data());
+    Put(d, a, hn::IfThenElse(cont, hn::Load(d, b.pdf + j), Fetch(d, a, q->prevPdf.data())),
         q->prevPdf.data());
     const auto flags = hn::IfThenElse(hn::RebindMask(du, delta), hn::Set(du, kPrevDelta), hn::Zero(du));
-    const auto oldFlags = Fetch(du, di, run, idx, e0, q->prevFlags.data());
-    Put(du, di, run, idx, e0, hn::IfThenElse(hn::RebindMask(du, cont), flags, oldFlags), q->prevFlags.data());
+    const auto oldFlags = Fetch(du, a, q->prevFlags.data());
+    Put(du, a, hn::IfThenElse(hn::RebindMask(du, cont), flags, oldFlags), q->prevFlags.data());
   }
 }
 
