@@ -103,7 +103,8 @@ bool GridRunFitsImpl(const GridRun& run, const GridGeometry& geo, float radius, 
   return true;
 }
 
-// K source rows of weights and radiance, a ring: row sy sits in slot sy mod K. Each slot holds
+// K + 1 source rows of weights and radiance (two output rows' sources), a ring: row sy sits in
+// slot sy mod (K + 1). Each slot holds
 // 3 + 2K arrays (r, g, b, the K column weights, the K row weights) of `stride` values; crop
 // column c is at index pad + c, and the pads hold zeros (no sample there).
 template <typename T>
@@ -114,14 +115,14 @@ class SourceRing {
         pad_(size_t(std::max(geo.dmax, -geo.dmin))),
         stride_((size_t(geo.width) + 2 * pad_ + 2 * lanes + lanes - 1) / lanes * lanes) {
     thread_local std::vector<T, AlignedAllocator<T>> storage;
-    storage.resize(size_t(k_) * (3 + 2 * size_t(k_)) * stride_);
+    storage.resize(size_t(k_ + 1) * (3 + 2 * size_t(k_)) * stride_);
     data_ = storage.data();
   }
   int K() const { return k_; }
   size_t Pad() const { return pad_; }
   size_t Stride() const { return stride_; }
   // The slot holding row sy, at crop column 0 of its first array (a division: once per row).
-  T* Slot(int sy) { return data_ + size_t(sy % k_) * (3 + 2 * size_t(k_)) * stride_ + pad_; }
+  T* Slot(int sy) { return data_ + size_t(sy % (k_ + 1)) * (3 + 2 * size_t(k_)) * stride_ + pad_; }
   // Array a of a slot.
   T* Array(T* slot, int a) const { return slot + size_t(a) * stride_; }
   const T* Array(const T* slot, int a) const { return slot + size_t(a) * stride_; }
@@ -218,76 +219,128 @@ void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, c
   }
 }
 
-// The sums of kV vectors of output pixels of row Y from X0 on (cells[v]: the v-th vector's
-// sums, (r, g, b, w) interleaved): loaded once, then every source in row-major order adds
-// (wx * wy) * (r, g, b, 1), as the scatter does, then stored.
-template <int kV, class D, typename T>
-HWY_INLINE void GatherPixels(D d, const SourceRing<T>& ring, T* const* slots, const GridGeometry& geo, int Y, int syLo,
-                             int syHi, size_t X0, T* const* cells) {
+// Sums of output pixels: kRows rows from Y, kV vectors of N pixels each from column X0, with
+// (r, g, b, w) interleaved at cells[row * kV + v]. Each is loaded once, then every source in
+// row-major order adds (wx * wy) * (r, g, b, 1), as the scatter does, then stored. Row r's
+// sources are rows lo[r] .. hi[r] (both rows' ranges ascending, overlapping or adjacent), and
+// slots[sy - lo[0]] holds source row sy. Two rows at once share the loads of their common
+// sources' radiance and column weights, and give the adder independent chains.
+template <int kRows, int kV, class D, typename T>
+HWY_INLINE void GatherPixels(D d, const SourceRing<T>& ring, T* const* slots, const GridGeometry& geo, int Y,
+                             const int* lo, const int* hi, size_t X0, T* const* cells) {
+  using V = hn::Vec<D>;
   const size_t N = hn::Lanes(d), stride = ring.Stride();
-  hn::Vec<D> sr[kV], sg[kV], sb[kV], sw[kV];
-  for (int v = 0; v < kV; ++v) hn::LoadInterleaved4(d, cells[v], sr[v], sg[v], sb[v], sw[v]);
-  for (int sy = syLo; sy <= syHi; ++sy) {
-    T* const slot = slots[sy - syLo];
-    const T* wy = ring.Array(slot, ring.RowWeights() + (Y - sy - geo.dmin)) + X0;
-    const T* r = ring.Array(slot, SourceRing<T>::kR) + X0;
-    const T* g = ring.Array(slot, SourceRing<T>::kG) + X0;
-    const T* b = ring.Array(slot, SourceRing<T>::kB) + X0;
-    // Source column X + j takes its column weight for offset -j: array kColumns - j - dmin,
-    // which steps back one array (stride values) per step of j.
-    const T* wx = ring.Array(slot, SourceRing<T>::kColumns + geo.dmax - geo.dmin) + X0;
-    for (int j = -geo.dmax; j <= -geo.dmin; ++j, wx -= stride) {
-      for (int v = 0; v < kV; ++v) {
-        const size_t o = size_t(v) * N;
-        const auto w = hn::Mul(hn::LoadU(d, wx + o + j), hn::LoadU(d, wy + o + j));
-        sr[v] = hn::Add(sr[v], hn::Mul(w, hn::LoadU(d, r + o + j)));
-        sg[v] = hn::Add(sg[v], hn::Mul(w, hn::LoadU(d, g + o + j)));
-        sb[v] = hn::Add(sb[v], hn::Mul(w, hn::LoadU(d, b + o + j)));
-        sw[v] = hn::Add(sw[v], w);
+  V sr[2][kV], sg[2][kV], sb[2][kV], sw[2][kV];
+  for (int r = 0; r < kRows; ++r)
+    for (int v = 0; v < kV; ++v) hn::LoadInterleaved4(d, cells[r * kV + v], sr[r][v], sg[r][v], sb[r][v], sw[r][v]);
+  // Sources rows sy0 .. sy1 added to the rows in `rows` (bit r: row r).
+  auto add = [&](auto rows, int sy0, int sy1) {
+    constexpr unsigned kMask = decltype(rows)::value;
+    for (int sy = sy0; sy <= sy1; ++sy) {
+      T* const slot = slots[sy - lo[0]];
+      const T* wy[2];
+      for (int r = 0; r < kRows; ++r) wy[r] = ring.Array(slot, ring.RowWeights() + (Y + r - sy - geo.dmin)) + X0;
+      const T* red = ring.Array(slot, SourceRing<T>::kR) + X0;
+      const T* green = ring.Array(slot, SourceRing<T>::kG) + X0;
+      const T* blue = ring.Array(slot, SourceRing<T>::kB) + X0;
+      // Source column X + j takes its column weight for offset -j: array kColumns - j - dmin,
+      // which steps back one array (stride values) per step of j.
+      const T* wx = ring.Array(slot, SourceRing<T>::kColumns + geo.dmax - geo.dmin) + X0;
+      for (int j = -geo.dmax; j <= -geo.dmin; ++j, wx -= stride) {
+        for (int v = 0; v < kV; ++v) {
+          const size_t o = size_t(v) * N + size_t(ptrdiff_t(j));
+          const V x = hn::LoadU(d, wx + o), cr = hn::LoadU(d, red + o), cg = hn::LoadU(d, green + o),
+                  cb = hn::LoadU(d, blue + o);
+          for (int r = 0; r < kRows; ++r) {
+            if (!((kMask >> r) & 1u)) continue;
+            const V w = hn::Mul(x, hn::LoadU(d, wy[r] + o));
+            sr[r][v] = hn::Add(sr[r][v], hn::Mul(w, cr));
+            sg[r][v] = hn::Add(sg[r][v], hn::Mul(w, cg));
+            sb[r][v] = hn::Add(sb[r][v], hn::Mul(w, cb));
+            sw[r][v] = hn::Add(sw[r][v], w);
+          }
+        }
       }
     }
+  };
+  if constexpr (kRows == 1) {
+    add(std::integral_constant<unsigned, 1>(), lo[0], hi[0]);
+  } else {
+    add(std::integral_constant<unsigned, 1>(), lo[0], lo[1] - 1);  // the first row's alone
+    add(std::integral_constant<unsigned, 3>(), lo[1], hi[0]);      // both rows'
+    add(std::integral_constant<unsigned, 2>(), hi[0] + 1, hi[1]);  // the second row's alone
   }
-  for (int v = 0; v < kV; ++v) hn::StoreInterleaved4(sr[v], sg[v], sb[v], sw[v], d, cells[v]);
+  for (int r = 0; r < kRows; ++r)
+    for (int v = 0; v < kV; ++v) hn::StoreInterleaved4(sr[r][v], sg[r][v], sb[r][v], sw[r][v], d, cells[r * kV + v]);
+}
+
+// Output rows Y .. Y + kRows - 1 (every one with sources lo[r] .. hi[r]), all their pixels.
+template <int kRows, class D, typename T>
+HWY_INLINE void GatherRows(D d, const SourceRing<T>& ring, T* const* slots, const GridGeometry& geo, T* sums, int Y,
+                           const int* lo, const int* hi) {
+  const size_t N = hn::Lanes(d);
+  const int W = geo.width;
+  HWY_ALIGN T tail[2][4 * HWY_MAX_BYTES / sizeof(T)];
+  T* row[2];
+  for (int r = 0; r < kRows; ++r) row[r] = sums + 4 * size_t(Y + r) * size_t(W);
+  int X0 = 0;
+  for (; X0 + 2 * int(N) <= W; X0 += 2 * int(N)) {
+    T* cells[4];
+    for (int r = 0; r < kRows; ++r) {
+      cells[2 * r] = row[r] + 4 * size_t(X0);
+      cells[2 * r + 1] = row[r] + 4 * (size_t(X0) + N);
+    }
+    GatherPixels<kRows, 2>(d, ring, slots, geo, Y, lo, hi, size_t(X0), cells);
+  }
+  for (; X0 < W; X0 += int(N)) {
+    // A partial last vector works on a copy: the lanes past the row are the next row's pixels.
+    const size_t valid = std::min(N, size_t(W - X0));
+    T* cells[2];
+    for (int r = 0; r < kRows; ++r) {
+      cells[r] = row[r] + 4 * size_t(X0);
+      if (valid < N) {
+        std::fill(tail[r], tail[r] + 4 * N, T(0));
+        std::copy(cells[r], cells[r] + 4 * valid, tail[r]);
+        cells[r] = tail[r];
+      }
+    }
+    GatherPixels<kRows, 1>(d, ring, slots, geo, Y, lo, hi, size_t(X0), cells);
+    if (valid < N)
+      for (int r = 0; r < kRows; ++r) std::copy(tail[r], tail[r] + 4 * valid, row[r] + 4 * size_t(X0));
+  }
 }
 
 template <typename T>
 void GridFilterRowsT(T* sums, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int rowBegin,
-                       int rowEnd) {
+                     int rowEnd) {
   const hn::ScalableTag<T> d;
   const size_t N = hn::Lanes(d);
   SourceRing<T> ring(geo, 2 * N);  // FillRow writes up to 2N lanes at a time
   const int W = geo.width;
   const int rowA = int(run.begin / size_t(W)), rowB = int((run.end - 1) / size_t(W));
   int next = std::max({rowBegin - geo.dmax, rowA, 0});  // the next source row to fill
-  HWY_ALIGN T tail[4 * HWY_MAX_BYTES / sizeof(T)];
-  for (int Y = rowBegin; Y < rowEnd; ++Y) {
-    // Sources of row Y: rows Y - dmax .. Y - dmin that the run has.
-    const int syLo = std::max({Y - geo.dmax, rowA, 0}), syHi = std::min({Y - geo.dmin, rowB, geo.height - 1});
-    for (; next <= syHi; ++next) FillRow(ring, run, geo, f, next);
-    if (syLo > syHi) continue;
-    T* slots[kMaxGridWindow];
-    for (int sy = syLo; sy <= syHi; ++sy) slots[sy - syLo] = ring.Slot(sy);
-    T* row = sums + 4 * size_t(Y) * size_t(W);
-    // Two vectors of pixels at a time where the row has them: each pixel's additions form one
-    // dependent chain (their order is fixed), so independent chains side by side keep the adder
-    // busy.
-    int X0 = 0;
-    for (; X0 + 2 * int(N) <= W; X0 += 2 * int(N)) {
-      T* cells[2] = {row + 4 * size_t(X0), row + 4 * (size_t(X0) + N)};
-      GatherPixels<2>(d, ring, slots, geo, Y, syLo, syHi, size_t(X0), cells);
+  // Sources of row Y: rows Y - dmax .. Y - dmin that the run has.
+  auto sourcesLo = [&](int Y) { return std::max({Y - geo.dmax, rowA, 0}); };
+  auto sourcesHi = [&](int Y) { return std::min({Y - geo.dmin, rowB, geo.height - 1}); };
+  for (int Y = rowBegin; Y < rowEnd;) {
+    int lo[2] = {sourcesLo(Y), 0}, hi[2] = {sourcesHi(Y), 0};
+    if (lo[0] > hi[0]) {  // no source reaches this row
+      ++Y;
+      continue;
     }
-    for (; X0 < W; X0 += int(N)) {
-      // A partial last vector works on a copy: the lanes past the row are the next row's pixels.
-      const size_t valid = std::min(N, size_t(W - X0));
-      T* cell = row + 4 * size_t(X0);
-      if (valid < N) {
-        std::fill(tail, tail + 4 * N, T(0));
-        std::copy(cell, cell + 4 * valid, tail);
-        cell = tail;
-      }
-      GatherPixels<1>(d, ring, slots, geo, Y, syLo, syHi, size_t(X0), &cell);
-      if (valid < N) std::copy(tail, tail + 4 * valid, row + 4 * size_t(X0));
+    // Two rows when the next one has sources too (its range then follows this one's).
+    const bool pair = Y + 1 < rowEnd && sourcesLo(Y + 1) <= sourcesHi(Y + 1);
+    if (pair) {
+      lo[1] = sourcesLo(Y + 1);
+      hi[1] = sourcesHi(Y + 1);
     }
+    const int last = pair ? hi[1] : hi[0];
+    for (; next <= last; ++next) FillRow(ring, run, geo, f, next);
+    T* slots[kMaxGridWindow + 1];
+    for (int sy = lo[0]; sy <= last; ++sy) slots[sy - lo[0]] = ring.Slot(sy);
+    if (pair) GatherRows<2>(d, ring, slots, geo, sums, Y, lo, hi);
+    else GatherRows<1>(d, ring, slots, geo, sums, Y, lo, hi);
+    Y += pair ? 2 : 1;
   }
 }
 
