@@ -38,6 +38,8 @@ void CameraRaysChunk(const CameraModel& cam, const SampleSlots& slots, const flo
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
+#include <algorithm>
+
 #include "core/parallel.h"
 #include "core/rng_simd.h"
 #include "kernels/sample_dims.h"
@@ -57,13 +59,20 @@ void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, uint64_t 
     int px, py;
     uint32_t s;
     work.Item(first + b, px, py, s);
-    for (size_t i = b; i < e; ++i) {
-      slots->pixel[i] = work.PixelKey(px, py);
-      slots->sample[i] = s;
-      if (++px == work.x1) {
-        px = work.x0;
-        if (++py == work.y1) {
-          py = work.y0;
+    // The coordinates kept for the film positions below (no division per sample).
+    float fx[kChunkSize], fy[kChunkSize];
+    uint32_t* __restrict pixel = slots->pixel.data() + b;
+    uint32_t* __restrict sample = slots->sample.data() + b;
+    const int x0 = work.x0, x1 = work.x1, y0 = work.y0, y1 = work.y1;
+    for (size_t j = 0; j < e - b; ++j) {
+      fx[j] = float(px);
+      fy[j] = float(py);
+      pixel[j] = work.PixelKey(px, py);
+      sample[j] = s;
+      if (++px == x1) {
+        px = x0;
+        if (++py == y1) {
+          py = y0;
           ++s;
         }
       }
@@ -73,18 +82,22 @@ void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, uint64_t 
     float u0[kChunkSize], u1[kChunkSize];
     for (size_t j = 0; j < e - b; ++j) group[j] = kCameraGroup;
     Uniform4Batch(seed, slots->pixel.data() + b, slots->sample.data() + b, group, e - b, u0, u1, lensU + b, lensV + b);
-    const uint32_t w = uint32_t(work.width);
-    for (size_t i = b; i < e; ++i) {
-      const uint32_t pixel = slots->pixel[i];
-      slots->filmX[i] = float(pixel % w) + u0[i - b];
-      slots->filmY[i] = float(pixel / w) + u1[i - b];
-      slots->radianceR[i] = slots->radianceG[i] = slots->radianceB[i] = 0.0f;
-      q->slot[i] = uint32_t(i);
-      q->depth[i] = 0;
-      q->betaR[i] = q->betaG[i] = q->betaB[i] = 1.0f;
-      q->eta[i] = 1.0f;
-      q->prevPdf[i] = 0.0f;
-      q->prevFlags[i] = 0;
+    {
+      // Column pointers in locals: stores through them cannot change them, so the loops
+      // vectorise (through the queue objects every store reloads every pointer).
+      float* __restrict filmX = slots->filmX.data() + b;
+      float* __restrict filmY = slots->filmY.data() + b;
+      for (size_t j = 0; j < e - b; ++j) {
+        filmX[j] = fx[j] + u0[j];
+        filmY[j] = fy[j] + u1[j];
+      }
+      for (Column<float>* c : {&slots->radianceR, &slots->radianceG, &slots->radianceB, &q->prevPdf})
+        std::fill(c->data() + b, c->data() + e, 0.0f);
+      for (Column<float>* c : {&q->betaR, &q->betaG, &q->betaB, &q->eta}) std::fill(c->data() + b, c->data() + e, 1.0f);
+      std::fill(q->depth.data() + b, q->depth.data() + e, 0u);
+      std::fill(q->prevFlags.data() + b, q->prevFlags.data() + e, 0u);
+      uint32_t* __restrict slot = q->slot.data();
+      for (size_t i = b; i < e; ++i) slot[i] = uint32_t(i);
     }
     // Whole vectors: the last chunk's tail reads padding lanes, which is harmless.
     const size_t eVec = (e == count) ? RoundUpToLanes(e) : e;
