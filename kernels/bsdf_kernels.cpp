@@ -15,14 +15,14 @@ namespace {
 // last entry so whole vectors stay valid (`lanes` gets the padded entry list). The copies sit
 // in the same vector as the entry itself, so the scatter's read-modify-writes of the entry all
 // start from its values before the kernel.
-void Gather(const SceneTables& t, uint64_t seed, const uint32_t* entries, size_t m, size_t padded,
+void Gather(BsdfType type, const SceneTables& t, uint64_t seed, const uint32_t* entries, size_t m, size_t padded,
             const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, uint32_t* lanes, float* u3,
             BsdfLaneBuffers& b) {
   for (size_t j = 0; j < padded; ++j) lanes[j] = entries[j < m ? j : m - 1];
   // Directions, parameters and random-number keys on lanes, then the chunk's random numbers
   // in one SIMD call.
   BsdfRngKeys keys;
-  BsdfGatherLanes(lanes, padded, t, slots, q, shadows, &b, &keys);
+  BsdfGatherLanes(type, lanes, padded, t, slots, q, shadows, &b, &keys);
   Uniform4Batch(seed, keys.pixel, keys.sample, keys.group, padded, b.u1, b.u2, u3, nullptr);
 }
 
@@ -33,14 +33,15 @@ void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, ui
   const bool evalLight = shadows != nullptr && !IsDeltaBsdf(type);
   ParallelChunks(n, kBsdfChunk, [&](size_t begin, size_t end) {
     // Lane buffers are per task: 30 KB, too big for some thread stacks.
-    thread_local std::unique_ptr<BsdfLaneBuffers> buffers(new BsdfLaneBuffers);
+    // Zeroed once: a type leaves the parameters it does not read as they were.
+    thread_local std::unique_ptr<BsdfLaneBuffers> buffers(new BsdfLaneBuffers());
     BsdfLaneBuffers& b = *buffers;
     alignas(64) uint32_t lanes[kBsdfChunk];
     alignas(64) float u3[kBsdfChunk];
     const size_t m = end - begin;
     const size_t padded = RoundUpToLanes(m);
     ShadowQueue* light = evalLight ? shadows : nullptr;
-    Gather(t, seed, entries + begin, m, padded, slots, *q, light, lanes, u3, b);
+    Gather(type, t, seed, entries + begin, m, padded, slots, *q, light, lanes, u3, b);
     BsdfLanes(int(type), evalLight, padded, &b);
     BsdfScatterLanes(lanes, padded, mode, u3, b, q, light);
   });

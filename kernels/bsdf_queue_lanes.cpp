@@ -36,8 +36,13 @@ HWY_INLINE V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
   return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
 }
 
-void BsdfGatherLanesImpl(const uint32_t* entries, size_t padded, const SceneTables& t, const SampleSlots& slots,
-                         const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys) {
+void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, const SceneTables& t,
+                         const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b,
+                         BsdfRngKeys* keys) {
+  // The parameters each type reads (core/bsdf_*-inl.h): a diffuse surface needs its albedo only.
+  const bool colour = type == BsdfType::kDiffuse || type == BsdfType::kMicrofacet;
+  const bool rough = type == BsdfType::kMicrofacet || type == BsdfType::kRoughDielectric;
+  const bool ior = rough || type == BsdfType::kDielectric;
   const hn::ScalableTag<float> d;
   const hn::RebindToSigned<decltype(d)> di;
   const hn::RebindToUnsigned<decltype(d)> du;
@@ -56,12 +61,16 @@ void BsdfGatherLanesImpl(const uint32_t* entries, size_t padded, const SceneTabl
     hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depth, depth)), du, keys->group + j);
     // The parameters of the hit mesh's BSDF.
     const auto bsdf = hn::BitCast(di, hn::GatherIndex(du, t.meshBsdf.data(), hn::BitCast(di, Fetch(du, a, q.geomId.data()))));
-    hn::Store(hn::GatherIndex(d, t.bsdfColour[0].data(), bsdf), d, b->colR + j);
-    hn::Store(hn::GatherIndex(d, t.bsdfColour[1].data(), bsdf), d, b->colG + j);
-    hn::Store(hn::GatherIndex(d, t.bsdfColour[2].data(), bsdf), d, b->colB + j);
-    hn::Store(hn::GatherIndex(d, t.bsdfAlpha.data(), bsdf), d, b->alpha + j);
-    hn::Store(hn::GatherIndex(d, t.bsdfIntIOR.data(), bsdf), d, b->intIOR + j);
-    hn::Store(hn::GatherIndex(d, t.bsdfExtIOR.data(), bsdf), d, b->extIOR + j);
+    if (colour) {
+      hn::Store(hn::GatherIndex(d, t.bsdfColour[0].data(), bsdf), d, b->colR + j);
+      hn::Store(hn::GatherIndex(d, t.bsdfColour[1].data(), bsdf), d, b->colG + j);
+      hn::Store(hn::GatherIndex(d, t.bsdfColour[2].data(), bsdf), d, b->colB + j);
+    }
+    if (rough) hn::Store(hn::GatherIndex(d, t.bsdfAlpha.data(), bsdf), d, b->alpha + j);
+    if (ior) {
+      hn::Store(hn::GatherIndex(d, t.bsdfIntIOR.data(), bsdf), d, b->intIOR + j);
+      hn::Store(hn::GatherIndex(d, t.bsdfExtIOR.data(), bsdf), d, b->extIOR + j);
+    }
     const V nx = Fetch(d, a, q.nsX.data()), ny = Fetch(d, a, q.nsY.data()),
             nz = Fetch(d, a, q.nsZ.data());
     V s[3], t[3];
@@ -193,9 +202,10 @@ namespace wf {
 HWY_EXPORT(BsdfGatherLanesImpl);
 HWY_EXPORT(BsdfScatterLanesImpl);
 
-void BsdfGatherLanes(const uint32_t* entries, size_t padded, const SceneTables& t, const SampleSlots& slots,
-                     const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys) {
-  HWY_DYNAMIC_DISPATCH(BsdfGatherLanesImpl)(entries, padded, t, slots, q, shadows, b, keys);
+void BsdfGatherLanes(BsdfType type, const uint32_t* entries, size_t padded, const SceneTables& t,
+                     const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b,
+                     BsdfRngKeys* keys) {
+  HWY_DYNAMIC_DISPATCH(BsdfGatherLanesImpl)(type, entries, padded, t, slots, q, shadows, b, keys);
 }
 void BsdfScatterLanes(const uint32_t* entries, size_t padded, const PathMode& mode, const float* u3,
                       const BsdfLaneBuffers& b, RayQueue* q, ShadowQueue* shadows) {

@@ -23,8 +23,10 @@ struct BsdfRngKeys {
 /// direction, in the frame of the entry's shading normal, into b's wi / wl buffers; the
 /// parameters of the entry's BSDF into b's colour / alpha / IOR buffers; its random-number keys
 /// into keys.
-void BsdfGatherLanes(const uint32_t* entries, size_t padded, const SceneTables& t, const SampleSlots& slots,
-                     const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys);
+/// Only the parameters `type` reads are gathered (the others' buffers keep what they held).
+void BsdfGatherLanes(BsdfType type, const uint32_t* entries, size_t padded, const SceneTables& t,
+                     const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b,
+                     BsdfRngKeys* keys);
 
 /// For lanes [0, padded): when shadows is not null, completes the entry's light sample
 /// (throughput x f x |cos| x Le/pdf x MIS weight, or deactivates it); then writes the entry's
