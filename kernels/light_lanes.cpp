@@ -112,6 +112,35 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const SceneTable
   return i;
 }
 
+#if HWY_TARGET <= HWY_AVX3
+// The first 16 floats of 16 records (one per lane, at float offsets `offset`) as 16 vectors of
+// one float each: 16 loads and a 16x16 transpose (64 shuffles) instead of 16 gathers.
+HWY_INLINE void RecordColumns16(const float* records, const int32_t* offset, hn::Vec512<float>* column) {
+  __m512 r[16], t[16], u[16], v[16];
+  for (int l = 0; l < 16; ++l) r[l] = _mm512_loadu_ps(records + offset[l]);
+  for (int k = 0; k < 16; k += 2) {  // pairs of rows, interleaved per 128-bit block
+    t[k] = _mm512_unpacklo_ps(r[k], r[k + 1]);
+    t[k + 1] = _mm512_unpackhi_ps(r[k], r[k + 1]);
+  }
+  for (int k = 0; k < 16; k += 4) {  // four rows: columns 4b + c of rows k .. k + 3 in block b
+    const auto pd = [](__m512 x) { return _mm512_castps_pd(x); };
+    u[k] = _mm512_castpd_ps(_mm512_unpacklo_pd(pd(t[k]), pd(t[k + 2])));
+    u[k + 1] = _mm512_castpd_ps(_mm512_unpackhi_pd(pd(t[k]), pd(t[k + 2])));
+    u[k + 2] = _mm512_castpd_ps(_mm512_unpacklo_pd(pd(t[k + 1]), pd(t[k + 3])));
+    u[k + 3] = _mm512_castpd_ps(_mm512_unpackhi_pd(pd(t[k + 1]), pd(t[k + 3])));
+  }
+  for (int h = 0; h < 16; h += 8)  // rows h .. h + 7: columns c and c + 8, then c + 4 and c + 12
+    for (int c = 0; c < 4; ++c) {
+      v[h + c] = _mm512_shuffle_f32x4(u[h + c], u[h + 4 + c], 0x88);
+      v[h + 4 + c] = _mm512_shuffle_f32x4(u[h + c], u[h + 4 + c], 0xdd);
+    }
+  for (int c = 0; c < 8; ++c) {  // the four blocks of rows together
+    column[c] = hn::Vec512<float>{_mm512_shuffle_f32x4(v[c], v[8 + c], 0x88)};
+    column[c + 8] = hn::Vec512<float>{_mm512_shuffle_f32x4(v[c], v[8 + c], 0xdd)};
+  }
+}
+#endif
+
 void LightRngKeyLanesImpl(const RayQueue& q, size_t base, size_t n, const SampleSlots& slots, uint32_t* pixel,
                           uint32_t* sample, uint32_t* group) {
   const hn::ScalableTag<uint32_t> du;
@@ -196,8 +225,26 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& light
     V p[9], nn[9];
     // Point lights need only p0: a vector without area lights gathers 3 values, not 9.
     const bool anyArea = !hn::AllFalse(d, hn::AndNot(isPoint, active));
-    for (int k = 0; k < 9; ++k)
-      p[k] = k < 3 || anyArea ? hn::GatherIndex(d, lights.records.data() + k, record) : p[k % 3];
+    const bool anyNormals = anyArea && !hn::AllFalse(d, hasNormals);
+    bool transposed = false;
+#if HWY_TARGET <= HWY_AVX3
+    if constexpr (hn::MaxLanes(d) == 16) {
+      if (anyNormals) {  // 18 floats per lane: the first 16 loaded whole and transposed
+        HWY_ALIGN int32_t offset[16];
+        hn::Store(record, di, offset);
+        V column[16];
+        RecordColumns16(lights.records.data(), offset, column);
+        for (int k = 0; k < 9; ++k) p[k] = column[k];
+        for (int k = 0; k < 7; ++k) nn[k] = column[9 + k];
+        nn[7] = hn::GatherIndex(d, lights.records.data() + 16, record);
+        nn[8] = hn::GatherIndex(d, lights.records.data() + 17, record);
+        transposed = true;
+      }
+    }
+#endif
+    if (!transposed)
+      for (int k = 0; k < 9; ++k)
+        p[k] = k < 3 || anyArea ? hn::GatherIndex(d, lights.records.data() + k, record) : p[k % 3];
     // The point: uniform barycentrics on the triangle, or the point light itself.
     V b0, b1;
     SquareToUniformTriangle(d, hn::Load(d, b.u1 + j), hn::Load(d, b.u2 + j), b0, b1);
@@ -212,7 +259,8 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& light
     V ny = hn::Sub(hn::Mul(e1z, e2x), hn::Mul(e1x, e2z));
     V nz = hn::Sub(hn::Mul(e1x, e2y), hn::Mul(e1y, e2x));
     if (!hn::AllFalse(d, hasNormals)) {  // no gathers for lights without vertex normals
-      for (int k = 0; k < 9; ++k) nn[k] = hn::GatherIndex(d, lights.records.data() + 9 + k, record);
+      if (!transposed)
+        for (int k = 0; k < 9; ++k) nn[k] = hn::GatherIndex(d, lights.records.data() + 9 + k, record);
       nx = hn::IfThenElse(hasNormals, Interpolate(nn[0], nn[3], nn[6], b0, b1, b2), nx);
       ny = hn::IfThenElse(hasNormals, Interpolate(nn[1], nn[4], nn[7], b0, b1, b2), ny);
       nz = hn::IfThenElse(hasNormals, Interpolate(nn[2], nn[5], nn[8], b0, b1, b2), nz);
