@@ -92,9 +92,17 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const SceneTable
     const auto k = hn::BitCast(di, hn::IfThenElseZero(guided, cell));
     auto gi = hn::GatherIndex(du, lt.guide.data(), hn::Add(g0, k));
     const auto hi = hn::GatherIndex(du, lt.guide.data(), hn::Add(hn::Add(g0, k), hn::Set(di, 1)));
-    for (int step = 0; step < 3; ++step)
-      gi = hn::Add(gi, hn::IfThenElseZero(hn::And(hn::Lt(gi, hi), hn::RebindMask(du, hn::Not(hn::Lt(u, cdfAt(hn::Add(gi, one)))))), one));
-    const auto longer = hn::Or(noGuide, hn::And(guided, hn::And(hn::Lt(gi, hi), hn::RebindMask(du, hn::Not(hn::Lt(u, cdfAt(hn::Add(gi, one))))))));
+    // Up to three steps, each a dependent gather; a step that moves no lane ends the walk (the
+    // test after the loop would find nothing either).
+    auto more = [&](hn::Vec<decltype(du)> at) {
+      return hn::And(guided, hn::And(hn::Lt(at, hi), hn::RebindMask(du, hn::Not(hn::Lt(u, cdfAt(hn::Add(at, one)))))));
+    };
+    auto step = more(gi);
+    for (int k = 0; k < 3 && !hn::AllFalse(du, step); ++k) {
+      gi = hn::Add(gi, hn::IfThenElseZero(step, one));
+      step = more(gi);
+    }
+    const auto longer = hn::Or(noGuide, step);
     if (!hn::AllFalse(du, longer)) {
       HWY_ALIGN uint32_t lanes[hn::MaxLanes(du)], ems[hn::MaxLanes(du)];
       HWY_ALIGN float us[hn::MaxLanes(d)];
