@@ -234,18 +234,27 @@ class OverheadReporter : public benchmark::ConsoleReporter {
   OverheadReporter() : ConsoleReporter(isatty(fileno(stdout)) ? OO_Defaults : OO_Tabular) {}
   // With --benchmark_repetitions the table uses each benchmark's median (with
   // --benchmark_enable_random_interleaving the frames and their Embree replays alternate, so a
-  // change in the machine's load falls on both).
+  // change in the machine's load falls on both), and gives the ratio of the fastest
+  // repetitions too: on a shared machine other tenants only ever add time, so the minimum is
+  // the measurement least disturbed by them.
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
       if (r.error_occurred) continue;
       const double t = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
-      if (r.run_type == Run::RT_Iteration) seconds_[r.run_name.str()] = t;
-      else if (r.aggregate_name == "median") medians_[r.run_name.str()] = t;
+      const std::string name = r.run_name.str();
+      if (r.run_type == Run::RT_Iteration) {
+        seconds_[name] = t;
+        const auto m = minimums_.find(name);
+        minimums_[name] = m == minimums_.end() ? t : std::min(m->second, t);
+      } else if (r.aggregate_name == "median") {
+        medians_[name] = t;
+      }
     }
     ConsoleReporter::ReportRuns(runs);
   }
   void PrintOverheads() const {
-    const auto& seconds = medians_.empty() ? seconds_ : medians_;
+    const bool repeated = !medians_.empty();
+    const auto& seconds = repeated ? medians_ : seconds_;
     bool header = false;
     for (const auto& [name, t] : seconds) {
       if (name.rfind("frame/", 0) != 0) continue;
@@ -253,14 +262,20 @@ class OverheadReporter : public benchmark::ConsoleReporter {
       rest = rest.substr(0, rest.find("/manual_time"));
       const auto e = seconds.find("embree/" + rest);
       if (e == seconds.end()) continue;
-      if (!header) std::printf("\n%-40s %12s %12s %9s\n", "frame", "whole (ms)", "embree (ms)", "overhead");
+      if (!header) {
+        std::printf("\n%-40s %12s %12s %9s", "frame", "whole (ms)", "embree (ms)", "overhead");
+        if (repeated) std::printf(" %13s", "fastest reps");
+        std::printf("\n");
+      }
       header = true;
-      std::printf("%-40s %12.3f %12.3f %8.2fx\n", rest.c_str(), t * 1e3, e->second * 1e3, t / e->second);
+      std::printf("%-40s %12.3f %12.3f %8.2fx", rest.c_str(), t * 1e3, e->second * 1e3, t / e->second);
+      if (repeated) std::printf(" %12.2fx", minimums_.at(name) / minimums_.at(e->first));
+      std::printf("\n");
     }
   }
 
  private:
-  std::map<std::string, double> seconds_, medians_;
+  std::map<std::string, double> seconds_, medians_, minimums_;
 };
 
 }  // namespace

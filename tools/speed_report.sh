@@ -60,7 +60,7 @@ tutorial() {
 
 overhead() {
   local reps=${OVERHEAD_REPS:-5}
-  echo "## Whole frames vs their bare Embree calls (bench, 1 thread, 1 spp, ~65536 paths; medians of $reps interleaved repetitions)"
+  echo "## Whole frames vs their bare Embree calls (bench, 1 thread, 1 spp, ~65536 paths; medians of $reps interleaved repetitions, and the ratio of the fastest ones)"
   local scenes=("$scene" "$here/data/scenes/cbox/cbox.xml")
   for s in veach_mi/veach_mis.xml table/table_mis.xml; do
     [ -f "$nori/scenes/pa5/$s" ] && scenes+=("$nori/scenes/pa5/$s")
