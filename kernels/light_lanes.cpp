@@ -227,25 +227,28 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& light
     const auto isPoint = hn::RebindMask(d, hn::TestBit(flags, hn::Set(du, kLightPoint)));
     const auto hasNormals = hn::RebindMask(d, hn::TestBit(flags, hn::Set(du, kLightNormals)));
     const auto active = hn::RebindMask(d, hn::TestBit(flags, hn::Set(du, kLightActive)));
-    // The lane's record (vertices, normals) and its emitter's values, gathered.
+    // The lane's record (vertices, normals) and its emitter's values, gathered (on AVX-512,
+    // records loaded whole and transposed).
     const auto record = hn::Mul(hn::BitCast(di, hn::Load(du, b.record + j)), hn::Set(di, int32_t(LightTable::kRecordFloats)));
     const auto emitter = hn::BitCast(di, hn::Load(du, b.emitter + j));
     V p[9], nn[9];
     // Point lights need only p0: a vector without area lights gathers 3 values, not 9.
     const bool anyArea = !hn::AllFalse(d, hn::AndNot(isPoint, active));
-    const bool anyNormals = anyArea && !hn::AllFalse(d, hasNormals);
     bool transposed = false;
 #if HWY_TARGET <= HWY_AVX3
     if constexpr (hn::MaxLanes(d) == 16) {
-      if (anyNormals) {  // 18 floats per lane: the first 16 loaded whole and transposed
+      const bool anyNormals = anyArea && !hn::AllFalse(d, hasNormals);
+      if (anyArea) {  // 9 or 18 floats per lane: the first 16 loaded whole and transposed
         HWY_ALIGN int32_t offset[16];
         hn::Store(record, di, offset);
         V column[16];
         RecordColumns16(lights.records.data(), offset, column);
         for (int k = 0; k < 9; ++k) p[k] = column[k];
         for (int k = 0; k < 7; ++k) nn[k] = column[9 + k];
-        nn[7] = hn::GatherIndex(d, lights.records.data() + 16, record);
-        nn[8] = hn::GatherIndex(d, lights.records.data() + 17, record);
+        if (anyNormals) {
+          nn[7] = hn::GatherIndex(d, lights.records.data() + 16, record);
+          nn[8] = hn::GatherIndex(d, lights.records.data() + 17, record);
+        }
         transposed = true;
       }
     }
