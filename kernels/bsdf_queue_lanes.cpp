@@ -48,28 +48,43 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, 
   const hn::RebindToUnsigned<decltype(d)> du;
   using V = hn::Vec<decltype(d)>;
   const size_t N = hn::Lanes(d);
+  const auto iota = hn::Iota(di, 0);
   // Entries a two-vector window may read: every column of the queues has this many.
   const size_t capacity = shadows ? std::min(q.orgX.Capacity(), shadows->orgX.Capacity()) : q.orgX.Capacity();
   for (size_t j = 0; j < padded; j += N) {
     const EntryAccess<decltype(di)> a(di, entries, j, capacity);
     // The random-number keys: the sample's pixel and index through its slot, the bounce's group.
+    // Consecutive slots (paths that all went on, in order) read the slot columns directly.
     const auto slot = hn::BitCast(di, Fetch(du, a, q.slot.data()));
-    hn::Store(hn::GatherIndex(du, slots.pixel.data(), slot), du, keys->pixel + j);
-    hn::Store(hn::GatherIndex(du, slots.sample.data(), slot), du, keys->sample + j);
+    const int32_t slot0 = hn::GetLane(slot);
+    if (hn::AllTrue(di, hn::Eq(slot, hn::Add(hn::Set(di, slot0), iota)))) {
+      hn::Store(hn::LoadU(du, slots.pixel.data() + slot0), du, keys->pixel + j);
+      hn::Store(hn::LoadU(du, slots.sample.data() + slot0), du, keys->sample + j);
+    } else {
+      hn::Store(hn::GatherIndex(du, slots.pixel.data(), slot), du, keys->pixel + j);
+      hn::Store(hn::GatherIndex(du, slots.sample.data(), slot), du, keys->sample + j);
+    }
     const auto depth = Fetch(du, a, q.depth.data());
     static_assert(BsdfGroup(5) == BsdfGroup(0) + 2 * 5, "the group below is BsdfGroup(depth)");
     hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depth, depth)), du, keys->group + j);
     // The parameters of the hit mesh's BSDF.
-    const auto bsdf = hn::BitCast(di, hn::GatherIndex(du, t.meshBsdf.data(), hn::BitCast(di, Fetch(du, a, q.geomId.data()))));
+    // Lanes all on one mesh (the usual vector) broadcast its BSDF's parameters.
+    const auto geom = hn::BitCast(di, Fetch(du, a, q.geomId.data()));
+    const bool oneMesh = hn::AllTrue(di, hn::Eq(geom, hn::Set(di, hn::GetLane(geom))));
+    const int32_t bsdf0 = t.meshBsdf[uint32_t(hn::GetLane(geom))];
+    const auto bsdf = oneMesh ? hn::Set(di, bsdf0) : hn::BitCast(di, hn::GatherIndex(du, t.meshBsdf.data(), geom));
+    auto param = [&](const auto& column) {
+      return oneMesh ? hn::Set(d, column[size_t(bsdf0)]) : hn::GatherIndex(d, column.data(), bsdf);
+    };
     if (colour) {
-      hn::Store(hn::GatherIndex(d, t.bsdfColour[0].data(), bsdf), d, b->colR + j);
-      hn::Store(hn::GatherIndex(d, t.bsdfColour[1].data(), bsdf), d, b->colG + j);
-      hn::Store(hn::GatherIndex(d, t.bsdfColour[2].data(), bsdf), d, b->colB + j);
+      hn::Store(param(t.bsdfColour[0]), d, b->colR + j);
+      hn::Store(param(t.bsdfColour[1]), d, b->colG + j);
+      hn::Store(param(t.bsdfColour[2]), d, b->colB + j);
     }
-    if (rough) hn::Store(hn::GatherIndex(d, t.bsdfAlpha.data(), bsdf), d, b->alpha + j);
+    if (rough) hn::Store(param(t.bsdfAlpha), d, b->alpha + j);
     if (ior) {
-      hn::Store(hn::GatherIndex(d, t.bsdfIntIOR.data(), bsdf), d, b->intIOR + j);
-      hn::Store(hn::GatherIndex(d, t.bsdfExtIOR.data(), bsdf), d, b->extIOR + j);
+      hn::Store(param(t.bsdfIntIOR), d, b->intIOR + j);
+      hn::Store(param(t.bsdfExtIOR), d, b->extIOR + j);
     }
     const V nx = Fetch(d, a, q.nsX.data()), ny = Fetch(d, a, q.nsY.data()),
             nz = Fetch(d, a, q.nsZ.data());
