@@ -14,6 +14,11 @@ void ResolveHits(const SceneTables& tables, RayQueue* q) {
     ResolveLaneBuffers& lb = *buffers;
     // Per hit, through its mesh's index buffer: the triangle's vertices (and normals).
     const size_t padded = RoundUpToLanes(e - b);
+    // Normals in a second pass over the hits that have them, listed without a branch: after a
+    // bounce, hits on meshes with and without normals alternate at random, and a branch per hit
+    // would often guess wrong.
+    uint32_t withNormals[kResolveChunk];
+    size_t normalCount = 0;
     for (size_t j = 0; j < padded; ++j) {
       const size_t i = b + j;
       const uint32_t g = i < e ? q->geomId[i] : RayTracer::kInvalidId;
@@ -30,14 +35,20 @@ void ResolveHits(const SceneTables& tables, RayQueue* q) {
         lb.p[3 * v + 1][j] = pv.y;
         lb.p[3 * v + 2][j] = pv.z;
       }
-      if (m.normals) {
-        lb.hasNormals[j] = 1;
-        for (int v = 0; v < 3; ++v) {
-          const Vec3 nv = m.normals[tri[v]];
-          lb.n[3 * v][j] = nv.x;
-          lb.n[3 * v + 1][j] = nv.y;
-          lb.n[3 * v + 2][j] = nv.z;
-        }
+      const uint32_t has = m.normals != nullptr;
+      lb.hasNormals[j] = has;
+      withNormals[normalCount] = uint32_t(j);
+      normalCount += has;
+    }
+    for (size_t k = 0; k < normalCount; ++k) {
+      const size_t j = withNormals[k], i = b + j;
+      const MeshView& m = tables.meshes[q->geomId[i]];
+      const uint32_t* tri = m.indices + 3 * size_t(q->primId[i]);
+      for (int v = 0; v < 3; ++v) {
+        const Vec3 nv = m.normals[tri[v]];
+        lb.n[3 * v][j] = nv.x;
+        lb.n[3 * v + 1][j] = nv.y;
+        lb.n[3 * v + 2][j] = nv.z;
       }
     }
     ResolveLanes(lb, e - b, b, q);
