@@ -36,24 +36,27 @@ void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, 
     size_t players = 0;
     // Which entries go on, in a pass of its own without branches (roulette's bookkeeping
     // below would keep the compiler from vectorising it).
+    uint32_t deepest = 0;
     for (size_t i = b; i < e; ++i) {
       const uint32_t depth = r.depth[i];
+      deepest = std::max(deepest, depth);
       const bool alive = (r.geomId[i] != RayTracer::kInvalidId) & (r.tfar[i] > 0) & BouncesLeft(mode, depth) &
                          NextHitCounts(mode, depth, r.prevFlags[i]);
       factor[i - b] = alive ? 1.0f : 0.0f;
     }
-    if (mode.russianRoulette)
+    // The players listed without a branch per entry (whether one plays is a coin toss to the
+    // predictor once paths have different throughputs): every entry writes the next slot,
+    // which only the players keep.
+    if (mode.russianRoulette && deepest >= kRouletteDepth)
       for (size_t i = b; i < e; ++i) {
-        if (factor[i - b] == 0.0f) continue;
         const float p = SurvivalProbability(r, i, mode);
-        if (p < 1.0f) {
-          const uint32_t k = r.slot[i];
-          pixel[players] = slots.pixel[k];
-          sample[players] = slots.sample[k];
-          group[players] = BsdfGroup(r.depth[i]);
-          survive[players] = p;
-          player[players++] = uint32_t(i - b);
-        }
+        const uint32_t k = r.slot[i];
+        pixel[players] = slots.pixel[k];
+        sample[players] = slots.sample[k];
+        group[players] = BsdfGroup(r.depth[i]);
+        survive[players] = p;
+        player[players] = uint32_t(i - b);
+        players += (factor[i - b] != 0.0f) & (p < 1.0f);
       }
     if (players > 0) {
       // Whole vectors (padding repeats the last player): no scalar Philox for the tail.
