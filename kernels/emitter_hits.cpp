@@ -8,11 +8,21 @@
 namespace wf {
 
 void AddEmitterHits(const SceneTables& t, const RayQueue& q, EmissionWeight weight, SampleSlots* slots) {
+  if (t.meshes.empty()) return;  // nothing to hit
   ParallelChunks(q.size, kChunkSize, [&](size_t b, size_t e) {
+    // The hits on emitters first, listed without a branch per hit (after a bounce, which hits
+    // land on a light is a coin toss to the predictor), then their emission.
+    uint32_t onEmitter[kChunkSize];
+    size_t count = 0;
     for (size_t i = b; i < e; ++i) {
       const uint32_t g = q.geomId[i];
-      if (g == RayTracer::kInvalidId || t.meshes[g].emitter < 0) continue;
-      const EmitterView& em = t.emitters[size_t(t.meshes[g].emitter)];
+      const bool hit = g != RayTracer::kInvalidId;
+      onEmitter[count] = uint32_t(i);
+      count += hit & (t.meshes[hit ? g : 0].emitter >= 0);
+    }
+    for (size_t h = 0; h < count; ++h) {
+      const size_t i = onEmitter[h];
+      const EmitterView& em = t.emitters[size_t(t.meshes[q.geomId[i]].emitter)];
       const float cosLight = -Dot(ShadingNormal(q, i), RayDirection(q, i));
       if (!(cosLight > 0)) continue;  // the back of a one-sided emitter
       const bool direct = q.depth[i] == 0 || (q.prevFlags[i] & kPrevDelta);
