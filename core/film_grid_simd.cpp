@@ -1,5 +1,4 @@
-// Per-target bodies of GridRunFits and GridFilterRows (Highway's skeleton pattern, as
-// core/film_splat_simd.cpp).
+// Per-target bodies of GridFilterRows (Highway's skeleton pattern, as core/film_splat_simd.cpp).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "core/film_grid_simd.cpp"
 #include <hwy/foreach_target.h>  // must come before highway.h
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include "core/aligned_allocator.h"
+#include "core/film_grid_lanes-inl.h"
 #include "core/film_grid_simd.h"
 #include "core/filter_gaussian-inl.h"
 
@@ -20,93 +20,10 @@ namespace wf {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// N lanes of col[i, i + N), reading nothing at or past col[n] (the lanes there are 0).
-template <class D>
-HWY_INLINE hn::Vec<D> LoadBounded(D d, const float* col, size_t i, size_t n) {
-  const size_t N = hn::Lanes(d);
-  if (i + N <= n) return hn::LoadU(d, col + i);
-  HWY_ALIGN float tmp[HWY_MAX_BYTES / sizeof(float)] = {};
-  std::copy(col + i, col + n, tmp);
-  return hn::Load(d, tmp);
-}
-
-// Film.cpp's CeilToInt and FloorToInt on lanes: truncate, then step where the truncation went
-// the wrong way (the int compared as a float, as the scalar comparison does).
-template <class DF, class DI>
-HWY_INLINE hn::Vec<DI> CeilLanes(DF df, DI di, hn::Vec<DF> v) {
-  const auto t = hn::ConvertTo(di, v);
-  return hn::Sub(t, hn::VecFromMask(di, hn::RebindMask(di, hn::Lt(hn::ConvertTo(df, t), v))));
-}
-template <class DF, class DI>
-HWY_INLINE hn::Vec<DI> FloorLanes(DF df, DI di, hn::Vec<DF> v) {
-  const auto t = hn::ConvertTo(di, v);
-  return hn::Add(t, hn::VecFromMask(di, hn::RebindMask(di, hn::Gt(hn::ConvertTo(df, t), v))));
-}
-
-// One vector of a run's samples: position, radiance, whether it is a valid sample, and its
-// footprint's bounds on each axis (full-image pixels; meaningful where valid).
-template <class DF>
-struct SampleLanes {
-  using DI = hn::RebindToSigned<DF>;
-  hn::Vec<DF> px, py, r, g, b;
-  hn::Mask<DF> valid;
-  hn::Vec<DI> x0, x1, y0, y1;
-
-  SampleLanes(DF df, const GridRun& run, size_t i, size_t lanes, float radius) {
-    const DI di;
-    const size_t n = run.end - run.begin;
-    px = LoadBounded(df, run.x, i, n);
-    py = LoadBounded(df, run.y, i, n);
-    r = LoadBounded(df, run.r, i, n);
-    g = LoadBounded(df, run.g, i, n);
-    b = LoadBounded(df, run.b, i, n);
-    const auto inf = hn::Set(df, HUGE_VALF), zero = hn::Zero(df), big = hn::Set(df, FLT_MAX);
-    auto component = [&](hn::Vec<DF> v) { return hn::And(hn::Ge(v, zero), hn::Le(v, big)); };
-    valid = hn::And(hn::And(hn::FirstN(df, lanes), hn::And(hn::Lt(hn::Abs(px), inf), hn::Lt(hn::Abs(py), inf))),
-                    hn::And(component(r), hn::And(component(g), component(b))));
-    // As Film::FootprintOf: (p - 0.5) - radius and (p - 0.5) + radius. Lanes not valid may hold
-    // anything; every use masks them.
-    const auto half = hn::Set(df, 0.5f), rad = hn::Set(df, radius);
-    const auto qx = hn::IfThenElseZero(valid, hn::Sub(px, half)), qy = hn::IfThenElseZero(valid, hn::Sub(py, half));
-    x0 = CeilLanes(df, di, hn::Sub(qx, rad));
-    x1 = FloorLanes(df, di, hn::Add(qx, rad));
-    y0 = CeilLanes(df, di, hn::Sub(qy, rad));
-    y1 = FloorLanes(df, di, hn::Add(qy, rad));
-  }
-};
-
-bool GridRunFitsImpl(const GridRun& run, const GridGeometry& geo, float radius, size_t* rejected) {
-  const hn::ScalableTag<float> df;
-  const hn::RebindToSigned<decltype(df)> di;
-  const size_t N = hn::Lanes(df);
-  const size_t W = size_t(geo.width);
-  const auto iota = hn::Iota(di, 0);
-  size_t bad = 0;
-  // Row by row, so a vector's pixels share a row.
-  for (size_t p = run.begin; p < run.end;) {
-    const size_t row = p / W, rowEnd = std::min(run.end, (row + 1) * W);
-    const auto sy = hn::Set(di, geo.y0 + int32_t(row));
-    for (; p < rowEnd; p += std::min(N, rowEnd - p)) {
-      const size_t lanes = std::min(N, rowEnd - p);
-      const SampleLanes<decltype(df)> s(df, run, p - run.begin, lanes, radius);
-      bad += lanes - hn::CountTrue(df, s.valid);
-      // Compared with the window's ends (small numbers), never subtracted from the bounds, which
-      // saturate for positions far away.
-      const auto sx = hn::Add(hn::Set(di, geo.x0 + int32_t(p % W)), iota);
-      const auto lo = hn::Set(di, geo.dmin), hi = hn::Set(di, geo.dmax);
-      const auto outside = hn::Or(hn::Or(hn::Lt(s.x0, hn::Add(sx, lo)), hn::Gt(s.x1, hn::Add(sx, hi))),
-                                  hn::Or(hn::Lt(s.y0, hn::Add(sy, lo)), hn::Gt(s.y1, hn::Add(sy, hi))));
-      if (!hn::AllFalse(df, hn::And(s.valid, hn::RebindMask(df, outside)))) return false;
-    }
-  }
-  *rejected += bad;
-  return true;
-}
-
 // K + 1 source rows of weights and radiance (two output rows' sources), a ring: row sy sits in
-// slot sy mod (K + 1). Each slot holds
-// 3 + 2K arrays (r, g, b, the K column weights, the K row weights) of `stride` values; crop
-// column c is at index pad + c, and the pads hold zeros (no sample there).
+// slot sy mod (K + 1). Each slot holds 3 + 2K arrays (r, g, b, the K column weights, the K row
+// weights) of `stride` values; crop column c is at index pad + c, and the pads hold zeros (no
+// sample there).
 template <typename T>
 class SourceRing {
  public:
@@ -359,12 +276,8 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace wf {
-HWY_EXPORT(GridRunFitsImpl);
 HWY_EXPORT(GridDoubleImpl);
 HWY_EXPORT(GridFloatImpl);
-bool GridRunFits(const GridRun& run, const GridGeometry& geo, float radius, size_t* rejected) {
-  return HWY_DYNAMIC_DISPATCH(GridRunFitsImpl)(run, geo, radius, rejected);
-}
 void GridFilterRows(double* sums, const GridRun& run, const GridGeometry& geo, const GridFilter& f,
                       int rowBegin, int rowEnd) {
   HWY_DYNAMIC_DISPATCH(GridDoubleImpl)(sums, run, geo, f, rowBegin, rowEnd);
