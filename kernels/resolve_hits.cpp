@@ -18,6 +18,8 @@ void ResolveHits(const SceneTables& tables, RayQueue* q) {
     // bounce, hits on meshes with and without normals alternate at random, and a branch per hit
     // would often guess wrong.
     uint32_t withNormals[kResolveChunk];
+    const uint32_t* normalTri[kResolveChunk];
+    const Vec3* normalData[kResolveChunk];
     size_t normalCount = 0;
     for (size_t j = 0; j < padded; ++j) {
       const size_t i = b + j;
@@ -38,14 +40,15 @@ void ResolveHits(const SceneTables& tables, RayQueue* q) {
       const uint32_t has = m.normals != nullptr;
       lb.hasNormals[j] = has;
       withNormals[normalCount] = uint32_t(j);
+      normalTri[normalCount] = tri;
+      normalData[normalCount] = m.normals;
       normalCount += has;
     }
     for (size_t k = 0; k < normalCount; ++k) {
-      const size_t j = withNormals[k], i = b + j;
-      const MeshView& m = tables.meshes[q->geomId[i]];
-      const uint32_t* tri = m.indices + 3 * size_t(q->primId[i]);
+      const size_t j = withNormals[k];
+      const uint32_t* tri = normalTri[k];
       for (int v = 0; v < 3; ++v) {
-        const Vec3 nv = m.normals[tri[v]];
+        const Vec3 nv = normalData[k][tri[v]];
         lb.n[3 * v][j] = nv.x;
         lb.n[3 * v + 1][j] = nv.y;
         lb.n[3 * v + 2][j] = nv.z;
