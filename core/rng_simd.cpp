@@ -6,6 +6,8 @@
 
 #include <hwy/highway.h>
 
+#include <type_traits>
+
 #include "core/rng_simd.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -60,28 +62,47 @@ void Uniform4BatchImpl(uint64_t seed, const uint32_t* pixel, const uint32_t* sam
   const size_t lanes = hn::Lanes(d);
   const V m0 = hn::Set(d, 0xD2511F53u), m1 = hn::Set(d, 0xCD9E8D57u);
   const V streamV = hn::Set(d, uint32_t(stream));
-  for (; j + lanes <= n; j += lanes) {
-    V c0 = hn::LoadU(d, pixel + j), c1 = hn::LoadU(d, sample + j), c2 = hn::LoadU(d, group + j), c3 = streamV;
-    uint32_t k0 = uint32_t(seed), k1 = uint32_t(seed >> 32);
-    // The rounds of core/rng.h's Philox4x32, on every lane.
-    for (int round = 0; round < 10; ++round) {
-      V hi0, lo0, hi1, lo1;
-      MulHiLo(d, c0, m0, hi0, lo0);
-      MulHiLo(d, c2, m1, hi1, lo1);
-      const V n0 = hn::Xor(hn::Xor(hi1, c1), hn::Set(d, k0));
-      const V n2 = hn::Xor(hn::Xor(hi0, c3), hn::Set(d, k1));
-      c0 = n0;
-      c1 = lo1;
-      c2 = n2;
-      c3 = lo0;
-      k0 += 0x9E3779B9u;
-      k1 += 0xBB67AE85u;
+  // kV vectors of keys at a time: each round depends on the last, so independent vectors side
+  // by side keep the multipliers busy.
+  auto blocks = [&](auto vectors) {
+    constexpr int kV = decltype(vectors)::value;
+    for (; j + kV * lanes <= n; j += kV * lanes) {
+      V c0[kV], c1[kV], c2[kV], c3[kV];
+      for (int v = 0; v < kV; ++v) {
+        c0[v] = hn::LoadU(d, pixel + j + v * lanes);
+        c1[v] = hn::LoadU(d, sample + j + v * lanes);
+        c2[v] = hn::LoadU(d, group + j + v * lanes);
+        c3[v] = streamV;
+      }
+      uint32_t k0 = uint32_t(seed), k1 = uint32_t(seed >> 32);
+      // The rounds of core/rng.h's Philox4x32, on every lane.
+      for (int round = 0; round < 10; ++round) {
+        for (int v = 0; v < kV; ++v) {
+          V hi0, lo0, hi1, lo1;
+          MulHiLo(d, c0[v], m0, hi0, lo0);
+          MulHiLo(d, c2[v], m1, hi1, lo1);
+          const V n0 = hn::Xor(hn::Xor(hi1, c1[v]), hn::Set(d, k0));
+          const V n2 = hn::Xor(hn::Xor(hi0, c3[v]), hn::Set(d, k1));
+          c0[v] = n0;
+          c1[v] = lo1;
+          c2[v] = n2;
+          c3[v] = lo0;
+        }
+        k0 += 0x9E3779B9u;
+        k1 += 0xBB67AE85u;
+      }
+      for (int v = 0; v < kV; ++v) {
+        const size_t o = j + v * lanes;
+        if (out0) hn::StoreU(ToUnit(d, c0[v]), df, out0 + o);
+        if (out1) hn::StoreU(ToUnit(d, c1[v]), df, out1 + o);
+        if (out2) hn::StoreU(ToUnit(d, c2[v]), df, out2 + o);
+        if (out3) hn::StoreU(ToUnit(d, c3[v]), df, out3 + o);
+      }
     }
-    if (out0) hn::StoreU(ToUnit(d, c0), df, out0 + j);
-    if (out1) hn::StoreU(ToUnit(d, c1), df, out1 + j);
-    if (out2) hn::StoreU(ToUnit(d, c2), df, out2 + j);
-    if (out3) hn::StoreU(ToUnit(d, c3), df, out3 + j);
-  }
+  };
+  blocks(std::integral_constant<int, 4>());  // 1.4-1.6x one at a time; 8 spill registers
+  blocks(std::integral_constant<int, 2>());
+  blocks(std::integral_constant<int, 1>());
 #endif
   ScalarRange(seed, pixel, sample, group, j, n, out, stream);
 }

@@ -8,7 +8,7 @@ target_link_libraries(render_batch PUBLIC scene core PRIVATE fmt::fmt project_wa
 add_executable(render render.cpp)
 target_link_libraries(render PRIVATE kernels render_batch tool_support CLI11::CLI11 TBB::tbb fmt::fmt project_warnings)
 
-add_executable(bench bench.cpp bench_queues.cpp bench_stages.cpp bench_math.cpp)
+add_executable(bench bench.cpp bench_queues.cpp bench_stages.cpp bench_math.cpp bench_rng.cpp)
 target_link_libraries(bench PRIVATE kernels benchmark::benchmark TBB::tbb project_warnings)
 target_compile_definitions(bench PRIVATE NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")
 add_executable(warptest warptest.cpp warptest_plot.cpp bitmap_font.cpp)
