@@ -1,26 +1,59 @@
+// Per-target body of ClassifyHits (Highway's skeleton pattern).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernels/classify_hits.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include "hwy/highway.h"
 #include "kernels/classify_hits.h"
-
-#include <cstdint>
-
 #include "kernels/intersect.h"
 
+HWY_BEFORE_NAMESPACE();
 namespace wf {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
 
-void ClassifyHits(const SceneTables& t, const RayQueue& q, const std::array<bool, kBsdfTypeCount>& present,
-                  const PathMode& mode, BsdfQueues* out) {
-  // One pass over the queue, in entry order, appending each hit to its type's list (on the
-  // calling thread: the scheduler runs one stream per thread). The type comes from the tables'
-  // per-mesh type rather than two dependent loads per entry.
-  std::array<uint32_t*, kBsdfTypeCount> dst{};
-  std::array<size_t, kBsdfTypeCount> n{};
-  for (size_t k = 0; k < size_t(kBsdfTypeCount); ++k) dst[k] = present[k] ? out->entries[k].data() : nullptr;
-  for (size_t i = 0; i < q.size; ++i) {
-    const uint32_t g = q.geomId[i];
-    if (g == RayTracer::kInvalidId || !BouncesLeft(mode, q.depth[i])) continue;
-    const size_t type = t.meshBsdfType[g];
-    if (dst[type]) dst[type][n[type]++] = uint32_t(i);
+// One pass over the queue in entry order, a vector of entries at a time: each present type's
+// entries are compress-stored to its list (on the calling thread: the scheduler runs one
+// stream per thread). The type comes from the tables' per-mesh type, gathered. A scalar loop
+// appending one entry at a time waited on its own list counter through memory.
+void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* present, const PathMode& mode,
+                      BsdfQueues* out) {
+  const hn::ScalableTag<uint32_t> du;
+  const hn::RebindToSigned<decltype(du)> di;
+  const size_t N = hn::Lanes(du);
+  size_t n[kBsdfTypeCount] = {};
+  int types[kBsdfTypeCount], count = 0;
+  for (int k = 0; k < kBsdfTypeCount; ++k)
+    if (present[k]) types[count++] = k;
+  const auto invalid = hn::Set(du, RayTracer::kInvalidId);
+  const auto maxDepth = hn::Set(du, uint32_t(mode.maxDepth < 0 ? 0 : mode.maxDepth));
+  for (size_t i = 0; i < q.size; i += N) {
+    const auto g = hn::LoadU(du, q.geomId.data() + i);
+    // A hit with bounces left (BouncesLeft) in the queue's range.
+    auto keep = hn::And(hn::FirstN(du, q.size - i), hn::Ne(g, invalid));
+    if (mode.maxDepth >= 0) keep = hn::And(keep, hn::Lt(hn::LoadU(du, q.depth.data() + i), maxDepth));
+    if (hn::AllFalse(du, keep)) continue;
+    const auto type = hn::GatherIndex(du, t.meshBsdfType.data(), hn::BitCast(di, hn::IfThenElseZero(keep, g)));
+    const auto entry = hn::Iota(du, uint32_t(i));
+    for (int c = 0; c < count; ++c) {
+      const int k = types[c];
+      const auto m = hn::And(keep, hn::Eq(type, hn::Set(du, uint32_t(k))));
+      n[k] += hn::CompressBlendedStore(entry, m, du, out->entries[size_t(k)].data() + n[k]);
+    }
   }
   for (size_t k = 0; k < size_t(kBsdfTypeCount); ++k) out->size[k] = n[k];
 }
 
+}  // namespace HWY_NAMESPACE
 }  // namespace wf
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace wf {
+HWY_EXPORT(ClassifyHitsImpl);
+void ClassifyHits(const SceneTables& t, const RayQueue& q, const std::array<bool, kBsdfTypeCount>& present,
+                  const PathMode& mode, BsdfQueues* out) {
+  HWY_DYNAMIC_DISPATCH(ClassifyHitsImpl)(t, q, present.data(), mode, out);
+}
+}  // namespace wf
+#endif  // HWY_ONCE

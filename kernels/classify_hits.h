@@ -19,7 +19,7 @@ struct BsdfQueues {
   }
 };
 
-/// Fills `out` for the types marked in `present` (others stay empty), in one pass on the
+/// Fills `out` for the types marked in `present` (others stay empty), in one SIMD pass on the
 /// calling thread. Vertices with no
 /// bounces left (PathMode::maxDepth) are left out: they only emit.
 void ClassifyHits(const SceneTables& tables, const RayQueue& q,

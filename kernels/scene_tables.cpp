@@ -82,7 +82,7 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
   }
   t.bsdfs = scene.bsdfs;
   for (const MeshView& v : t.meshes) {
-    t.meshBsdfType.push_back(uint8_t(t.bsdfs[size_t(v.bsdf)].type));
+    t.meshBsdfType.push_back(uint32_t(t.bsdfs[size_t(v.bsdf)].type));
     t.meshBsdf.push_back(uint32_t(v.bsdf));
     t.meshDelta.push_back(IsDeltaBsdf(t.bsdfs[size_t(v.bsdf)].type) ? 1u : 0u);
   }

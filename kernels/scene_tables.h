@@ -59,8 +59,8 @@ struct SceneTables {
   std::vector<MeshView> meshes;
   std::vector<BsdfDesc> bsdfs;
   std::vector<EmitterView> emitters;
-  /// BsdfType of each mesh's BSDF (by geomID): one load for the per-type classification.
-  std::vector<uint8_t> meshBsdfType;
+  /// BsdfType of each mesh's BSDF (by geomID), 32-bit: classify-hits gathers it on lanes.
+  std::vector<uint32_t> meshBsdfType;
   /// Each mesh's index into bsdfs (by geomID), and per BSDF the parameters its kernel reads
   /// (colour: the albedo, or kd for microfacet), as columns the BSDF kernels gather on lanes.
   std::vector<uint32_t> meshBsdf;
