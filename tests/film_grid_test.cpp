@@ -110,6 +110,9 @@ TEST(FilmGridTest, GatherEqualsScatterBitwise) {
       {67, 41, {0, 0, 67, 41}, 67 * 41 + 30, 67 * 100},   // from mid-row, over two layer seams
       {67, 41, {0, 0, 67, 41}, 5 * 67 * 41 + 200, 9},     // a few samples inside one row
       {80, 60, {13, 7, 58, 49}, 3 * 45 * 42 - 17, 4000},  // a crop, the batch across a seam
+      {3, 40, {0, 0, 3, 40}, 7, 3 * 40 * 3},              // narrower than a vector
+      {1, 1, {0, 0, 1, 1}, 0, 1000},                      // one pixel, a layer per sample
+      {300, 2, {0, 0, 300, 2}, 150, 1200},                // wide and short: footprints leave it
   };
   for (const Case& c : cases)
     for (FilterType type : {FilterType::kGaussian, FilterType::kBox})
