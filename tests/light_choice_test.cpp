@@ -115,6 +115,14 @@ TEST(LightChoice, LanesEqualTheScalarChoice) {
   ExpectLanesEqualScalar({1, 2, 5, 16, 17, 40, 1000}, true);
 }
 
+// More emitters than a vector holds: the per-emitter values are gathered, not permuted from a
+// register (at most 16: every case above).
+TEST(LightChoice, LanesEqualTheScalarChoiceForManyLights) {
+  std::vector<int> sizes;
+  for (int k = 0; k < 20; ++k) sizes.push_back(1 + (k * 37) % 60);
+  ExpectLanesEqualScalar(sizes, true);
+}
+
 // Tables made in code without Normalize have no guide: those lanes take the scalar path.
 TEST(LightChoice, LanesEqualTheScalarChoiceWithoutGuideTables) {
   ExpectLanesEqualScalar({3, 40, 100}, true, false);
