@@ -59,10 +59,13 @@ size_t Film::SplatGrid(const CropWindow& window, uint64_t first, const float* x,
     const int rowA = int(begin / size_t(Width())), rowB = int((begin + count - 1) / size_t(Width()));
     const int rowLo = std::max(0, rowA + geo.dmin), rowHi = std::min(Height(), rowB + geo.dmax + 1);
     const int bands = (rowHi - rowLo + kGridBandRows - 1) / kGridBandRows;
-    auto band = [&](int k) {
-      const int y0 = rowLo + k * kGridBandRows, y1 = std::min(rowHi, y0 + kGridBandRows);
+    auto rows = [&](int y0, int y1) {
       if (precision_ == FilmPrecision::kDouble) GridFilterRows(sumsDouble_.data(), run, geo, params, y0, y1);
       else GridFilterRows(sumsFloat_.data(), run, geo, params, y0, y1);
+    };
+    auto band = [&](int k) {
+      const int y0 = rowLo + k * kGridBandRows;
+      rows(y0, std::min(rowHi, y0 + kGridBandRows));
     };
     if (schedule_ == BandSchedule::kParallel && ParallelBands(count)) {
       tbb::parallel_for(tbb::blocked_range<int>(0, bands, 1), [&](const tbb::blocked_range<int>& range) {
@@ -73,8 +76,7 @@ size_t Film::SplatGrid(const CropWindow& window, uint64_t first, const float* x,
     } else if (schedule_ == BandSchedule::kSerialForward) {
       for (int k = 0; k < bands; ++k) band(k);
     } else if (rowLo < rowHi) {  // one thread: all rows at once, no ring refills
-      if (precision_ == FilmPrecision::kDouble) GridFilterRows(sumsDouble_.data(), run, geo, params, rowLo, rowHi);
-      else GridFilterRows(sumsFloat_.data(), run, geo, params, rowLo, rowHi);
+      rows(rowLo, rowHi);
     }
     done += count;
   }

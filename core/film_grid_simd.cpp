@@ -6,7 +6,6 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
-#include <cfloat>
 #include <type_traits>
 #include <vector>
 

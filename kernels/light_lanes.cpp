@@ -29,26 +29,22 @@ HWY_INLINE V Interpolate(V a, V b, V c, V b0, V b1, V b2) {
   return hn::Add(hn::Add(hn::Mul(a, b0), hn::Mul(b, b1)), hn::Mul(c, b2));
 }
 
-// DiscretePdf::SampleReuse on lanes, for the lanes in `area` (emitter em, sample u): the
-// triangle index, returned, and the reused sample, stored to u1out for those lanes. The same
-// float operations as the scalar function, so the same answers: count the bounds below u for
-// up to kCountBelow triangles, else walk the guide table three steps (the rare longer range
-// finishes in the scalar function).
 // SampleReuse's rewritten sample: (u - cdf[i]) / pmf(i), kept below 1 (0 for an empty interval).
 template <class D, class V = hn::Vec<D>>
 HWY_INLINE V ReusedSample(D d, V u, V lo, V w) {
   return hn::IfThenElseZero(hn::Gt(w, hn::Zero(d)), hn::Min(hn::Div(hn::Sub(u, lo), w), hn::Set(d, 0x1.fffffep-1f)));
 }
 
-// Per-emitter values for scenes of at most one vector of emitters (veach has 5): each table
-// loaded into a register once per call, then permuted by the lanes' emitters instead of
-// gathered. Elsewhere (more emitters, narrower vectors) a gather.
+// Per-emitter values, table[em] per lane: one emitter's values broadcast (every lane has em 0);
+// for scenes of at most one vector of emitters (veach has 5) each table is loaded into a
+// register once per call, then permuted by the lanes' emitters; elsewhere (more emitters,
+// narrower vectors) gathered.
 template <class D>
 class EmitterValues {
  public:
-  using DU = hn::RebindToUnsigned<D>;
   using DI = hn::RebindToSigned<D>;
-  EmitterValues(size_t emitters) : inRegister_(hn::Lanes(D()) == 16 && emitters <= 16), emitters_(emitters) {}
+  explicit EmitterValues(size_t emitters)
+      : inRegister_(hn::Lanes(D()) == 16 && emitters <= 16), emitters_(emitters) {}
   bool InRegister() const { return inRegister_; }
   // The table's values as a register (only when InRegister()).
   template <typename T>
@@ -63,6 +59,7 @@ class EmitterValues {
   hn::Vec<hn::Rebind<T, D>> At(const hn::Vec<hn::Rebind<T, D>>& values, const std::vector<T>& table,
                                 hn::Vec<DI> em) const {
     const hn::Rebind<T, D> dt;
+    if (emitters_ == 1) return hn::Set(dt, table[0]);
     if (inRegister_) return hn::TableLookupLanes(values, hn::IndicesFromVec(dt, em));
     return hn::GatherIndex(dt, table.data(), em);
   }
@@ -76,7 +73,7 @@ class EmitterValues {
 template <class D>
 struct ChoiceTables {
   using DU = hn::RebindToUnsigned<D>;
-  ChoiceTables(D, const LightTable& lt, const EmitterValues<D>& ev) : values(ev) {
+  ChoiceTables(const LightTable& lt, const EmitterValues<D>& ev) : values(ev) {
     if (!ev.InRegister()) return;
     triangles = ev.Load(lt.triangles);
     cdfFirst = ev.Load(lt.cdfFirst);
@@ -90,6 +87,11 @@ struct ChoiceTables {
   hn::Vec<D> guideScale = hn::Zero(D());
 };
 
+// DiscretePdf::SampleReuse on lanes, for the lanes in `area` (emitter em, sample u): the
+// triangle index, returned, and the reused sample, stored to u1out for those lanes. The same
+// float operations as the scalar function, so the same answers: count the bounds below u for
+// up to kCountBelow triangles, else walk the guide table up to three steps (the rare longer
+// range finishes in the scalar function).
 template <class D, class VI>
 HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const SceneTables& t, const ChoiceTables<D>& ct,
                                                            VI em, hn::Mask<D> area, hn::Vec<D> u, float* u1out) {
@@ -233,7 +235,7 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
     return;
   }
   const EmitterValues<hn::ScalableTag<float>> ev(emitters);
-  const ChoiceTables<hn::ScalableTag<float>> ct(d, t.lights, ev);
+  const ChoiceTables<hn::ScalableTag<float>> ct(t.lights, ev);
   const auto flagValues = ev.InRegister() ? ev.Load(t.lights.flags) : hn::Zero(du);
   const auto firstValues = ev.InRegister() ? ev.Load(t.lights.first) : hn::Zero(du);
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
@@ -251,13 +253,10 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
     // min(size_t(u0 * emitters), emitters - 1), as the scalar pick.
     const auto pick = hn::Min(hn::ConvertTo(di, hn::Mul(hn::Load(d, u0 + j), count)), lastEmitter);
     const auto em = hn::BitCast(du, hn::IfThenElseZero(hn::RebindMask(di, active), pick));
-    // One light (the common case): its values broadcast instead of gathered.
-    const auto emFlags = emitters == 1 ? hn::Set(du, t.lights.flags[0])
-                                       : ev.At(flagValues, t.lights.flags, hn::BitCast(di, em));
+    const auto emFlags = ev.At(flagValues, t.lights.flags, hn::BitCast(di, em));
     hn::Store(em, du, b->emitter + j);
     hn::Store(hn::IfThenElseZero(active, hn::Or(emFlags, hn::Set(du, kLightActive))), du, b->flags + j);
-    auto record = emitters == 1 ? hn::Set(du, t.lights.first[0])
-                                : ev.At(firstValues, t.lights.first, hn::BitCast(di, em));
+    auto record = ev.At(firstValues, t.lights.first, hn::BitCast(di, em));
     const auto area = hn::AndNot(hn::TestBit(emFlags, hn::Set(du, kLightPoint)), active);
     if (!hn::AllFalse(du, area)) {
       const auto u = hn::Load(d, b->u1 + j);

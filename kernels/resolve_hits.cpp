@@ -17,9 +17,11 @@ void ResolveHits(const SceneTables& tables, RayQueue* q) {
     // Normals in a second pass over the hits that have them, listed without a branch: after a
     // bounce, hits on meshes with and without normals alternate at random, and a branch per hit
     // would often guess wrong.
-    uint32_t withNormals[kResolveChunk];
-    const uint32_t* normalTri[kResolveChunk];
-    const Vec3* normalData[kResolveChunk];
+    struct WithNormals {
+      uint32_t lane;        // the hit's lane in the buffers
+      const uint32_t* tri;  // its triangle's vertex indices
+      const Vec3* normals;  // its mesh's vertex normals
+    } withNormals[kResolveChunk];
     size_t normalCount = 0;
     for (size_t j = 0; j < padded; ++j) {
       const size_t i = b + j;
@@ -39,16 +41,13 @@ void ResolveHits(const SceneTables& tables, RayQueue* q) {
       }
       const uint32_t has = m.normals != nullptr;
       lb.hasNormals[j] = has;
-      withNormals[normalCount] = uint32_t(j);
-      normalTri[normalCount] = tri;
-      normalData[normalCount] = m.normals;
+      withNormals[normalCount] = {uint32_t(j), tri, m.normals};
       normalCount += has;
     }
     for (size_t k = 0; k < normalCount; ++k) {
-      const size_t j = withNormals[k];
-      const uint32_t* tri = normalTri[k];
+      const auto [j, tri, normals] = withNormals[k];
       for (int v = 0; v < 3; ++v) {
-        const Vec3 nv = normalData[k][tri[v]];
+        const Vec3 nv = normals[tri[v]];
         lb.n[3 * v][j] = nv.x;
         lb.n[3 * v + 1][j] = nv.y;
         lb.n[3 * v + 2][j] = nv.z;

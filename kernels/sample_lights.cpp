@@ -15,9 +15,8 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const SampleSlots& sl
   // One point light (the common benchmark case) needs no random numbers: the choice of light
   // and the point on it are fixed. The numbers are keyed by pixel, sample and dimension, so
   // not drawing them changes no other value.
-  const bool areaLights = std::any_of(t.lights.flags.begin(), t.lights.flags.end(),
-                                      [](uint32_t f) { return !(f & kLightPoint); });
-  const bool random = nEmitters > 1 || areaLights;
+  const bool random = nEmitters > 1 || std::any_of(t.lights.flags.begin(), t.lights.flags.end(),
+                                                   [](uint32_t f) { return !(f & kLightPoint); });
   ParallelChunks(q.size, kLightChunk, [&](size_t b, size_t e) {
     LightLaneBuffers lb;  // 5 KB: the choices per entry, not the vertices
     alignas(64) float u0[kLightChunk];
