@@ -243,7 +243,6 @@ class OverheadReporter : public benchmark::ConsoleReporter {
       const double t = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
       const std::string name = r.run_name.str();
       if (r.run_type == Run::RT_Iteration) {
-        seconds_[name] = t;
         const auto m = minimums_.find(name);
         minimums_[name] = m == minimums_.end() ? t : std::min(m->second, t);
       } else if (r.aggregate_name == "median") {
@@ -254,7 +253,7 @@ class OverheadReporter : public benchmark::ConsoleReporter {
   }
   void PrintOverheads() const {
     const bool repeated = !medians_.empty();
-    const auto& seconds = repeated ? medians_ : seconds_;
+    const auto& seconds = repeated ? medians_ : minimums_;  // one run: its only time
     bool header = false;
     for (const auto& [name, t] : seconds) {
       if (name.rfind("frame/", 0) != 0) continue;
@@ -275,7 +274,7 @@ class OverheadReporter : public benchmark::ConsoleReporter {
   }
 
  private:
-  std::map<std::string, double> seconds_, medians_, minimums_;
+  std::map<std::string, double> medians_, minimums_;
 };
 
 }  // namespace
