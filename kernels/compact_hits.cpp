@@ -15,10 +15,13 @@ namespace hn = hwy::HWY_NAMESPACE;
 size_t CompactHitsImpl(RayQueue* q) {
   const hn::ScalableTag<uint32_t> d;
   const size_t N = hn::Lanes(d);
-  // Every column moved, as 32-bit words (float columns are copied bit for bit).
-  uint32_t* columns[] = {
+  // The columns moved, as 32-bit words (float columns are copied bit for bit); 7 of the 23
+  // ray, hit and path columns are dead here (compact_hits.h).
+  auto bits = [](auto& column) { return reinterpret_cast<uint32_t*>(column.data()); };
+  uint32_t* columns[] = {bits(q->dirX), bits(q->dirY), bits(q->dirZ), bits(q->tfar), bits(q->u), bits(q->v),
+                         bits(q->primId), bits(q->geomId),
 #define WF_COLUMN_POINTER(type, name) reinterpret_cast<uint32_t*>(q->name.data()),
-      WF_RAY_COLUMNS(WF_COLUMN_POINTER) WF_HIT_COLUMNS(WF_COLUMN_POINTER) WF_PATH_COLUMNS(WF_COLUMN_POINTER)
+                         WF_PATH_COLUMNS(WF_COLUMN_POINTER)
 #undef WF_COLUMN_POINTER
   };
   const uint32_t* geomId = q->geomId.data();

@@ -8,8 +8,11 @@
 
 namespace wf {
 
-/// Moves the entries of q with a hit to its front, in order (q->size set): ray, hit and path
-/// columns. SIMD compress-stores, in place, on the calling thread (like continue-paths).
+/// Moves the entries of q with a hit to its front, in order (q->size set): the columns the
+/// rest of the bounce reads (direction, tfar, the hit's u, v, primId and geomId, the path
+/// state). The ray origin, tnear and Embree's normal are left stale in the moved entries:
+/// resolve-hits overwrites the origin and normal of every hit, continue-paths sets tnear.
+/// SIMD compress-stores, in place, on the calling thread (like continue-paths).
 void CompactHits(RayQueue* q);
 
 }  // namespace wf

@@ -13,6 +13,7 @@
 #include "kernels/light_lanes.h"
 #include "kernels/sample_dims.h"
 #include "kernels/ray_offset-inl.h"
+#include "kernels/record_columns-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -173,35 +174,6 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const SceneTable
   return i;
 }
 
-#if HWY_TARGET <= HWY_AVX3
-// The first 16 floats of 16 records (one per lane, at float offsets `offset`) as 16 vectors of
-// one float each: 16 loads and a 16x16 transpose (64 shuffles) instead of 16 gathers.
-HWY_INLINE void RecordColumns16(const float* records, const int32_t* offset, hn::Vec512<float>* column) {
-  __m512 r[16], t[16], u[16], v[16];
-  for (int l = 0; l < 16; ++l) r[l] = _mm512_loadu_ps(records + offset[l]);
-  for (int k = 0; k < 16; k += 2) {  // pairs of rows, interleaved per 128-bit block
-    t[k] = _mm512_unpacklo_ps(r[k], r[k + 1]);
-    t[k + 1] = _mm512_unpackhi_ps(r[k], r[k + 1]);
-  }
-  for (int k = 0; k < 16; k += 4) {  // four rows: columns 4b + c of rows k .. k + 3 in block b
-    const auto pd = [](__m512 x) { return _mm512_castps_pd(x); };
-    u[k] = _mm512_castpd_ps(_mm512_unpacklo_pd(pd(t[k]), pd(t[k + 2])));
-    u[k + 1] = _mm512_castpd_ps(_mm512_unpackhi_pd(pd(t[k]), pd(t[k + 2])));
-    u[k + 2] = _mm512_castpd_ps(_mm512_unpacklo_pd(pd(t[k + 1]), pd(t[k + 3])));
-    u[k + 3] = _mm512_castpd_ps(_mm512_unpackhi_pd(pd(t[k + 1]), pd(t[k + 3])));
-  }
-  for (int h = 0; h < 16; h += 8)  // rows h .. h + 7: columns c and c + 8, then c + 4 and c + 12
-    for (int c = 0; c < 4; ++c) {
-      v[h + c] = _mm512_shuffle_f32x4(u[h + c], u[h + 4 + c], 0x88);
-      v[h + 4 + c] = _mm512_shuffle_f32x4(u[h + c], u[h + 4 + c], 0xdd);
-    }
-  for (int c = 0; c < 8; ++c) {  // the four blocks of rows together
-    column[c] = hn::Vec512<float>{_mm512_shuffle_f32x4(v[c], v[8 + c], 0x88)};
-    column[c + 8] = hn::Vec512<float>{_mm512_shuffle_f32x4(v[c], v[8 + c], 0xdd)};
-  }
-}
-#endif
-
 void LightRngKeyLanesImpl(const RayQueue& q, size_t base, size_t n, const SampleSlots& slots, uint32_t* pixel,
                           uint32_t* sample, uint32_t* group) {
   const hn::ScalableTag<uint32_t> du;
@@ -297,8 +269,8 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& light
     if constexpr (hn::MaxLanes(d) == 16) {
       const bool anyNormals = anyArea && !hn::AllFalse(d, hasNormals);
       if (anyArea) {  // 9 or 18 floats per lane: the first 16 loaded whole and transposed
-        HWY_ALIGN int32_t offset[16];
-        hn::Store(record, di, offset);
+        HWY_ALIGN uint32_t offset[16];
+        hn::Store(hn::BitCast(du, record), du, offset);
         V column[16];
         RecordColumns16(lights.records.data(), offset, column);
         for (int k = 0; k < 9; ++k) p[k] = column[k];

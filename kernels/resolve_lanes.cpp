@@ -4,6 +4,7 @@
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
 #include "hwy/highway.h"
+#include "kernels/record_columns-inl.h"
 #include "kernels/resolve_lanes.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -11,7 +12,50 @@ namespace wf {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-void ResolveLanesImpl(const ResolveLaneBuffers& b, size_t n, size_t base, RayQueue* q) {
+// Each lane's triangle: vertices p[0..8] and, where *withNormals (set here), vertex normals
+// n[0..8]; lanes outside `live` read record 0 (their results are not stored).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE void FetchTriangles(D d, const TriangleRecords& t, const RayQueue& q, size_t i, hn::Mask<D> live, V* p,
+                               V* n, hn::Mask<D>* withNormals) {
+  const hn::RebindToUnsigned<D> du;
+  const auto liveU = hn::RebindMask(du, live);
+  const auto g = hn::BitCast(hn::RebindToSigned<D>(), hn::IfThenElseZero(liveU, hn::LoadU(du, q.geomId.data() + i)));
+  const auto stride = hn::GatherIndex(du, t.stride.data(), g);
+  const auto offset = hn::IfThenElseZero(
+      liveU, hn::Add(hn::GatherIndex(du, t.first.data(), g), hn::Mul(hn::LoadU(du, q.primId.data() + i), stride)));
+  *withNormals = hn::RebindMask(d, hn::And(liveU, hn::Eq(stride, hn::Set(du, 18u))));
+  const bool anyNormals = !hn::AllFalse(d, *withNormals);
+  const float* records = t.floats.data();
+#if HWY_TARGET <= HWY_AVX3
+  if constexpr (hn::MaxLanes(d) == 16) {
+    HWY_ALIGN uint32_t at[16];
+    hn::Store(offset, du, at);
+    V column[16];
+    RecordColumns16(records, at, column);
+    for (int k = 0; k < 9; ++k) p[k] = column[k];
+    if (anyNormals) {
+      for (int k = 0; k < 7; ++k) n[k] = column[9 + k];
+      const auto o = hn::BitCast(hn::RebindToSigned<D>(), offset);
+      n[7] = hn::GatherIndex(d, records + 16, o);
+      n[8] = hn::GatherIndex(d, records + 17, o);
+    }
+    return;
+  }
+#endif
+  constexpr size_t kMax = hn::MaxLanes(d);
+  const size_t N = hn::Lanes(d);
+  HWY_ALIGN uint32_t at[kMax];
+  HWY_ALIGN float lanes[18][kMax];
+  hn::Store(offset, du, at);
+  const size_t floats = anyNormals ? 18 : 9;  // lanes without normals read the next record: unused
+  for (size_t l = 0; l < N; ++l)
+    for (size_t k = 0; k < floats; ++k) lanes[k][l] = records[at[l] + k];
+  for (int k = 0; k < 9; ++k) p[k] = hn::Load(d, lanes[k]);
+  if (anyNormals)
+    for (int k = 0; k < 9; ++k) n[k] = hn::Load(d, lanes[9 + k]);
+}
+
+void ResolveLanesImpl(const TriangleRecords& triangles, size_t begin, size_t end, RayQueue* q) {
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;
   using V = hn::Vec<decltype(d)>;
@@ -19,10 +63,13 @@ void ResolveLanesImpl(const ResolveLaneBuffers& b, size_t n, size_t base, RayQue
   constexpr float kU = 0x1p-24f;
   constexpr float kGamma7 = 7 * kU / (1 - 7 * kU);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), g7 = hn::Set(d, kGamma7), inf = hn::Set(d, HUGE_VALF);
-  for (size_t j = 0; j < n; j += N) {
-    const size_t i = base + j;
-    V p[9];
-    for (int k = 0; k < 9; ++k) p[k] = hn::Load(d, b.p[k] + j);
+  for (size_t i = begin; i < end; i += N) {
+    // Misses (plans without compact-hits have them) keep their columns untouched.
+    const auto hit = hn::And(hn::FirstN(d, end - i),
+                             hn::RebindMask(d, hn::Ne(hn::LoadU(du, q->geomId.data() + i), hn::Set(du, 0xFFFFFFFFu))));
+    V p[9], m[9];
+    hn::Mask<decltype(d)> withNormals;
+    FetchTriangles(d, triangles, *q, i, hit, p, m, &withNormals);
     // Embree's barycentrics: p = (1 - u - v) p0 + u p1 + v p2.
     const V b1 = hn::LoadU(d, q->u.data() + i), b2 = hn::LoadU(d, q->v.data() + i);
     const V b0 = hn::Sub(hn::Sub(one, b1), b2);
@@ -42,10 +89,7 @@ void ResolveLanesImpl(const ResolveLaneBuffers& b, size_t n, size_t base, RayQue
     nz = hn::IfThenElse(ok, hn::Mul(nz, inv), hn::Neg(hn::LoadU(d, q->dirZ.data() + i)));
     // Shading normal: interpolated vertex normals where usable, else the geometric normal.
     V sx = nx, sy = ny, sz = nz;
-    const auto withNormals = hn::RebindMask(d, hn::Ne(hn::Load(du, b.hasNormals + j), hn::Zero(du)));
     if (!hn::AllFalse(d, withNormals)) {
-      V m[9];
-      for (int k = 0; k < 9; ++k) m[k] = hn::Load(d, b.n[k] + j);
       const V ix = interp(m[0], m[3], m[6]), iy = interp(m[1], m[4], m[7]), iz = interp(m[2], m[5], m[8]);
       const V l = hn::Sqrt(hn::Add(hn::Add(hn::Mul(ix, ix), hn::Mul(iy, iy)), hn::Mul(iz, iz)));
       const auto use = hn::And(withNormals, hn::And(hn::Gt(l, zero), hn::Lt(l, inf)));
@@ -63,8 +107,6 @@ void ResolveLanesImpl(const ResolveLaneBuffers& b, size_t n, size_t base, RayQue
     const V extent = hn::Max(hn::Max(hn::Max(hn::Abs(e1x), hn::Abs(e1y)), hn::Max(hn::Abs(e1z), hn::Abs(e2x))),
                              hn::Max(hn::Abs(e2y), hn::Abs(e2z)));
     const V pError = hn::Add(hn::Mul(hn::Set(d, 2.0f), dot), hn::Mul(g7, extent));
-    // Misses (plans without compact-hits have them) keep their columns untouched.
-    const auto hit = hn::RebindMask(d, hn::Ne(hn::LoadU(du, q->geomId.data() + i), hn::Set(du, 0xFFFFFFFFu)));
     const bool all = hn::AllTrue(d, hit);
     auto put = [&](V v, float* col) {
       hn::StoreU(all ? v : hn::IfThenElse(hit, v, hn::LoadU(d, col + i)), d, col + i);
@@ -89,8 +131,8 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace wf {
 HWY_EXPORT(ResolveLanesImpl);
-void ResolveLanes(const ResolveLaneBuffers& b, size_t n, size_t base, RayQueue* q) {
-  HWY_DYNAMIC_DISPATCH(ResolveLanesImpl)(b, n, base, q);
+void ResolveLanes(const TriangleRecords& triangles, size_t begin, size_t end, RayQueue* q) {
+  HWY_DYNAMIC_DISPATCH(ResolveLanesImpl)(triangles, begin, end, q);
 }
 }  // namespace wf
 #endif  // HWY_ONCE

@@ -1,5 +1,10 @@
 #include "kernels/scene_tables.h"
 
+#include <fmt/format.h>
+
+#include <cstdint>
+
+#include "core/error.h"
 #include "kernels/light_lanes.h"
 
 namespace wf {
@@ -65,6 +70,34 @@ LightTable MakeLightTable(const SceneTables& t) {
   return lt;
 }
 
+TriangleRecords MakeTriangleRecords(const SceneDesc& scene) {
+  TriangleRecords r;
+  size_t total = 16;
+  for (const MeshDesc& m : scene.meshes) total += m.TriangleCount() * (m.normals.empty() ? 9 : 18);
+  // Lanes address records with 32-bit offsets.
+  if (total > size_t(UINT32_MAX))
+    throw Error(fmt::format("{}: {} floats of triangle records exceed hit resolution's 32-bit offsets", scene.file,
+                            total));
+  r.floats.reserve(total);
+  for (const MeshDesc& m : scene.meshes) {
+    r.first.push_back(uint32_t(r.floats.size()));
+    r.stride.push_back(m.normals.empty() ? 9u : 18u);
+    for (size_t tri = 0; tri < m.TriangleCount(); ++tri) {
+      for (int v = 0; v < 3; ++v)
+        for (int c = 0; c < 3; ++c) r.floats.push_back(m.positions[m.indices[3 * tri + size_t(v)]][c]);
+      if (!m.normals.empty())
+        for (int v = 0; v < 3; ++v)
+          for (int c = 0; c < 3; ++c) r.floats.push_back(m.normals[m.indices[3 * tri + size_t(v)]][c]);
+    }
+  }
+  r.floats.resize(total, 0.0f);
+  if (r.first.empty()) {  // lanes of misses still read mesh 0's entries
+    r.first.push_back(0);
+    r.stride.push_back(9);
+  }
+  return r;
+}
+
 }  // namespace
 
 SceneTables MakeSceneTables(const SceneDesc& scene) {
@@ -80,6 +113,7 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
     v.emitter = m.emitter;
     t.meshes.push_back(v);
   }
+  t.triangles = MakeTriangleRecords(scene);
   t.bsdfs = scene.bsdfs;
   for (const MeshView& v : t.meshes) {
     t.meshBsdfType.push_back(uint32_t(t.bsdfs[size_t(v.bsdf)].type));

@@ -54,9 +54,20 @@ struct LightTable {
   std::vector<float> guideScale;
 };
 
+/// Every triangle of every mesh as one record, so hit resolution reads a hit's triangle with
+/// one load instead of through its mesh's index buffer (a dependent fetch per hit, the biggest
+/// cost of resolving hits on small scenes): the vertices p0, p1, p2 (x, y, z each), then, for
+/// meshes with vertex normals, the normals n0, n1, n2. 36 bytes per triangle, 72 with normals.
+struct TriangleRecords {
+  /// Mesh g's triangle t starts at float first[g] + t * stride[g] (stride 9, or 18 with normals).
+  std::vector<float> floats;  ///< followed by 16 zeros: a 16-float load from any record is inside
+  std::vector<uint32_t> first, stride;
+};
+
 /// Everything kernels read about the scene.
 struct SceneTables {
   std::vector<MeshView> meshes;
+  TriangleRecords triangles;  ///< by geomID, as meshes
   std::vector<BsdfDesc> bsdfs;
   std::vector<EmitterView> emitters;
   /// BsdfType of each mesh's BSDF (by geomID), 32-bit: classify-hits gathers it on lanes.
