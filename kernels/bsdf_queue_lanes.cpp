@@ -187,24 +187,22 @@ void BsdfScatterLanesImpl(const uint32_t* entries, size_t padded, const PathMode
     OffsetRayOriginLanes(d, px, py, pz, Fetch(d, a, q->ngX.data()), Fetch(d, a, q->ngY.data()),
                          Fetch(d, a, q->ngZ.data()), Fetch(d, a, q->pError.data()), dx, dy,
                          dz, rx, ry, rz);
-    // Ended paths keep everything but tfar (-1, which continue-paths drops).
-    Put(d, a, hn::IfThenElse(cont, rx, px), q->orgX.data());
-    Put(d, a, hn::IfThenElse(cont, ry, py), q->orgY.data());
-    Put(d, a, hn::IfThenElse(cont, rz, pz), q->orgZ.data());
-    Put(d, a, hn::IfThenElse(cont, dx, Fetch(d, a, q->dirX.data())), q->dirX.data());
-    Put(d, a, hn::IfThenElse(cont, dy, Fetch(d, a, q->dirY.data())), q->dirY.data());
-    Put(d, a, hn::IfThenElse(cont, dz, Fetch(d, a, q->dirZ.data())), q->dirZ.data());
+    // An ended path gets tfar -1, which continue-paths drops it by; nothing reads its other
+    // columns after this, so they take the lanes' values as they are (no blend with the old
+    // values, and no fetch of them).
+    Put(d, a, rx, q->orgX.data());
+    Put(d, a, ry, q->orgY.data());
+    Put(d, a, rz, q->orgZ.data());
+    Put(d, a, dx, q->dirX.data());
+    Put(d, a, dy, q->dirY.data());
+    Put(d, a, dz, q->dirZ.data());
     Put(d, a, hn::IfThenElse(cont, inf, hn::Set(d, -1.0f)), q->tfar.data());
-    Put(d, a, hn::IfThenElse(cont, nbR, betaR), q->betaR.data());
-    Put(d, a, hn::IfThenElse(cont, nbG, betaG), q->betaG.data());
-    Put(d, a, hn::IfThenElse(cont, nbB, betaB), q->betaB.data());
-    const V eta = Fetch(d, a, q->eta.data());
-    Put(d, a, hn::IfThenElse(cont, hn::Mul(eta, hn::Load(d, b.eta + j)), eta), q->eta.data());
-    Put(d, a, hn::IfThenElse(cont, hn::Load(d, b.pdf + j), Fetch(d, a, q->prevPdf.data())),
-        q->prevPdf.data());
-    const auto flags = hn::IfThenElse(hn::RebindMask(du, delta), hn::Set(du, kPrevDelta), hn::Zero(du));
-    const auto oldFlags = Fetch(du, a, q->prevFlags.data());
-    Put(du, a, hn::IfThenElse(hn::RebindMask(du, cont), flags, oldFlags), q->prevFlags.data());
+    Put(d, a, nbR, q->betaR.data());
+    Put(d, a, nbG, q->betaG.data());
+    Put(d, a, nbB, q->betaB.data());
+    Put(d, a, hn::Mul(Fetch(d, a, q->eta.data()), hn::Load(d, b.eta + j)), q->eta.data());
+    Put(d, a, hn::Load(d, b.pdf + j), q->prevPdf.data());
+    Put(du, a, hn::IfThenElse(hn::RebindMask(du, delta), hn::Set(du, kPrevDelta), hn::Zero(du)), q->prevFlags.data());
   }
 }
 
