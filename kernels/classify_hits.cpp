@@ -6,6 +6,7 @@
 #include "hwy/highway.h"
 #include "kernels/classify_hits.h"
 #include "kernels/intersect.h"
+#include "kernels/mesh_column-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -14,8 +15,8 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 // One pass over the queue in entry order, a vector of entries at a time: each present type's
 // entries are compress-stored to its list (on the calling thread: the scheduler runs one
-// stream per thread). The type comes from the tables' per-mesh type, gathered. A scalar loop
-// appending one entry at a time waited on its own list counter through memory.
+// stream per thread). The type comes from the tables' per-mesh type (mesh_column-inl.h). A
+// scalar loop appending one entry at a time waited on its own list counter through memory.
 void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* present, const PathMode& mode,
                       BsdfQueues* out) {
   const hn::ScalableTag<uint32_t> du;
@@ -26,6 +27,7 @@ void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* prese
   for (int k = 0; k < kBsdfTypeCount; ++k)
     if (present[k]) types[count++] = k;
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
+  const MeshColumn<hn::ScalableTag<uint32_t>> meshType(t.meshBsdfType);
   const auto maxDepth = hn::Set(du, uint32_t(mode.maxDepth < 0 ? 0 : mode.maxDepth));
   for (size_t i = 0; i < q.size; i += N) {
     const auto g = hn::LoadU(du, q.geomId.data() + i);
@@ -33,7 +35,7 @@ void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* prese
     auto keep = hn::And(hn::FirstN(du, q.size - i), hn::Ne(g, invalid));
     if (mode.maxDepth >= 0) keep = hn::And(keep, hn::Lt(hn::LoadU(du, q.depth.data() + i), maxDepth));
     if (hn::AllFalse(du, keep)) continue;
-    const auto type = hn::GatherIndex(du, t.meshBsdfType.data(), hn::BitCast(di, hn::IfThenElseZero(keep, g)));
+    const auto type = meshType.At(hn::BitCast(di, hn::IfThenElseZero(keep, g)));
     const auto entry = hn::Iota(du, uint32_t(i));
     for (int c = 0; c < count; ++c) {
       const int k = types[c];

@@ -4,6 +4,7 @@
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
 #include "hwy/highway.h"
+#include "kernels/mesh_column-inl.h"
 #include "kernels/record_columns-inl.h"
 #include "kernels/resolve_lanes.h"
 
@@ -15,15 +16,16 @@ namespace hn = hwy::HWY_NAMESPACE;
 // Each lane's triangle: vertices p[0..8] and, where *withNormals (set here), vertex normals
 // n[0..8]; lanes outside `live` read record 0 (their results are not stored).
 template <class D, class V = hn::Vec<D>>
-HWY_INLINE void FetchTriangles(D d, const TriangleRecords& t, const RayQueue& q, size_t i, hn::Mask<D> live, V* p,
-                               V* n, hn::Mask<D>* withNormals) {
+HWY_INLINE void FetchTriangles(D d, const TriangleRecords& t, const MeshColumn<hn::RebindToUnsigned<D>>& first,
+                               const MeshColumn<hn::RebindToUnsigned<D>>& stride, const RayQueue& q, size_t i,
+                               hn::Mask<D> live, V* p, V* n, hn::Mask<D>* withNormals) {
   const hn::RebindToUnsigned<D> du;
   const auto liveU = hn::RebindMask(du, live);
   const auto g = hn::BitCast(hn::RebindToSigned<D>(), hn::IfThenElseZero(liveU, hn::LoadU(du, q.geomId.data() + i)));
-  const auto stride = hn::GatherIndex(du, t.stride.data(), g);
-  const auto offset = hn::IfThenElseZero(
-      liveU, hn::Add(hn::GatherIndex(du, t.first.data(), g), hn::Mul(hn::LoadU(du, q.primId.data() + i), stride)));
-  *withNormals = hn::RebindMask(d, hn::And(liveU, hn::Eq(stride, hn::Set(du, 18u))));
+  const auto strides = stride.At(g);
+  const auto offset =
+      hn::IfThenElseZero(liveU, hn::Add(first.At(g), hn::Mul(hn::LoadU(du, q.primId.data() + i), strides)));
+  *withNormals = hn::RebindMask(d, hn::And(liveU, hn::Eq(strides, hn::Set(du, 18u))));
   const bool anyNormals = !hn::AllFalse(d, *withNormals);
   const float* records = t.floats.data();
 #if HWY_TARGET <= HWY_AVX3
@@ -35,9 +37,12 @@ HWY_INLINE void FetchTriangles(D d, const TriangleRecords& t, const RayQueue& q,
     for (int k = 0; k < 9; ++k) p[k] = column[k];
     if (anyNormals) {
       for (int k = 0; k < 7; ++k) n[k] = column[9 + k];
-      const auto o = hn::BitCast(hn::RebindToSigned<D>(), offset);
-      n[7] = hn::GatherIndex(d, records + 16, o);
-      n[8] = hn::GatherIndex(d, records + 17, o);
+      // The last two normal floats, gathered for the lanes with normals only (usually few:
+      // small lights on large walls).
+      const __mmask16 m = withNormals->raw;
+      const __m512i o = hn::BitCast(hn::RebindToSigned<D>(), offset).raw;
+      n[7] = V{_mm512_mask_i32gather_ps(_mm512_setzero_ps(), m, o, records + 16, 4)};
+      n[8] = V{_mm512_mask_i32gather_ps(_mm512_setzero_ps(), m, o, records + 17, 4)};
     }
     return;
   }
@@ -63,13 +68,15 @@ void ResolveLanesImpl(const TriangleRecords& triangles, size_t begin, size_t end
   constexpr float kU = 0x1p-24f;
   constexpr float kGamma7 = 7 * kU / (1 - 7 * kU);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), g7 = hn::Set(d, kGamma7), inf = hn::Set(d, HUGE_VALF);
+  // Each mesh's first record and stride (kernels/mesh_column-inl.h).
+  const MeshColumn<hn::RebindToUnsigned<hn::ScalableTag<float>>> first(triangles.first), stride(triangles.stride);
   for (size_t i = begin; i < end; i += N) {
     // Misses (plans without compact-hits have them) keep their columns untouched.
     const auto hit = hn::And(hn::FirstN(d, end - i),
                              hn::RebindMask(d, hn::Ne(hn::LoadU(du, q->geomId.data() + i), hn::Set(du, 0xFFFFFFFFu))));
     V p[9], m[9];
     hn::Mask<decltype(d)> withNormals;
-    FetchTriangles(d, triangles, *q, i, hit, p, m, &withNormals);
+    FetchTriangles(d, triangles, first, stride, *q, i, hit, p, m, &withNormals);
     // Embree's barycentrics: p = (1 - u - v) p0 + u p1 + v p2.
     const V b1 = hn::LoadU(d, q->u.data() + i), b2 = hn::LoadU(d, q->v.data() + i);
     const V b0 = hn::Sub(hn::Sub(one, b1), b2);
