@@ -4,24 +4,92 @@
 #define HWY_TARGET_INCLUDE "kernels/camera_rays.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
+#include <algorithm>
+
+#include "core/parallel.h"
+#include "core/rng_simd.h"
 #include "hwy/highway.h"
 #include "kernels/camera_rays-inl.h"
 #include "kernels/camera_rays.h"
+#include "kernels/sample_dims.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
 namespace HWY_NAMESPACE {
 
-// Rays for entries [begin, end) of q, whose film positions are in slots and lens samples in
-// lensU/lensV (indexed like q). `end` may run into the padding: capacity is a lane multiple.
-void CameraRaysChunk(const CameraModel& cam, const SampleSlots& slots, const float* lensU,
-                     const float* lensV, size_t begin, size_t end, RayQueue& q) {
+// Samples [b, e) of the stream (its first sample is `first` of the canonical order; `count`
+// samples in all): their pixels, sample indices and random numbers, then per vector the film
+// position, the ray and the initial path state. All on this target's lanes: the scalar
+// version's row-stepping and fills were as costly as the ray maths.
+void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, uint64_t first, size_t b, size_t e,
+                 size_t count, RayQueue& q, SampleSlots& slots) {
   const hn::ScalableTag<float> d;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  const hn::RebindToSigned<decltype(d)> di;
   const size_t N = hn::Lanes(d);
-  for (size_t i = begin; i < end; i += N) {
+  const size_t n = e - b;
+  // Pixels and sample indices, a row's run of the canonical order at a time (one division per
+  // chunk, in Item), into scratch arrays with a vector of room past the chunk: a run's last
+  // vector may spill over, and only whole vectors of the chunk's own entries reach the columns.
+  // The pixel coordinates stay for the film positions.
+  constexpr size_t kRoom = kChunkSize + hn::MaxLanes(d);
+  HWY_ALIGN float fx[kRoom], fy[kRoom];
+  HWY_ALIGN uint32_t pixel[kRoom], sample[kRoom], group[kRoom];
+  int px, py;
+  uint32_t s;
+  work.Item(first + b, px, py, s);
+  for (size_t j = 0; j < n;) {
+    const size_t run = std::min(n - j, size_t(work.x1 - px));
+    const auto row = hn::Set(du, uint32_t(py) * uint32_t(work.width));
+    for (size_t k = 0; k < run; k += N) {
+      const auto x = hn::Iota(di, int32_t(px) + int32_t(k));
+      hn::StoreU(hn::Add(row, hn::BitCast(du, x)), du, pixel + j + k);
+      hn::StoreU(hn::Set(du, s), du, sample + j + k);
+      hn::StoreU(hn::ConvertTo(d, x), d, fx + j + k);
+      hn::StoreU(hn::Set(d, float(py)), d, fy + j + k);
+    }
+    j += run;
+    px += int(run);
+    if (px == work.x1) {
+      px = work.x0;
+      if (++py == work.y1) {
+        py = work.y0;
+        ++s;
+      }
+    }
+  }
+  for (size_t j = 0; j < n; j += N) hn::Store(hn::Set(du, kCameraGroup), du, group + j);
+  // The lens samples live only until the rays exist: they borrow the hit columns u/v, which
+  // intersection overwrites anyway.
+  float* const lensU = q.u.data();
+  float* const lensV = q.v.data();
+  HWY_ALIGN float u0[kRoom], u1[kRoom];
+  // GCC cannot see that the loops above fill [0, n) (every run is at least one pixel long).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+  Uniform4Batch(seed, pixel, sample, group, n, u0, u1, lensU + b, lensV + b);
+#pragma GCC diagnostic pop
+  for (size_t j = n; j < RoundUpToLanes(n); ++j) {  // the last chunk's padding lanes: defined values
+    pixel[j] = sample[j] = 0;
+    fx[j] = fy[j] = u0[j] = u1[j] = 0.0f;
+  }
+  // Whole vectors: the last chunk's tail lanes (padding past `count`) get a harmless film
+  // position and lens sample.
+  const size_t eVec = e == count ? b + RoundUpToLanes(n) : e;
+  const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f), half = hn::Set(d, 0.5f);
+  for (size_t i = b; i < eVec; i += N) {
+    const size_t j = i - b;
+    const auto valid = hn::FirstN(d, e - i);
+    const auto filmX = hn::IfThenElse(valid, hn::Add(hn::Load(d, fx + j), hn::Load(d, u0 + j)), half);
+    const auto filmY = hn::IfThenElse(valid, hn::Add(hn::Load(d, fy + j), hn::Load(d, u1 + j)), half);
+    const auto lu = hn::IfThenElseZero(valid, hn::LoadU(d, lensU + i));
+    const auto lv = hn::IfThenElseZero(valid, hn::LoadU(d, lensV + i));
+    hn::StoreU(hn::Load(du, pixel + j), du, slots.pixel.data() + i);
+    hn::StoreU(hn::Load(du, sample + j), du, slots.sample.data() + i);
+    hn::StoreU(filmX, d, slots.filmX.data() + i);
+    hn::StoreU(filmY, d, slots.filmY.data() + i);
     hn::Vec<decltype(d)> ox, oy, oz, dx, dy, dz, tn, tf;
-    CameraRayLanes(d, cam, hn::LoadU(d, slots.filmX.data() + i), hn::LoadU(d, slots.filmY.data() + i),
-                   hn::LoadU(d, lensU + i), hn::LoadU(d, lensV + i), ox, oy, oz, dx, dy, dz, tn, tf);
+    CameraRayLanes(d, cam, filmX, filmY, lu, lv, ox, oy, oz, dx, dy, dz, tn, tf);
     hn::StoreU(ox, d, q.orgX.data() + i);
     hn::StoreU(oy, d, q.orgY.data() + i);
     hn::StoreU(oz, d, q.orgZ.data() + i);
@@ -30,6 +98,13 @@ void CameraRaysChunk(const CameraModel& cam, const SampleSlots& slots, const flo
     hn::StoreU(dz, d, q.dirZ.data() + i);
     hn::StoreU(tn, d, q.tnear.data() + i);
     hn::StoreU(tf, d, q.tfar.data() + i);
+    // The path state: depth 0, throughput 1, eta 1, previous pdf 0, no radiance yet.
+    for (float* c : {slots.radianceR.data(), slots.radianceG.data(), slots.radianceB.data(), q.prevPdf.data()})
+      hn::StoreU(zero, d, c + i);
+    for (float* c : {q.betaR.data(), q.betaG.data(), q.betaB.data(), q.eta.data()}) hn::StoreU(one, d, c + i);
+    hn::StoreU(hn::Zero(du), du, q.depth.data() + i);
+    hn::StoreU(hn::Zero(du), du, q.prevFlags.data() + i);
+    hn::StoreU(hn::Iota(du, uint32_t(i)), du, q.slot.data() + i);
   }
 }
 
@@ -38,74 +113,13 @@ void CameraRaysChunk(const CameraModel& cam, const SampleSlots& slots, const flo
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-#include <algorithm>
-
-#include "core/parallel.h"
-#include "core/rng_simd.h"
-#include "kernels/sample_dims.h"
-
 namespace wf {
-HWY_EXPORT(CameraRaysChunk);
+HWY_EXPORT(CameraChunk);
 
 void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, uint64_t seed,
                         uint64_t first, size_t count, RayQueue* q, SampleSlots* slots) {
-  // The lens samples live only until the rays exist: borrow the hit columns u/v, which
-  // intersection overwrites anyway.
-  float* lensU = q->u.data();
-  float* lensV = q->v.data();
   ParallelChunks(count, kChunkSize, [&](size_t b, size_t e) {
-    // The chunk's pixels and sample indices, stepping through the canonical order (one
-    // division per chunk, not per sample).
-    int px, py;
-    uint32_t s;
-    work.Item(first + b, px, py, s);
-    // The coordinates kept for the film positions below (no division per sample).
-    float fx[kChunkSize], fy[kChunkSize];
-    uint32_t* __restrict pixel = slots->pixel.data() + b;
-    uint32_t* __restrict sample = slots->sample.data() + b;
-    const int x0 = work.x0, x1 = work.x1, y0 = work.y0, y1 = work.y1;
-    for (size_t j = 0; j < e - b; ++j) {
-      fx[j] = float(px);
-      fy[j] = float(py);
-      pixel[j] = work.PixelKey(px, py);
-      sample[j] = s;
-      if (++px == x1) {
-        px = x0;
-        if (++py == y1) {
-          py = y0;
-          ++s;
-        }
-      }
-    }
-    // Their random numbers in one SIMD call; film positions need the pixel coordinates back.
-    uint32_t group[kChunkSize];
-    float u0[kChunkSize], u1[kChunkSize];
-    for (size_t j = 0; j < e - b; ++j) group[j] = kCameraGroup;
-    Uniform4Batch(seed, slots->pixel.data() + b, slots->sample.data() + b, group, e - b, u0, u1, lensU + b, lensV + b);
-    {
-      // Column pointers in locals: stores through them cannot change them, so the loops
-      // vectorise (through the queue objects every store reloads every pointer).
-      float* __restrict filmX = slots->filmX.data() + b;
-      float* __restrict filmY = slots->filmY.data() + b;
-      for (size_t j = 0; j < e - b; ++j) {
-        filmX[j] = fx[j] + u0[j];
-        filmY[j] = fy[j] + u1[j];
-      }
-      for (Column<float>* c : {&slots->radianceR, &slots->radianceG, &slots->radianceB, &q->prevPdf})
-        std::fill(c->data() + b, c->data() + e, 0.0f);
-      for (Column<float>* c : {&q->betaR, &q->betaG, &q->betaB, &q->eta}) std::fill(c->data() + b, c->data() + e, 1.0f);
-      std::fill(q->depth.data() + b, q->depth.data() + e, 0u);
-      std::fill(q->prevFlags.data() + b, q->prevFlags.data() + e, 0u);
-      uint32_t* __restrict slot = q->slot.data();
-      for (size_t i = b; i < e; ++i) slot[i] = uint32_t(i);
-    }
-    // Whole vectors: the last chunk's tail reads padding lanes, which is harmless.
-    const size_t eVec = (e == count) ? RoundUpToLanes(e) : e;
-    for (size_t i = e; i < eVec; ++i) {
-      slots->filmX[i] = slots->filmY[i] = 0.5f;
-      lensU[i] = lensV[i] = 0.0f;
-    }
-    HWY_DYNAMIC_DISPATCH(CameraRaysChunk)(cam, *slots, lensU, lensV, b, eVec, *q);
+    HWY_DYNAMIC_DISPATCH(CameraChunk)(cam, work, seed, first, b, e, count, *q, *slots);
   });
   q->size = count;
   slots->size = count;
