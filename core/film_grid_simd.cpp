@@ -51,40 +51,12 @@ class SourceRing {
   T* data_;
 };
 
-// The lanes a ring row is filled with: whole float vectors, whose halves widen to two vectors
-// of doubles (one exp per float lane, not per double lane), or as many float lanes as T lanes
-// where a vector holds one lane.
-template <typename T>
-struct FillTags {
-  using DT = hn::ScalableTag<T>;
-  static constexpr bool kSplit = sizeof(T) == sizeof(double) && hn::MaxLanes(hn::ScalableTag<float>()) >= 2;
-  using DF = std::conditional_t<kSplit, hn::ScalableTag<float>, hn::Rebind<float, DT>>;
-};
-
-// Float lanes converted to T and stored.
-template <typename T, class DF>
-HWY_INLINE void StoreAs(DF df, hn::Vec<DF> v, T* dst) {
-  const hn::ScalableTag<T> dt;
-  if constexpr (sizeof(T) == sizeof(float)) {
-    hn::StoreU(v, dt, dst);
-#if HWY_TARGET != HWY_SCALAR  // no UpperHalf there (and no split)
-  } else if constexpr (FillTags<T>::kSplit) {
-    const hn::Half<DF> dh;
-    hn::StoreU(hn::PromoteTo(dt, hn::LowerHalf(dh, v)), dt, dst);
-    hn::StoreU(hn::PromoteTo(dt, hn::UpperHalf(dh, v)), dt, dst + hn::Lanes(dt));
-#endif
-  } else {
-    (void)df;
-    hn::StoreU(hn::PromoteTo(dt, v), dt, dst);
-  }
-}
-
 // Row sy of the run into its ring slot: for each sample the gaussian weights of the K columns
 // and K rows of its window, zero outside its footprint; radiance and weights zero for pixels
 // without a (valid) sample.
-template <typename T>
-void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int sy) {
-  const typename FillTags<T>::DF df;
+void FillRow(SourceRing<float>& ring, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int sy) {
+  using T = float;
+  const hn::ScalableTag<float> df;
   const hn::RebindToSigned<decltype(df)> di;
   const size_t N = hn::Lanes(df);
   const int K = ring.K();
@@ -117,9 +89,9 @@ void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, c
     const size_t lanes = size_t(std::min<int64_t>(int64_t(N), cHi - c));
     const SampleLanes<decltype(df)> s(df, run, size_t(rowFirst + c) - run.begin, lanes, f.radius);
     const auto sxFull = hn::Add(hn::Set(di, geo.x0 + int32_t(c)), iota);
-    StoreAs(df, hn::IfThenElseZero(s.valid, s.r), red + c);
-    StoreAs(df, hn::IfThenElseZero(s.valid, s.g), green + c);
-    StoreAs(df, hn::IfThenElseZero(s.valid, s.b), blue + c);
+    hn::StoreU(hn::IfThenElseZero(s.valid, s.r), df, red + c);
+    hn::StoreU(hn::IfThenElseZero(s.valid, s.g), df, green + c);
+    hn::StoreU(hn::IfThenElseZero(s.valid, s.b), df, blue + c);
     for (int k = 0; k < K; ++k) {
       // The weights of pixel (window start + k) on each axis: (pixel + 0.5) - p, as the scatter.
       const auto x = hn::Add(sxFull, hn::Set(di, geo.dmin + k));
@@ -129,8 +101,8 @@ void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, c
       const auto inY = hn::RebindMask(df, hn::Not(hn::Or(hn::Lt(y, s.y0), hn::Gt(y, s.y1))));
       const auto wx = weight(hn::Sub(hn::Add(hn::ConvertTo(df, x), half), s.px));
       const auto wy = weight(hn::Sub(hn::Add(hn::ConvertTo(df, y), half), s.py));
-      StoreAs(df, hn::IfThenElseZero(hn::And(s.valid, inX), wx), columns + size_t(k) * stride + c);
-      StoreAs(df, hn::IfThenElseZero(hn::And(s.valid, inY), wy), rows + size_t(k) * stride + c);
+      hn::StoreU(hn::IfThenElseZero(hn::And(s.valid, inX), wx), df, columns + size_t(k) * stride + c);
+      hn::StoreU(hn::IfThenElseZero(hn::And(s.valid, inY), wy), df, rows + size_t(k) * stride + c);
     }
   }
 }
@@ -142,9 +114,14 @@ void FillRow(SourceRing<T>& ring, const GridRun& run, const GridGeometry& geo, c
 // slots[sy - lo[0]] holds source row sy. Two rows at once share the loads of their common
 // sources' radiance and column weights, and give the adder independent chains.
 template <int kRows, int kV, class D, typename T>
-HWY_INLINE void GatherPixels(D d, const SourceRing<T>& ring, T* const* slots, const GridGeometry& geo, int Y,
+HWY_INLINE void GatherPixels(D d, const SourceRing<float>& ring, float* const* slots, const GridGeometry& geo, int Y,
                              const int* lo, const int* hi, size_t X0, T* const* cells) {
   using V = hn::Vec<D>;
+  // The ring's floats as T lanes (float to double is exact: the products are the same).
+  auto load = [d](const float* p) {
+    if constexpr (sizeof(T) == sizeof(float)) return hn::LoadU(d, p);
+    else return hn::PromoteTo(d, hn::LoadU(hn::Rebind<float, D>(), p));
+  };
   const size_t N = hn::Lanes(d), stride = ring.Stride();
   V sr[2][kV], sg[2][kV], sb[2][kV], sw[2][kV];
   for (int r = 0; r < kRows; ++r)
@@ -153,23 +130,22 @@ HWY_INLINE void GatherPixels(D d, const SourceRing<T>& ring, T* const* slots, co
   auto add = [&](auto rows, int sy0, int sy1) {
     constexpr unsigned kMask = decltype(rows)::value;
     for (int sy = sy0; sy <= sy1; ++sy) {
-      T* const slot = slots[sy - lo[0]];
-      const T* wy[2];
+      float* const slot = slots[sy - lo[0]];
+      const float* wy[2];
       for (int r = 0; r < kRows; ++r) wy[r] = ring.Array(slot, ring.RowWeights() + (Y + r - sy - geo.dmin)) + X0;
-      const T* red = ring.Array(slot, SourceRing<T>::kR) + X0;
-      const T* green = ring.Array(slot, SourceRing<T>::kG) + X0;
-      const T* blue = ring.Array(slot, SourceRing<T>::kB) + X0;
+      const float* red = ring.Array(slot, SourceRing<float>::kR) + X0;
+      const float* green = ring.Array(slot, SourceRing<float>::kG) + X0;
+      const float* blue = ring.Array(slot, SourceRing<float>::kB) + X0;
       // Source column X + j takes its column weight for offset -j: array kColumns - j - dmin,
       // which steps back one array (stride values) per step of j.
-      const T* wx = ring.Array(slot, SourceRing<T>::kColumns + geo.dmax - geo.dmin) + X0;
+      const float* wx = ring.Array(slot, SourceRing<float>::kColumns + geo.dmax - geo.dmin) + X0;
       for (int j = -geo.dmax; j <= -geo.dmin; ++j, wx -= stride) {
         for (int v = 0; v < kV; ++v) {
           const size_t o = size_t(v) * N + size_t(ptrdiff_t(j));
-          const V x = hn::LoadU(d, wx + o), cr = hn::LoadU(d, red + o), cg = hn::LoadU(d, green + o),
-                  cb = hn::LoadU(d, blue + o);
+          const V x = load(wx + o), cr = load(red + o), cg = load(green + o), cb = load(blue + o);
           for (int r = 0; r < kRows; ++r) {
             if (!((kMask >> r) & 1u)) continue;
-            const V w = hn::Mul(x, hn::LoadU(d, wy[r] + o));
+            const V w = hn::Mul(x, load(wy[r] + o));
             sr[r][v] = hn::Add(sr[r][v], hn::Mul(w, cr));
             sg[r][v] = hn::Add(sg[r][v], hn::Mul(w, cg));
             sb[r][v] = hn::Add(sb[r][v], hn::Mul(w, cb));
@@ -192,7 +168,7 @@ HWY_INLINE void GatherPixels(D d, const SourceRing<T>& ring, T* const* slots, co
 
 // Output rows Y .. Y + kRows - 1 (every one with sources lo[r] .. hi[r]), all their pixels.
 template <int kRows, class D, typename T>
-HWY_INLINE void GatherRows(D d, const SourceRing<T>& ring, T* const* slots, const GridGeometry& geo, T* sums, int Y,
+HWY_INLINE void GatherRows(D d, const SourceRing<float>& ring, float* const* slots, const GridGeometry& geo, T* sums, int Y,
                            const int* lo, const int* hi) {
   const size_t N = hn::Lanes(d);
   const int W = geo.width;
@@ -231,7 +207,9 @@ void GridFilterRowsT(T* sums, const GridRun& run, const GridGeometry& geo, const
                      int rowEnd) {
   const hn::ScalableTag<T> d;
   const size_t N = hn::Lanes(d);
-  SourceRing<T> ring(geo, 2 * N);  // FillRow writes up to 2N lanes at a time
+  // The ring holds floats (weights and radiance are floats; T lanes convert them exactly):
+  // half the bytes of doubles to write and to stream through the cache.
+  SourceRing<float> ring(geo, std::max(N, hn::Lanes(hn::ScalableTag<float>())));  // FillRow's lanes
   const int W = geo.width;
   const int rowA = int(run.begin / size_t(W)), rowB = int((run.end - 1) / size_t(W));
   int next = std::max({rowBegin - geo.dmax, rowA, 0});  // the next source row to fill
@@ -252,7 +230,7 @@ void GridFilterRowsT(T* sums, const GridRun& run, const GridGeometry& geo, const
     }
     const int last = pair ? hi[1] : hi[0];
     for (; next <= last; ++next) FillRow(ring, run, geo, f, next);
-    T* slots[kMaxGridWindow + 1];
+    float* slots[kMaxGridWindow + 1];
     for (int sy = lo[0]; sy <= last; ++sy) slots[sy - lo[0]] = ring.Slot(sy);
     if (pair) GatherRows<2>(d, ring, slots, geo, sums, Y, lo, hi);
     else GatherRows<1>(d, ring, slots, geo, sums, Y, lo, hi);
