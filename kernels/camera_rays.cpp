@@ -22,7 +22,7 @@ namespace HWY_NAMESPACE {
 // position, the ray and the initial path state. All on this target's lanes: the scalar
 // version's row-stepping and fills were as costly as the ray maths.
 void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, uint64_t first, size_t b, size_t e,
-                 size_t count, RayQueue& q, SampleSlots& slots) {
+                 size_t count, size_t slotBase, RayQueue& q, SampleSlots& slots) {
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;
   const hn::RebindToSigned<decltype(d)> di;
@@ -84,10 +84,19 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, u
     const auto filmY = hn::IfThenElse(valid, hn::Add(hn::Load(d, fy + j), hn::Load(d, u1 + j)), half);
     const auto lu = hn::IfThenElseZero(valid, hn::LoadU(d, lensU + i));
     const auto lv = hn::IfThenElseZero(valid, hn::LoadU(d, lensV + i));
-    hn::StoreU(hn::Load(du, pixel + j), du, slots.pixel.data() + i);
-    hn::StoreU(hn::Load(du, sample + j), du, slots.sample.data() + i);
-    hn::StoreU(filmX, d, slots.filmX.data() + i);
-    hn::StoreU(filmY, d, slots.filmY.data() + i);
+    const size_t k = slotBase + i;  // the sample's slot
+    // The slots past the stream's last sample are the next stream's: a partial vector stores
+    // only its own lanes (a lane copy, not a blend, which would rewrite the others' lanes).
+    auto toSlots = [&](auto tag, auto v, auto* column) {
+      if (i + N <= e) return hn::StoreU(v, tag, column + k);
+      HWY_ALIGN hn::TFromD<decltype(tag)> lanes[hn::MaxLanes(tag)];
+      hn::Store(v, tag, lanes);
+      std::copy(lanes, lanes + (e - i), column + k);
+    };
+    toSlots(du, hn::Load(du, pixel + j), slots.pixel.data());
+    toSlots(du, hn::Load(du, sample + j), slots.sample.data());
+    toSlots(d, filmX, slots.filmX.data());
+    toSlots(d, filmY, slots.filmY.data());
     hn::Vec<decltype(d)> ox, oy, oz, dx, dy, dz, tn, tf;
     CameraRayLanes(d, cam, filmX, filmY, lu, lv, ox, oy, oz, dx, dy, dz, tn, tf);
     hn::StoreU(ox, d, q.orgX.data() + i);
@@ -99,12 +108,12 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, u
     hn::StoreU(tn, d, q.tnear.data() + i);
     hn::StoreU(tf, d, q.tfar.data() + i);
     // The path state: depth 0, throughput 1, eta 1, previous pdf 0, no radiance yet.
-    for (float* c : {slots.radianceR.data(), slots.radianceG.data(), slots.radianceB.data(), q.prevPdf.data()})
-      hn::StoreU(zero, d, c + i);
+    for (float* c : {slots.radianceR.data(), slots.radianceG.data(), slots.radianceB.data()}) toSlots(d, zero, c);
+    hn::StoreU(zero, d, q.prevPdf.data() + i);
     for (float* c : {q.betaR.data(), q.betaG.data(), q.betaB.data(), q.eta.data()}) hn::StoreU(one, d, c + i);
     hn::StoreU(hn::Zero(du), du, q.depth.data() + i);
     hn::StoreU(hn::Zero(du), du, q.prevFlags.data() + i);
-    hn::StoreU(hn::Iota(du, uint32_t(i)), du, q.slot.data() + i);
+    hn::StoreU(hn::Iota(du, uint32_t(k)), du, q.slot.data() + i);
   }
 }
 
@@ -116,13 +125,12 @@ HWY_AFTER_NAMESPACE();
 namespace wf {
 HWY_EXPORT(CameraChunk);
 
-void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, uint64_t seed,
-                        uint64_t first, size_t count, RayQueue* q, SampleSlots* slots) {
+void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, uint64_t seed, uint64_t first, size_t count,
+                        RayQueue* q, SampleSlots* slots, size_t slotBase) {
   ParallelChunks(count, kChunkSize, [&](size_t b, size_t e) {
-    HWY_DYNAMIC_DISPATCH(CameraChunk)(cam, work, seed, first, b, e, count, *q, *slots);
+    HWY_DYNAMIC_DISPATCH(CameraChunk)(cam, work, seed, first, b, e, count, slotBase, *q, *slots);
   });
   q->size = count;
-  slots->size = count;
 }
 
 }  // namespace wf

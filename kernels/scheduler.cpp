@@ -23,20 +23,20 @@
 
 namespace wf {
 
-void WavefrontQueues::Reserve(size_t capacity) {
+void WavefrontQueues::Reserve(size_t capacity, bool withSlots) {
   rays.Reserve(capacity);
   byBsdf.Reserve(capacity);
   shadows.Reserve(capacity);
-  slots.Reserve(capacity);
+  if (withSlots) slots.Reserve(capacity);
 }
 
 void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInputs& in, uint64_t first,
-              size_t count, WavefrontQueues& w, TraceCounters& counters) {
-  if (in.beforeStage) (*in.beforeStage)(step, bounce, w);
+              size_t count, WavefrontQueues& w, SampleSlots& slots, size_t slotBase, TraceCounters& counters) {
+  if (in.beforeStage) (*in.beforeStage)(step, bounce, w, slots);
   const Coherence coherence = bounce == 0 ? step.coherence : Coherence::kIncoherent;
   switch (step.stage) {
     case Stage::kCameraRays:
-      GenerateCameraRays(in.camera, in.work, in.seed, first, count, &w.rays, &w.slots);
+      GenerateCameraRays(in.camera, in.work, in.seed, first, count, &w.rays, &slots, slotBase);
       break;
     case Stage::kTraceClosest:
       TraceClosestHits(*in.tracer, coherence, &w.rays);
@@ -49,34 +49,34 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       ResolveHits(*in.tables, &w.rays);
       break;
     case Stage::kShadeNormals:
-      ShadeNormals(w.rays, &w.slots);
+      ShadeNormals(w.rays, &slots);
       break;
     case Stage::kSampleAmbientOcclusion:
-      SampleAmbientOcclusion(w.rays, w.slots, in.seed, &w.shadows);
+      SampleAmbientOcclusion(w.rays, slots, in.seed, &w.shadows);
       break;
     case Stage::kSampleSimpleLight:
       SampleSimplePointLight(w.rays, in.integrator->position, in.integrator->energy, &w.shadows);
       break;
     case Stage::kTraceShadowRays:
-      counters.shadowRays += TraceShadowRays(*in.tracer, coherence, &w.shadows, &w.slots);
+      counters.shadowRays += TraceShadowRays(*in.tracer, coherence, &w.shadows, &slots);
       break;
     case Stage::kEmitterHits:
-      AddEmitterHits(*in.tables, w.rays, plan.mode.emission, &w.slots);
+      AddEmitterHits(*in.tables, w.rays, plan.mode.emission, &slots);
       break;
     case Stage::kClassifyHits:
       ClassifyHits(*in.tables, w.rays, in.features->hasBsdf, plan.mode, &w.byBsdf);
       break;
     case Stage::kSampleLights:
-      SampleLights(*in.tables, w.rays, w.slots, plan.mode, in.seed, &w.shadows);
+      SampleLights(*in.tables, w.rays, slots, plan.mode, in.seed, &w.shadows);
       break;
     case Stage::kBsdf: {
       const size_t t = size_t(step.bsdf);
       RunBsdfKernel(step.bsdf, *in.tables, plan.mode, in.seed, w.byBsdf.entries[t].data(), w.byBsdf.size[t],
-                    w.slots, &w.rays, plan.mode.nextEvent && in.features->HasEmitters() ? &w.shadows : nullptr);
+                    slots, &w.rays, plan.mode.nextEvent && in.features->HasEmitters() ? &w.shadows : nullptr);
       break;
     }
     case Stage::kContinuePaths:
-      ContinuePaths(&w.rays, w.slots, plan.mode, in.seed);
+      ContinuePaths(&w.rays, slots, plan.mode, in.seed);
       break;
     case Stage::kSplat:  // RunWavefront splats the whole wavefront in canonical order
       break;
@@ -97,32 +97,21 @@ void WavefrontQueues::CopyTo(WavefrontQueues* dst) const {
 
 namespace {
 
-// Camera rays, bounces and the finishing stages for one stream of samples, on this thread.
+// Camera rays, bounces and the finishing stages for one stream of samples, on this thread; its
+// results go to slots [slotBase, slotBase + count).
 void RunStream(const Plan& plan, const StageInputs& in, uint64_t first, size_t count, WavefrontQueues& w,
-               TraceCounters& counters) {
-  for (const PlanStep& s : plan.camera) RunStage(s, plan, 0, in, first, count, w, counters);
+               SampleSlots& slots, size_t slotBase, TraceCounters& counters) {
+  for (const PlanStep& s : plan.camera) RunStage(s, plan, 0, in, first, count, w, slots, slotBase, counters);
   // Each bounce's last stage (continue-paths) compacts the survivors for the next bounce;
   // plans without it end every path after one bounce.
   const bool continues = std::any_of(plan.bounce.begin(), plan.bounce.end(),
                                      [](const PlanStep& s) { return s.stage == Stage::kContinuePaths; });
   for (int bounce = 0; bounce < plan.maxBounces && w.rays.size > 0; ++bounce) {
-    for (const PlanStep& s : plan.bounce) RunStage(s, plan, bounce, in, first, count, w, counters);
+    for (const PlanStep& s : plan.bounce) RunStage(s, plan, bounce, in, first, count, w, slots, slotBase, counters);
     if (!continues) w.rays.size = 0;
   }
   for (const PlanStep& s : plan.finish)
-    if (s.stage != Stage::kSplat) RunStage(s, plan, 0, in, first, count, w, counters);
-}
-
-// Copies a stream's per-sample results to their place in the wavefront's slots.
-void CopySlots(const SampleSlots& from, size_t n, size_t offset, SampleSlots* to) {
-  auto copy = [&](const auto& src, auto& dst) { std::memcpy(dst.data() + offset, src.data(), n * sizeof(src[0])); };
-  copy(from.pixel, to->pixel);
-  copy(from.sample, to->sample);
-  copy(from.filmX, to->filmX);
-  copy(from.filmY, to->filmY);
-  copy(from.radianceR, to->radianceR);
-  copy(from.radianceG, to->radianceG);
-  copy(from.radianceB, to->radianceB);
+    if (s.stage != Stage::kSplat) RunStage(s, plan, 0, in, first, count, w, slots, slotBase, counters);
 }
 
 }  // namespace
@@ -131,7 +120,7 @@ WavefrontQueues* StreamQueuePool::Acquire() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (free_.empty()) {
     all_.push_back(std::make_unique<WavefrontQueues>());
-    all_.back()->Reserve(capacity_);
+    all_.back()->Reserve(capacity_, false);
     return all_.back().get();
   }
   WavefrontQueues* q = free_.back();
@@ -154,16 +143,15 @@ void RunWavefront(const Plan& plan, const StageInputs& in, uint64_t first, size_
   const size_t streamSize = pool->Capacity();
   const size_t streams = (count + streamSize - 1) / streamSize;
   // Streams are independent (every random number is keyed by pixel and sample), so which
-  // thread runs which does not change any value.
+  // thread runs which does not change any value. Each writes its own range of the slots.
   tbb::parallel_for(tbb::blocked_range<size_t>(0, streams, 1), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t k = r.begin(); k != r.end(); ++k) {
       const size_t offset = k * streamSize, n = std::min(streamSize, count - offset);
       WavefrontQueues* w = pool->Acquire();
       {
         SerialRegion serial;
-        RunStream(plan, in, first + offset, n, *w, *counters);
+        RunStream(plan, in, first + offset, n, *w, *slots, offset, *counters);
       }
-      CopySlots(w->slots, n, offset, slots);
       pool->Release(w);
     }
   }, tbb::simple_partitioner());

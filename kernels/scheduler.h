@@ -31,28 +31,31 @@ struct StageInputs {
   CameraModel camera;
   /// Optional: sees each wavefront's samples before they are splatted.
   const std::function<void(const SampleSlots&)>* onSamples = nullptr;
-  /// Optional: called on the stream's thread before every stage with the queues it will read
-  /// (the bench captures realistic queues here).
-  const std::function<void(const PlanStep& step, int bounce, WavefrontQueues& queues)>* beforeStage = nullptr;
+  /// Optional: called on the stream's thread before every stage with the queues and results
+  /// it will read (the bench captures realistic queues here).
+  const std::function<void(const PlanStep& step, int bounce, WavefrontQueues& queues, SampleSlots& slots)>*
+      beforeStage = nullptr;
   WorkRange work;
   uint64_t seed = 0;
 };
 
 /// The queues of one stream: the paths one thread carries through all their bounces while
 /// the queues stay in its cache. `rays` holds this bounce's paths (compacted in place after
-/// each bounce); `slots` the stream's per-sample results.
+/// each bounce). The per-sample results go straight to the wavefront's slots (RunStage's
+/// `slots`); `slots` here is storage for a stream run on its own (bench snapshots, tests).
 struct WavefrontQueues {
   RayQueue rays;
   ShadowQueue shadows;
   BsdfQueues byBsdf;
   SampleSlots slots;
-  void Reserve(size_t capacity);
+  /// Reserves the queues, and the slots when withSlots (the scheduler's streams have none).
+  void Reserve(size_t capacity, bool withSlots = true);
   /// Copies every queue's live entries (a snapshot for the bench).
   void CopyTo(WavefrontQueues* dst) const;
-  /// Bytes per in-flight path, all queues together.
+  /// Bytes per in-flight path of a stream, all queues together (the wavefront's results are
+  /// SampleSlots::BytesPerEntry() per sample on top).
   static constexpr size_t BytesPerPath() {
-    return RayQueue::BytesPerEntry() + ShadowQueue::BytesPerEntry() + SampleSlots::BytesPerEntry() +
-           kBsdfTypeCount * sizeof(uint32_t);
+    return RayQueue::BytesPerEntry() + ShadowQueue::BytesPerEntry() + kBsdfTypeCount * sizeof(uint32_t);
   }
 };
 
@@ -80,10 +83,11 @@ struct TraceCounters {
 };
 
 /// Runs one stage of `plan` on a stream's queues, as the scheduler does (bounce 0 is the
-/// camera rays' bounce; samples [first, first + count) are the stream's). Splatting is done by
-/// RunWavefront for the whole wavefront, so kSplat does nothing here.
+/// camera rays' bounce; samples [first, first + count) are the stream's, their results slots
+/// [slotBase, slotBase + count) of `slots`). Splatting is done by RunWavefront for the whole
+/// wavefront, so kSplat does nothing here.
 void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInputs& inputs, uint64_t first,
-              size_t count, WavefrontQueues& queues, TraceCounters& counters);
+              size_t count, WavefrontQueues& queues, SampleSlots& slots, size_t slotBase, TraceCounters& counters);
 
 /// Runs samples [first, first + count) of inputs.work through `plan`: streams of at most
 /// pool->Capacity() paths, in parallel, each on one thread through all its bounces; then the

@@ -136,7 +136,7 @@ void BenchStage(benchmark::State& state, std::string path, size_t index) {
                      s.radianceG.data(), s.radianceB.data(), s.size);
     } else {
       SerialRegion serial;  // as the scheduler runs it: one stream on this thread
-      RunStage(snap.step, ctx.plan, snap.bounce, ctx.inputs, 0, n, work, counters);
+      RunStage(snap.step, ctx.plan, snap.bounce, ctx.inputs, 0, n, work, work.slots, 0, counters);
     }
     benchmark::ClobberMemory();
   }

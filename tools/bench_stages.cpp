@@ -41,8 +41,8 @@ std::unique_ptr<StageCapture> CaptureStages(const std::string& path, const std::
 
   // The scheduler calls this before every stage; copies are taken once per stage of `bounce`
   // (and of the camera stage), and of every trace.
-  std::function<void(const PlanStep&, int, WavefrontQueues&)> hook = [&](const PlanStep& step, int b,
-                                                                         WavefrontQueues& w) {
+  std::function<void(const PlanStep&, int, WavefrontQueues&, SampleSlots&)> hook =
+      [&](const PlanStep& step, int b, WavefrontQueues& w, SampleSlots& slots) {
     if (step.stage == Stage::kTraceClosest || step.stage == Stage::kTraceShadowRays) {
       RayBatch batch;
       batch.closest = step.stage == Stage::kTraceClosest;
@@ -61,11 +61,13 @@ std::unique_ptr<StageCapture> CaptureStages(const std::string& path, const std::
     s.streamCount = n;
     s.queues.Reserve(n);
     w.CopyTo(&s.queues);
+    CopyQueue(slots, &s.queues.slots);  // the one stream's results are the wavefront's
     c->stages.push_back(std::move(s));
   };
   ctx.inputs.beforeStage = &hook;
   StreamQueuePool pool(n);
   c->samples.Reserve(n);
+  c->samples.size = n;  // the snapshots copy the results so far (RunWavefront sets it too)
   Film film(ctx.inputs.camera.width, ctx.inputs.camera.height, ctx.crop, c->scene.camera.filter);
   TraceCounters counters;
   RunWavefront(ctx.plan, ctx.inputs, 0, n, &pool, &c->samples, &film, &counters);
