@@ -10,8 +10,9 @@
 // weights are 0 or 1).
 //
 // The weights of a source row (K column and K row weights per sample, zero outside the sample's
-// footprint, and its radiance, zero for a rejected sample) are computed once into a ring of K
-// rows, so each sample's exp runs once per band of output rows.
+// footprint, and its radiance, zero for a rejected sample) are computed once into a ring of
+// K + 1 rows, so each sample's exp runs once per band of output rows. The ring holds floats
+// (what the weights and radiance are); double sums widen them exactly.
 
 #include <cstddef>
 #include <cstdint>
