@@ -9,6 +9,7 @@
 #include "hwy/highway.h"
 #include "kernels/bsdf_queue_lanes.h"
 #include "kernels/entry_access-inl.h"
+#include "kernels/mesh_column-inl.h"
 #include "kernels/ray_offset-inl.h"
 #include "kernels/sample_dims.h"
 
@@ -51,6 +52,10 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, 
   const auto iota = hn::Iota(di, 0);
   // Entries a two-vector window may read: every column of the queues has this many.
   const size_t capacity = shadows ? std::min(q.orgX.Capacity(), shadows->orgX.Capacity()) : q.orgX.Capacity();
+  const MeshColumn<hn::ScalableTag<uint32_t>> meshBsdf(t.meshBsdf);
+  using Params = MeshColumn<hn::ScalableTag<float>>;
+  const Params colR(t.bsdfColour[0]), colG(t.bsdfColour[1]), colB(t.bsdfColour[2]), alpha(t.bsdfAlpha),
+      intIOR(t.bsdfIntIOR), extIOR(t.bsdfExtIOR);
   for (size_t j = 0; j < padded; j += N) {
     const EntryAccess<decltype(di)> a(di, entries, j, capacity);
     // The random-number keys: the sample's pixel and index through its slot, the bounce's group.
@@ -69,22 +74,23 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, 
     hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depth, depth)), du, keys->group + j);
     // The parameters of the hit mesh's BSDF.
     // Lanes all on one mesh (the usual vector) broadcast its BSDF's parameters.
+    // Other vectors read the mesh's BSDF and its parameters by lane (kernels/mesh_column-inl.h).
     const auto geom = hn::BitCast(di, Fetch(du, a, q.geomId.data()));
     const bool oneMesh = hn::AllTrue(di, hn::Eq(geom, hn::Set(di, hn::GetLane(geom))));
     const int32_t bsdf0 = t.meshBsdf[uint32_t(hn::GetLane(geom))];
-    const auto bsdf = oneMesh ? hn::Set(di, bsdf0) : hn::BitCast(di, hn::GatherIndex(du, t.meshBsdf.data(), geom));
-    auto param = [&](const auto& column) {
-      return oneMesh ? hn::Set(d, column[size_t(bsdf0)]) : hn::GatherIndex(d, column.data(), bsdf);
+    const auto bsdf = oneMesh ? hn::Set(di, bsdf0) : hn::BitCast(di, meshBsdf.At(geom));
+    auto param = [&](const auto& column, const std::vector<float>& values) {
+      return oneMesh ? hn::Set(d, values[size_t(bsdf0)]) : column.At(bsdf);
     };
     if (colour) {
-      hn::Store(param(t.bsdfColour[0]), d, b->colR + j);
-      hn::Store(param(t.bsdfColour[1]), d, b->colG + j);
-      hn::Store(param(t.bsdfColour[2]), d, b->colB + j);
+      hn::Store(param(colR, t.bsdfColour[0]), d, b->colR + j);
+      hn::Store(param(colG, t.bsdfColour[1]), d, b->colG + j);
+      hn::Store(param(colB, t.bsdfColour[2]), d, b->colB + j);
     }
-    if (rough) hn::Store(param(t.bsdfAlpha), d, b->alpha + j);
+    if (rough) hn::Store(param(alpha, t.bsdfAlpha), d, b->alpha + j);
     if (ior) {
-      hn::Store(param(t.bsdfIntIOR), d, b->intIOR + j);
-      hn::Store(param(t.bsdfExtIOR), d, b->extIOR + j);
+      hn::Store(param(intIOR, t.bsdfIntIOR), d, b->intIOR + j);
+      hn::Store(param(extIOR, t.bsdfExtIOR), d, b->extIOR + j);
     }
     const V nx = Fetch(d, a, q.nsX.data()), ny = Fetch(d, a, q.nsY.data()),
             nz = Fetch(d, a, q.nsZ.data());

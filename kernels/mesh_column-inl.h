@@ -1,7 +1,7 @@
-// Per-target helper (Highway -inl.h, per-target include guard): a per-mesh 32-bit column of
-// SceneTables read on lanes by each lane's mesh (geomID). For scenes of at most one vector of
-// meshes (cbox has 8, veach 10) the column is loaded into a register once and permuted by the
-// lanes' meshes; larger scenes gather it.
+// Per-target helper (Highway -inl.h, per-target include guard): a small 32-bit column of
+// SceneTables (per mesh, or per BSDF) read on lanes by each lane's index (its geomID, or its
+// BSDF). For tables of at most one vector (cbox has 8 meshes, veach 10) the column is loaded
+// into a register once and permuted by the lanes' indices; larger tables are gathered.
 #if defined(WF_KERNELS_MESH_COLUMN_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef WF_KERNELS_MESH_COLUMN_INL_H_
 #undef WF_KERNELS_MESH_COLUMN_INL_H_
@@ -20,28 +20,30 @@ namespace wf {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-template <class DU>
+/// D: the lanes' tag (uint32_t or float).
+template <class D>
 class MeshColumn {
  public:
-  /// column: one value per mesh (read through the reference; it must outlive this).
-  explicit MeshColumn(const std::vector<uint32_t>& column)
-      : data_(column.data()), inRegister_(column.size() <= hn::Lanes(DU())), values_(hn::Zero(DU())) {
+  using T = hn::TFromD<D>;
+  /// column: one value per index (the column must outlive this).
+  explicit MeshColumn(const std::vector<T>& column)
+      : data_(column.data()), inRegister_(column.size() <= hn::Lanes(D())), values_(hn::Zero(D())) {
     if (!inRegister_) return;
-    HWY_ALIGN uint32_t v[hn::MaxLanes(DU())] = {};
+    HWY_ALIGN T v[hn::MaxLanes(D())] = {};
     std::copy(column.begin(), column.end(), v);
-    values_ = hn::Load(DU(), v);
+    values_ = hn::Load(D(), v);
   }
-  /// The values of meshes g (valid geomIDs).
-  hn::Vec<DU> At(hn::Vec<hn::RebindToSigned<DU>> g) const {
-    const DU du;
-    if (inRegister_) return hn::TableLookupLanes(values_, hn::IndicesFromVec(du, hn::BitCast(du, g)));
-    return hn::GatherIndex(du, data_, g);
+  /// The values at indices g (valid ones).
+  hn::Vec<D> At(hn::Vec<hn::RebindToSigned<D>> g) const {
+    const D d;
+    if (inRegister_) return hn::TableLookupLanes(values_, hn::IndicesFromVec(d, g));
+    return hn::GatherIndex(d, data_, g);
   }
 
  private:
-  const uint32_t* data_;
+  const T* data_;
   bool inRegister_;
-  hn::Vec<DU> values_;
+  hn::Vec<D> values_;
 };
 
 }  // namespace HWY_NAMESPACE
