@@ -105,13 +105,15 @@ void FrameSize(const std::string& path, int& w, int& h) {
   h = std::max(16, int(std::lround(d.camera.height * scale)));
 }
 
+// Stage inputs (integrator empty: the scene's) or a frame's traces (the given integrator, in
+// the render's streams).
 StageCapture& Capture(const std::string& path, const std::string& integrator) {
   static std::map<std::pair<std::string, std::string>, std::unique_ptr<StageCapture>> cache;
   auto& slot = cache[{path, integrator}];
   if (!slot) {
     int w, h;
     FrameSize(path, w, h);
-    slot = CaptureStages(path, integrator, w, h, 1);
+    slot = CaptureStages(path, integrator, w, h, 1, integrator.empty() ? 0 : RenderSettings().streamSize);
   }
   return *slot;
 }

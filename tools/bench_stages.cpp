@@ -25,7 +25,7 @@ std::string StageLabel(const PlanStep& step) {
 }
 
 std::unique_ptr<StageCapture> CaptureStages(const std::string& path, const std::string& integrator, int width,
-                                            int height, int bounce) {
+                                            int height, int bounce, size_t streamSize) {
   auto c = std::make_unique<StageCapture>();
   c->scene = LoadScene(path);
   if (!integrator.empty()) c->scene.integrator.type = integrator;
@@ -52,7 +52,7 @@ std::unique_ptr<StageCapture> CaptureStages(const std::string& path, const std::
       c->batches.push_back(std::move(batch));
     }
     const bool camera = step.stage == Stage::kCameraRays;
-    if (!camera && b != bounce) return;
+    if (streamSize != 0 || (!camera && b != bounce)) return;
     for (const StageSnapshot& s : c->stages)
       if (s.bounce == b && s.step.stage == step.stage && s.step.bsdf == step.bsdf) return;
     StageSnapshot s;
@@ -65,7 +65,7 @@ std::unique_ptr<StageCapture> CaptureStages(const std::string& path, const std::
     c->stages.push_back(std::move(s));
   };
   ctx.inputs.beforeStage = &hook;
-  StreamQueuePool pool(n);
+  StreamQueuePool pool(streamSize == 0 ? n : std::min(n, streamSize));
   c->samples.Reserve(n);
   c->samples.size = n;  // the snapshots copy the results so far (RunWavefront sets it too)
   Film film(ctx.inputs.camera.width, ctx.inputs.camera.height, ctx.crop, c->scene.camera.filter);

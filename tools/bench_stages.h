@@ -31,12 +31,12 @@ struct RayBatch {
   ShadowQueue shadows;
 };
 
-/// A scene set up as the renderer sets it up (1 spp, one stream for the whole frame), with
-/// its captured stage inputs and ray batches.
+/// A scene set up as the renderer sets it up (1 spp), with its captured stage inputs (one
+/// stream for the whole frame) or ray batches (streams as a render runs them).
 struct StageCapture {
   SceneDesc scene;
   std::unique_ptr<RenderContext> context;
-  std::vector<StageSnapshot> stages;  ///< the camera stage, then every stage of `bounce`
+  std::vector<StageSnapshot> stages;  ///< the camera stage, then every stage of `bounce` (one stream)
   std::vector<RayBatch> batches;      ///< every trace of the frame, in order
   SampleSlots samples;                ///< the frame's finished samples (for splatting)
   uint64_t paths = 0;                 ///< camera samples of the frame
@@ -44,9 +44,13 @@ struct StageCapture {
 
 /// Loads `path`, overrides its integrator type when `integrator` is not empty (keeping
 /// maxDepth and russianRoulette), renders one frame at 1 spp with width x height (0: the
-/// scene's) and captures stage inputs at `bounce` (1: the first incoherent bounce).
+/// scene's) and captures every trace's rays. With streamSize 0 the frame runs as one stream
+/// and the stage inputs at `bounce` (1: the first incoherent bounce) are captured too; else it
+/// runs in streams of that size, as a render does, so the traces are the render's own calls
+/// (a bare replay of one wavefront-wide batch per bounce ran 4% slower on veach: its rays no
+/// longer fit the cache), and no stage inputs are kept.
 std::unique_ptr<StageCapture> CaptureStages(const std::string& path, const std::string& integrator, int width,
-                                            int height, int bounce);
+                                            int height, int bounce, size_t streamSize = 0);
 
 /// Short label of a stage ("bsdf-diffuse", "trace-closest", ...).
 std::string StageLabel(const PlanStep& step);
