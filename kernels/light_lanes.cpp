@@ -11,6 +11,7 @@
 #include "core/discrete_pdf.h"
 #include "kernels/intersect.h"
 #include "kernels/light_lanes.h"
+#include "kernels/mesh_column-inl.h"
 #include "kernels/sample_dims.h"
 #include "kernels/ray_offset-inl.h"
 #include "kernels/record_columns-inl.h"
@@ -211,6 +212,7 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
   const auto flagValues = ev.InRegister() ? ev.Load(t.lights.flags) : hn::Zero(du);
   const auto firstValues = ev.InRegister() ? ev.Load(t.lights.first) : hn::Zero(du);
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
+  const MeshColumn<hn::ScalableTag<uint32_t>> meshDelta(t.meshDelta);
   const auto lastEmitter = hn::Set(di, int32_t(emitters) - 1);
   const auto count = hn::Set(d, float(emitters));
   for (size_t j = 0; j < n; j += N) {
@@ -219,7 +221,7 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
     const auto geom = hn::LoadU(du, q.geomId.data() + i);
     const auto hit = hn::And(inRange, hn::Ne(geom, invalid));
     const auto safeGeom = hn::BitCast(di, hn::IfThenElseZero(hit, geom));
-    auto active = hn::And(hit, hn::Eq(hn::GatherIndex(du, t.meshDelta.data(), safeGeom), hn::Zero(du)));
+    auto active = hn::And(hit, hn::Eq(meshDelta.At(safeGeom), hn::Zero(du)));
     if (maxDepth >= 0)  // BouncesLeft
       active = hn::And(active, hn::Lt(hn::LoadU(du, q.depth.data() + i), hn::Set(du, uint32_t(maxDepth))));
     // min(size_t(u0 * emitters), emitters - 1), as the scalar pick.

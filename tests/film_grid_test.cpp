@@ -93,15 +93,22 @@ void ExpectGridEqualsBatch(const Case& c, const FilterDesc& f, FilmPrecision p, 
     batchRejected += batch.SplatBatch(&s.x[i], &s.y[i], &s.r[i], &s.g[i], &s.b[i], m);
     gridRejected += grid.SplatGrid(c.crop, c.first + i, &s.x[i], &s.y[i], &s.r[i], &s.g[i], &s.b[i], m);
   }
-  const std::string what = "filter " + std::to_string(int(f.type)) + " radius " + std::to_string(f.radius) + " precision " + std::to_string(int(p)) +
-                           " schedule " + std::to_string(int(schedule)) + " first " + std::to_string(c.first) +
-                           " n " + std::to_string(c.n) + " chunk " + std::to_string(chunk);
+  const std::string what = "filter " + std::to_string(int(f.type)) + " radius " + std::to_string(f.radius) +
+                           " precision " + std::to_string(int(p)) + " schedule " + std::to_string(int(schedule)) +
+                           " first " + std::to_string(c.first) + " n " + std::to_string(c.n) + " chunk " +
+                           std::to_string(chunk);
   EXPECT_TRUE(SameSums(batch, grid)) << what;
-  if (c.n >= 1000) EXPECT_GT(batchRejected, 0u) << what;  // one in 50 is invalid
+  if (c.n >= 1000) {
+    EXPECT_GT(batchRejected, 0u) << what;  // one in 50 is invalid
+  }
   EXPECT_EQ(gridRejected, batchRejected) << what;
   EXPECT_EQ(grid.RejectedSamples(), batch.RejectedSamples()) << what;
-  if (path == Path::kGathered) EXPECT_EQ(grid.GridSamples(), c.n) << what;
-  if (path == Path::kScattered) EXPECT_EQ(grid.GridSamples(), 0u) << what;
+  if (path == Path::kGathered) {
+    EXPECT_EQ(grid.GridSamples(), c.n) << what;
+  }
+  if (path == Path::kScattered) {
+    EXPECT_EQ(grid.GridSamples(), 0u) << what;
+  }
 }
 
 TEST(FilmGridTest, GatherEqualsScatterBitwise) {
