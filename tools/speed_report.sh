@@ -110,25 +110,39 @@ PY
 }
 
 knobs() {
-  echo "## Accuracy versus time knobs ($knob_spp spp, 2 threads; relMSE against WORK/NAME-ref.exr, path_mis, made at $ref_spp spp when missing)"
+  local rounds=${KNOB_ROUNDS:-3}
+  echo "## Accuracy versus time knobs ($knob_spp spp, 2 threads; median seconds of $rounds rounds, each visiting the knobs in a rotated order; relMSE against WORK/NAME-ref.exr, path_mis, made at $ref_spp spp when missing)"
   [ -d "$nori/scenes/pa5" ] || { echo "Nori scenes not found at $nori"; return; }
   local knobs=("default:" "robust:--robust" "bvh-low:--accel-quality low" "bvh-medium:--accel-quality medium"
                "film-float:--film-float" "offset-1e-4:--fixed-offset 1e-4"
                "offset-1e-2:--fixed-offset 1e-2" "stream-1024:--stream 1024" "stream-65536:--stream 65536" "packets:--packets")
+  knob_scene_table
+  # Rounds in rotated orders: whichever knob runs first (or in a slow minute) is not always the
+  # same one (a single pass in list order put the defaults first, 4-25% above the rows after).
+  local -A times rels
+  local n=${#knobs[@]} r q
+  for ((r = 0; r < rounds; ++r)); do
+    for ((q = 0; q < n; ++q)); do
+      local k=${knobs[$(((q + r * 3) % n))]}
+      local kname=${k%%:*} args=${k#*:}
+      for name in "${knob_scenes[@]}"; do
+        local line
+        # shellcheck disable=SC2086
+        line=$("$render" -q --spp "$knob_spp" --resolution "${knob_res[$name]}" "${knob_xml[$name]}" $args --output "$work/knob.exr")
+        times[$kname/$name]="${times[$kname/$name]:-}"" $(echo "$line" | sed -E 's/.*: ([0-9.]+) s render.*/\1/')"
+        [ -n "${rels[$kname/$name]:-}" ] || rels[$kname/$name]=$(relmse "$work/knob.exr" "$work/$name-ref.exr")
+      done
+    done
+  done
   printf "%-14s" "knob"
   for name in "${knob_scenes[@]}"; do printf " %10s %10s" "$name s" "relMSE"; done
   echo
-  knob_scene_table
   for k in "${knobs[@]}"; do
-    local kname=${k%%:*} args=${k#*:}
+    local kname=${k%%:*}
     printf "%-14s" "$kname"
     for name in "${knob_scenes[@]}"; do
-      local line secs rel
       # shellcheck disable=SC2086
-      line=$("$render" -q --spp "$knob_spp" --resolution "${knob_res[$name]}" "${knob_xml[$name]}" $args --output "$work/knob.exr")
-      secs=$(echo "$line" | sed -E 's/.*: ([0-9.]+) s render.*/\1/')
-      rel=$(relmse "$work/knob.exr" "$work/$name-ref.exr")
-      printf " %10s %10.5f" "$secs" "$rel"
+      printf " %10s %10.5f" "$(median ${times[$kname/$name]})" "${rels[$kname/$name]}"
     done
     echo
   done
