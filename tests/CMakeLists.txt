@@ -40,6 +40,7 @@ set_tests_properties(imgdiff_cli_test PROPERTIES LABELS image TIMEOUT 60)
 wf_add_test(NAME stattest_files_test SOURCES stattest_files_test.cpp LIBS stat_runner LABEL stat)
 wf_add_test(NAME merge_test SOURCES merge_test.cpp LIBS kernels LABEL image)
 wf_add_test(NAME ray_offset_test SOURCES ray_offset_test.cpp LIBS kernels LABEL fast)
+wf_add_test(NAME resolve_hits_test SOURCES resolve_hits_test.cpp LIBS kernels LABEL fast)
 wf_add_test(NAME svg_plot_test SOURCES svg_plot_test.cpp LIBS svg_plot LABEL fast)
 add_test(NAME convergence_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/convergence_cli_test.sh
          $<TARGET_FILE:convergence> ${PROJECT_DATA_DIR})
