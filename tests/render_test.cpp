@@ -16,12 +16,14 @@
 namespace wf {
 namespace {
 
-RenderResult RenderWith(const SceneDesc& scene, int threads, size_t wavefront, int res, int spp) {
+RenderResult RenderWith(const SceneDesc& scene, int threads, size_t wavefront, int res, int spp,
+                        size_t stream = RenderSettings().streamSize) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   RenderSettings s;
   s.width = s.height = res;
   s.spp = spp;
   s.wavefrontSize = wavefront;
+  s.streamSize = stream;
   s.seed = 17;
   return RenderScene(scene, s);
 }
@@ -40,8 +42,10 @@ SceneDesc CornellBox(const std::string& integrator) {
   return s;
 }
 
-// The image must not depend on how the work is cut: thread count, or wavefront size (which
-// changes which samples share a queue and the order of kernel chunks).
+// The image must not depend on how the work is cut: thread count, wavefront size (which
+// changes which samples share a queue and the order of kernel chunks) or stream size (streams
+// write their results side by side into the wavefront's slots; sizes that are not a multiple
+// of the lane count end in a partial vector next to another stream's first).
 TEST(Render, BitwiseIdenticalForAnyThreadCountAndWavefrontSize) {
   for (const char* integrator : {"normals", "ao", "simple", "path_mis"}) {
     SCOPED_TRACE(integrator);
@@ -51,6 +55,8 @@ TEST(Render, BitwiseIdenticalForAnyThreadCountAndWavefrontSize) {
     EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 1 << 18, 48, 6).image));
     EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 1000, 48, 6).image));
     EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 1, 4096 + 7, 48, 6).image));
+    EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 1 << 18, 48, 6, 1000).image));
+    EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 4096 + 7, 48, 6, 37).image));
   }
 }
 
