@@ -168,8 +168,8 @@ HWY_INLINE void GatherPixels(D d, const SourceRing<float>& ring, float* const* s
 
 // Output rows Y .. Y + kRows - 1 (every one with sources lo[r] .. hi[r]), all their pixels.
 template <int kRows, class D, typename T>
-HWY_INLINE void GatherRows(D d, const SourceRing<float>& ring, float* const* slots, const GridGeometry& geo, T* sums, int Y,
-                           const int* lo, const int* hi) {
+HWY_INLINE void GatherRows(D d, const SourceRing<float>& ring, float* const* slots, const GridGeometry& geo, T* sums,
+                           int Y, const int* lo, const int* hi) {
   const size_t N = hn::Lanes(d);
   const int W = geo.width;
   HWY_ALIGN T tail[2][4 * HWY_MAX_BYTES / sizeof(T)];

@@ -9,7 +9,7 @@
 #include "hwy/highway.h"
 #include "kernels/bsdf_queue_lanes.h"
 #include "kernels/entry_access-inl.h"
-#include "kernels/mesh_column-inl.h"
+#include "kernels/index_column-inl.h"
 #include "kernels/ray_offset-inl.h"
 #include "kernels/sample_dims.h"
 
@@ -52,8 +52,8 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, 
   const auto iota = hn::Iota(di, 0);
   // Entries a two-vector window may read: every column of the queues has this many.
   const size_t capacity = shadows ? std::min(q.orgX.Capacity(), shadows->orgX.Capacity()) : q.orgX.Capacity();
-  const MeshColumn<hn::ScalableTag<uint32_t>> meshBsdf(t.meshBsdf);
-  using Params = MeshColumn<hn::ScalableTag<float>>;
+  const IndexColumn<hn::ScalableTag<uint32_t>> meshBsdf(t.meshBsdf);
+  using Params = IndexColumn<hn::ScalableTag<float>>;
   const Params colR(t.bsdfColour[0]), colG(t.bsdfColour[1]), colB(t.bsdfColour[2]), alpha(t.bsdfAlpha),
       intIOR(t.bsdfIntIOR), extIOR(t.bsdfExtIOR);
   for (size_t j = 0; j < padded; j += N) {
@@ -74,7 +74,7 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, 
     hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depth, depth)), du, keys->group + j);
     // The parameters of the hit mesh's BSDF.
     // Lanes all on one mesh (the usual vector) broadcast its BSDF's parameters.
-    // Other vectors read the mesh's BSDF and its parameters by lane (kernels/mesh_column-inl.h).
+    // Other vectors read the mesh's BSDF and its parameters by lane (kernels/index_column-inl.h).
     const auto geom = hn::BitCast(di, Fetch(du, a, q.geomId.data()));
     const bool oneMesh = hn::AllTrue(di, hn::Eq(geom, hn::Set(di, hn::GetLane(geom))));
     const int32_t bsdf0 = t.meshBsdf[uint32_t(hn::GetLane(geom))];

@@ -6,7 +6,7 @@
 #include "hwy/highway.h"
 #include "kernels/classify_hits.h"
 #include "kernels/intersect.h"
-#include "kernels/mesh_column-inl.h"
+#include "kernels/index_column-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -15,7 +15,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 // One pass over the queue in entry order, a vector of entries at a time: each present type's
 // entries are compress-stored to its list (on the calling thread: the scheduler runs one
-// stream per thread). The type comes from the tables' per-mesh type (mesh_column-inl.h). A
+// stream per thread). The type comes from the tables' per-mesh type (index_column-inl.h). A
 // scalar loop appending one entry at a time waited on its own list counter through memory.
 void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* present, const PathMode& mode,
                       BsdfQueues* out) {
@@ -27,7 +27,7 @@ void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* prese
   for (int k = 0; k < kBsdfTypeCount; ++k)
     if (present[k]) types[count++] = k;
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
-  const MeshColumn<hn::ScalableTag<uint32_t>> meshType(t.meshBsdfType);
+  const IndexColumn<hn::ScalableTag<uint32_t>> meshType(t.meshBsdfType);
   const auto maxDepth = hn::Set(du, uint32_t(mode.maxDepth < 0 ? 0 : mode.maxDepth));
   for (size_t i = 0; i < q.size; i += N) {
     const auto g = hn::LoadU(du, q.geomId.data() + i);

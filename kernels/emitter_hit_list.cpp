@@ -6,7 +6,7 @@
 #include "hwy/highway.h"
 #include "kernels/emitter_hit_list.h"
 #include "kernels/intersect.h"
-#include "kernels/mesh_column-inl.h"
+#include "kernels/index_column-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -18,7 +18,7 @@ size_t ListEmitterHitsImpl(const SceneTables& t, const RayQueue& q, size_t begin
   const hn::RebindToSigned<decltype(du)> di;
   const size_t N = hn::Lanes(du);
   const auto invalid = hn::Set(du, RayTracer::kInvalidId), none = hn::Set(du, SceneTables::kNoEmitter);
-  const MeshColumn<hn::ScalableTag<uint32_t>> meshEmitter(t.meshEmitter);
+  const IndexColumn<hn::ScalableTag<uint32_t>> meshEmitter(t.meshEmitter);
   size_t count = 0;
   for (size_t i = begin; i < end; i += N) {
     const auto g = hn::LoadU(du, q.geomId.data() + i);

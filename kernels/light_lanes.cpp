@@ -11,7 +11,7 @@
 #include "core/discrete_pdf.h"
 #include "kernels/intersect.h"
 #include "kernels/light_lanes.h"
-#include "kernels/mesh_column-inl.h"
+#include "kernels/index_column-inl.h"
 #include "kernels/sample_dims.h"
 #include "kernels/ray_offset-inl.h"
 #include "kernels/record_columns-inl.h"
@@ -212,7 +212,7 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
   const auto flagValues = ev.InRegister() ? ev.Load(t.lights.flags) : hn::Zero(du);
   const auto firstValues = ev.InRegister() ? ev.Load(t.lights.first) : hn::Zero(du);
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
-  const MeshColumn<hn::ScalableTag<uint32_t>> meshDelta(t.meshDelta);
+  const IndexColumn<hn::ScalableTag<uint32_t>> meshDelta(t.meshDelta);
   const auto lastEmitter = hn::Set(di, int32_t(emitters) - 1);
   const auto count = hn::Set(d, float(emitters));
   for (size_t j = 0; j < n; j += N) {

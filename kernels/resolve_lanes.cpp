@@ -4,7 +4,7 @@
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
 #include "hwy/highway.h"
-#include "kernels/mesh_column-inl.h"
+#include "kernels/index_column-inl.h"
 #include "kernels/record_columns-inl.h"
 #include "kernels/resolve_lanes.h"
 
@@ -16,8 +16,8 @@ namespace hn = hwy::HWY_NAMESPACE;
 // Each lane's triangle: vertices p[0..8] and, where *withNormals (set here), vertex normals
 // n[0..8]; lanes outside `live` read record 0 (their results are not stored).
 template <class D, class V = hn::Vec<D>>
-HWY_INLINE void FetchTriangles(D d, const TriangleRecords& t, const MeshColumn<hn::RebindToUnsigned<D>>& first,
-                               const MeshColumn<hn::RebindToUnsigned<D>>& stride, const RayQueue& q, size_t i,
+HWY_INLINE void FetchTriangles(D d, const TriangleRecords& t, const IndexColumn<hn::RebindToUnsigned<D>>& first,
+                               const IndexColumn<hn::RebindToUnsigned<D>>& stride, const RayQueue& q, size_t i,
                                hn::Mask<D> live, V* p, V* n, hn::Mask<D>* withNormals) {
   const hn::RebindToUnsigned<D> du;
   const auto liveU = hn::RebindMask(du, live);
@@ -68,8 +68,8 @@ void ResolveLanesImpl(const TriangleRecords& triangles, size_t begin, size_t end
   constexpr float kU = 0x1p-24f;
   constexpr float kGamma7 = 7 * kU / (1 - 7 * kU);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), g7 = hn::Set(d, kGamma7), inf = hn::Set(d, HUGE_VALF);
-  // Each mesh's first record and stride (kernels/mesh_column-inl.h).
-  const MeshColumn<hn::RebindToUnsigned<hn::ScalableTag<float>>> first(triangles.first), stride(triangles.stride);
+  // Each mesh's first record and stride (kernels/index_column-inl.h).
+  const IndexColumn<hn::RebindToUnsigned<hn::ScalableTag<float>>> first(triangles.first), stride(triangles.stride);
   for (size_t i = begin; i < end; i += N) {
     // Misses (plans without compact-hits have them) keep their columns untouched.
     const auto hit = hn::And(hn::FirstN(d, end - i),

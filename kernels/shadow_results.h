@@ -1,8 +1,9 @@
 #pragma once
 // The SIMD pass after occlusion tracing: each unoccluded shadow ray adds its carried
 // contribution to its sample's radiance. A shadow queue's slots strictly increase (at most one
-// shadow ray per path, in the ray queue's order, which compaction keeps), so they reach the slot columns as BSDF entries reach the
-// queue (kernels/entry_access-inl.h): runs, windows, or gathers and scalar stores.
+// shadow ray per path, in the ray queue's order, which compaction keeps), so they reach the
+// slot columns as BSDF entries reach the queue (kernels/entry_access-inl.h): runs, windows, or
+// gathers and scalar stores.
 
 #include <cstddef>
 #include <cstdint>

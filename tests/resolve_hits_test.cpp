@@ -91,7 +91,8 @@ void Check(int meshes, size_t n, uint32_t seed) {
         ASSERT_EQ((*c)[i], -7.0f);
       continue;
     }
-    const Expected e = Resolve(scene.meshes[q.geomId[i]], q.primId[i], q.u[i], q.v[i], {q.dirX[i], q.dirY[i], q.dirZ[i]});
+    const Vec3 dir{q.dirX[i], q.dirY[i], q.dirZ[i]};
+    const Expected e = Resolve(scene.meshes[q.geomId[i]], q.primId[i], q.u[i], q.v[i], dir);
     ASSERT_TRUE(Same(q.orgX[i], e.p.x) && Same(q.orgY[i], e.p.y) && Same(q.orgZ[i], e.p.z));
     ASSERT_TRUE(Same(q.ngX[i], e.ng.x) && Same(q.ngY[i], e.ng.y) && Same(q.ngZ[i], e.ng.z));
     ASSERT_TRUE(Same(q.nsX[i], e.ns.x) && Same(q.nsY[i], e.ns.y) && Same(q.nsZ[i], e.ns.z));

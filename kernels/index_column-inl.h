@@ -2,11 +2,11 @@
 // SceneTables (per mesh, or per BSDF) read on lanes by each lane's index (its geomID, or its
 // BSDF). For tables of at most one vector (cbox has 8 meshes, veach 10) the column is loaded
 // into a register once and permuted by the lanes' indices; larger tables are gathered.
-#if defined(WF_KERNELS_MESH_COLUMN_INL_H_) == defined(HWY_TARGET_TOGGLE)
-#ifdef WF_KERNELS_MESH_COLUMN_INL_H_
-#undef WF_KERNELS_MESH_COLUMN_INL_H_
+#if defined(WF_KERNELS_INDEX_COLUMN_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef WF_KERNELS_INDEX_COLUMN_INL_H_
+#undef WF_KERNELS_INDEX_COLUMN_INL_H_
 #else
-#define WF_KERNELS_MESH_COLUMN_INL_H_
+#define WF_KERNELS_INDEX_COLUMN_INL_H_
 #endif
 
 #include <algorithm>
@@ -22,11 +22,11 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 /// D: the lanes' tag (uint32_t or float).
 template <class D>
-class MeshColumn {
+class IndexColumn {
  public:
   using T = hn::TFromD<D>;
   /// column: one value per index (the column must outlive this).
-  explicit MeshColumn(const std::vector<T>& column)
+  explicit IndexColumn(const std::vector<T>& column)
       : data_(column.data()), inRegister_(column.size() <= hn::Lanes(D())), values_(hn::Zero(D())) {
     if (!inRegister_) return;
     HWY_ALIGN T v[hn::MaxLanes(D())] = {};
@@ -50,4 +50,4 @@ class MeshColumn {
 }  // namespace wf
 HWY_AFTER_NAMESPACE();
 
-#endif  // WF_KERNELS_MESH_COLUMN_INL_H_
+#endif  // WF_KERNELS_INDEX_COLUMN_INL_H_
