@@ -37,56 +37,16 @@ HWY_INLINE V ReusedSample(D d, V u, V lo, V w) {
   return hn::IfThenElseZero(hn::Gt(w, hn::Zero(d)), hn::Min(hn::Div(hn::Sub(u, lo), w), hn::Set(d, 0x1.fffffep-1f)));
 }
 
-// Per-emitter values, table[em] per lane: one emitter's values broadcast (every lane has em 0);
-// for scenes of at most one vector of emitters (veach has 5) each table is loaded into a
-// register once per call, then permuted by the lanes' emitters; elsewhere (more emitters,
-// narrower vectors) gathered.
-template <class D>
-class EmitterValues {
- public:
-  using DI = hn::RebindToSigned<D>;
-  explicit EmitterValues(size_t emitters)
-      : inRegister_(hn::Lanes(D()) == 16 && emitters <= 16), emitters_(emitters) {}
-  bool InRegister() const { return inRegister_; }
-  // The table's values as a register (only when InRegister()).
-  template <typename T>
-  hn::Vec<hn::Rebind<T, D>> Load(const std::vector<T>& table) const {
-    const hn::Rebind<T, D> dt;
-    HWY_ALIGN T padded[hn::MaxLanes(D())] = {};
-    for (size_t k = 0; k < emitters_ && k < hn::Lanes(dt); ++k) padded[k] = table[k];
-    return hn::Load(dt, padded);
-  }
-  // table[em] per lane, from the register `values` or gathered.
-  template <typename T>
-  hn::Vec<hn::Rebind<T, D>> At(const hn::Vec<hn::Rebind<T, D>>& values, const std::vector<T>& table,
-                                hn::Vec<DI> em) const {
-    const hn::Rebind<T, D> dt;
-    if (emitters_ == 1) return hn::Set(dt, table[0]);
-    if (inRegister_) return hn::TableLookupLanes(values, hn::IndicesFromVec(dt, em));
-    return hn::GatherIndex(dt, table.data(), em);
-  }
-
- private:
-  bool inRegister_;
-  size_t emitters_;
-};
-
-// The light table's per-emitter columns the triangle choice reads, in registers or not.
+// The light table's per-emitter columns the triangle choice reads, by each lane's emitter
+// (kernels/index_column-inl.h: from registers for at most one vector of emitters; veach has 5).
 template <class D>
 struct ChoiceTables {
   using DU = hn::RebindToUnsigned<D>;
-  ChoiceTables(const LightTable& lt, const EmitterValues<D>& ev) : values(ev) {
-    if (!ev.InRegister()) return;
-    triangles = ev.Load(lt.triangles);
-    cdfFirst = ev.Load(lt.cdfFirst);
-    guideFirst = ev.Load(lt.guideFirst);
-    guideLastCell = ev.Load(lt.guideLastCell);
-    guideScale = ev.Load(lt.guideScale);
-  }
-  const EmitterValues<D>& values;
-  hn::Vec<DU> triangles = hn::Zero(DU()), cdfFirst = hn::Zero(DU()), guideFirst = hn::Zero(DU()),
-              guideLastCell = hn::Zero(DU());
-  hn::Vec<D> guideScale = hn::Zero(D());
+  explicit ChoiceTables(const LightTable& lt)
+      : triangles(lt.triangles), cdfFirst(lt.cdfFirst), guideFirst(lt.guideFirst),
+        guideLastCell(lt.guideLastCell), guideScale(lt.guideScale) {}
+  IndexColumn<DU> triangles, cdfFirst, guideFirst, guideLastCell;
+  IndexColumn<D> guideScale;
 };
 
 // DiscretePdf::SampleReuse on lanes, for the lanes in `area` (emitter em, sample u): the
@@ -118,9 +78,8 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const SceneTable
     hn::Store(hn::IfThenElse(area, ReusedSample(d, u, lo, w), u), d, u1out);
     return i;
   }
-  const EmitterValues<D>& ev = ct.values;
-  const auto n = hn::IfThenElseZero(areaU, ev.At(ct.triangles, lt.triangles, em));
-  const auto cdf0 = hn::BitCast(di, ev.At(ct.cdfFirst, lt.cdfFirst, em));
+  const auto n = hn::IfThenElseZero(areaU, ct.triangles.At(em));
+  const auto cdf0 = hn::BitCast(di, ct.cdfFirst.At(em));
   auto cdfAt = [&](hn::Vec<decltype(du)> k) { return hn::GatherIndex(d, lt.cdf.data(), hn::Add(cdf0, hn::BitCast(di, k))); };
   const auto one = hn::Set(du, 1u);
   auto i = hn::Zero(du);
@@ -136,9 +95,9 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const SceneTable
   }
   const auto guided = hn::AndNot(counted, areaU);
   if (!hn::AllFalse(du, guided)) {
-    const auto g0 = hn::BitCast(di, ev.At(ct.guideFirst, lt.guideFirst, em));
-    const auto x = hn::Mul(u, ev.At(ct.guideScale, lt.guideScale, em));
-    const auto last = ev.At(ct.guideLastCell, lt.guideLastCell, em);
+    const auto g0 = hn::BitCast(di, ct.guideFirst.At(em));
+    const auto x = hn::Mul(u, ct.guideScale.At(em));
+    const auto last = ct.guideLastCell.At(em);
     // A table without a guide (not normalised) is left to the scalar function.
     const auto noGuide = hn::And(guided, hn::Eq(last, hn::Set(du, LightTable::kNoGuide)));
     // CellOf: floor(x) clamped to the last cell, 0 for negative and NaN x.
@@ -207,10 +166,8 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
     }
     return;
   }
-  const EmitterValues<hn::ScalableTag<float>> ev(emitters);
-  const ChoiceTables<hn::ScalableTag<float>> ct(t.lights, ev);
-  const auto flagValues = ev.InRegister() ? ev.Load(t.lights.flags) : hn::Zero(du);
-  const auto firstValues = ev.InRegister() ? ev.Load(t.lights.first) : hn::Zero(du);
+  const ChoiceTables<hn::ScalableTag<float>> ct(t.lights);
+  const IndexColumn<hn::ScalableTag<uint32_t>> flags(t.lights.flags), first(t.lights.first);
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
   const IndexColumn<hn::ScalableTag<uint32_t>> meshDelta(t.meshDelta);
   const auto lastEmitter = hn::Set(di, int32_t(emitters) - 1);
@@ -227,10 +184,10 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
     // min(size_t(u0 * emitters), emitters - 1), as the scalar pick.
     const auto pick = hn::Min(hn::ConvertTo(di, hn::Mul(hn::Load(d, u0 + j), count)), lastEmitter);
     const auto em = hn::BitCast(du, hn::IfThenElseZero(hn::RebindMask(di, active), pick));
-    const auto emFlags = ev.At(flagValues, t.lights.flags, hn::BitCast(di, em));
+    const auto emFlags = flags.At(hn::BitCast(di, em));
     hn::Store(em, du, b->emitter + j);
     hn::Store(hn::IfThenElseZero(active, hn::Or(emFlags, hn::Set(du, kLightActive))), du, b->flags + j);
-    auto record = ev.At(firstValues, t.lights.first, hn::BitCast(di, em));
+    auto record = first.At(hn::BitCast(di, em));
     const auto area = hn::AndNot(hn::TestBit(emFlags, hn::Set(du, kLightPoint)), active);
     if (!hn::AllFalse(du, area)) {
       const auto u = hn::Load(d, b->u1 + j);
@@ -249,10 +206,9 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& light
   using V = hn::Vec<decltype(d)>;
   const size_t N = hn::Lanes(d);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), pick = hn::Set(d, emitterPickPdf);
-  const EmitterValues<hn::ScalableTag<float>> ev(lights.area.size());
-  const V areaValues = ev.InRegister() ? ev.Load(lights.area) : zero;
-  V leValues[3];
-  for (int c = 0; c < 3; ++c) leValues[c] = ev.InRegister() ? ev.Load(lights.le[c]) : zero;
+  // Per-emitter values by each lane's emitter (kernels/index_column-inl.h).
+  using Column = IndexColumn<hn::ScalableTag<float>>;
+  const Column area(lights.area), leR(lights.le[0]), leG(lights.le[1]), leB(lights.le[2]);
   for (size_t j = 0; j < n; j += N) {
     const size_t i = base + j;  // queue entry of lane 0 (capacity is a lane multiple)
     const auto flags = hn::Load(du, b.flags + j);
@@ -324,16 +280,15 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& light
     const V cosLight = hn::IfThenElseZero(distOk, hn::Div(hn::Neg(Dot3<decltype(d)>(nx, ny, nz, vx, vy, vz)), dist));
     const auto facing = hn::Gt(cosLight, zero);
     const V pdfArea = hn::IfThenElseZero(
-        facing, hn::Div(hn::Mul(hn::Mul(pick, dist), dist), hn::Mul(ev.At(areaValues, lights.area, emitter), cosLight)));
+        facing, hn::Div(hn::Mul(hn::Mul(pick, dist), dist), hn::Mul(area.At(emitter), cosLight)));
     const auto pdfOk = hn::And(hn::Gt(pdfArea, zero), hn::Lt(hn::Abs(pdfArea), hn::Set(d, HUGE_VALF)));
     const V scaleArea = hn::IfThenElseZero(pdfOk, hn::Div(one, pdfArea));
     // Point lights: intensity / (dist^2 pick pdf); the buffer holds the intensity.
     const V scalePoint = hn::Div(one, hn::Mul(hn::Mul(dist, dist), pick));
     const V scale = hn::IfThenElse(isPoint, scalePoint, scaleArea);
     const V pdf = hn::IfThenElseZero(hn::Not(isPoint), pdfArea);
-    const V cr = hn::Mul(ev.At(leValues[0], lights.le[0], emitter), scale),
-            cg = hn::Mul(ev.At(leValues[1], lights.le[1], emitter), scale),
-            cb = hn::Mul(ev.At(leValues[2], lights.le[2], emitter), scale);
+    const V cr = hn::Mul(leR.At(emitter), scale), cg = hn::Mul(leG.At(emitter), scale),
+            cb = hn::Mul(leB.At(emitter), scale);
     const V inf = hn::Set(d, HUGE_VALF);
     const auto finite = hn::And(hn::And(hn::Lt(hn::Abs(cr), inf), hn::Lt(hn::Abs(cg), inf)), hn::Lt(hn::Abs(cb), inf));
     const auto black = hn::And(hn::And(hn::Eq(cr, zero), hn::Eq(cg, zero)), hn::Eq(cb, zero));

@@ -116,7 +116,7 @@ TEST(LightChoice, LanesEqualTheScalarChoice) {
 }
 
 // More emitters than a vector holds: the per-emitter values are gathered, not permuted from a
-// register (at most 16: every case above).
+// register (at most a vector of them: every case above).
 TEST(LightChoice, LanesEqualTheScalarChoiceForManyLights) {
   std::vector<int> sizes;
   for (int k = 0; k < 20; ++k) sizes.push_back(1 + (k * 37) % 60);
