@@ -1,7 +1,7 @@
 #include "kernels/emitter_hits.h"
 
 #include "core/parallel.h"
-#include "kernels/emitter_hit_list.h"
+#include "kernels/intersect.h"
 #include "kernels/queue_access.h"
 #include "kernels/sample_lights.h"
 
@@ -10,9 +10,16 @@ namespace wf {
 void AddEmitterHits(const SceneTables& t, const RayQueue& q, EmissionWeight weight, SampleSlots* slots) {
   if (t.meshes.empty()) return;  // nothing to hit
   ParallelChunks(q.size, kChunkSize, [&](size_t b, size_t e) {
-    // The hits on emitters first (listed on lanes), then their emission.
+    // The hits on emitters first, listed without a branch per hit (after a bounce, which hits
+    // land on a light is a coin toss to the predictor), then their emission.
     uint32_t onEmitter[kChunkSize];
-    const size_t count = ListEmitterHits(t, q, b, e, onEmitter);
+    size_t count = 0;
+    for (size_t i = b; i < e; ++i) {
+      const uint32_t g = q.geomId[i];
+      const bool hit = g != RayTracer::kInvalidId;
+      onEmitter[count] = uint32_t(i);
+      count += hit & (t.meshes[hit ? g : 0].emitter >= 0);
+    }
     for (size_t h = 0; h < count; ++h) {
       const size_t i = onEmitter[h];
       const EmitterView& em = t.emitters[size_t(t.meshes[q.geomId[i]].emitter)];

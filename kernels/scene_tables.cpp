@@ -118,7 +118,6 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
   for (const MeshView& v : t.meshes) {
     t.meshBsdfType.push_back(uint32_t(t.bsdfs[size_t(v.bsdf)].type));
     t.meshBsdf.push_back(uint32_t(v.bsdf));
-    t.meshEmitter.push_back(v.emitter >= 0 ? uint32_t(v.emitter) : SceneTables::kNoEmitter);
     t.meshDelta.push_back(IsDeltaBsdf(t.bsdfs[size_t(v.bsdf)].type) ? 1u : 0u);
   }
   for (const BsdfDesc& b : t.bsdfs) {
