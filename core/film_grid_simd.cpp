@@ -6,7 +6,6 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
-#include <type_traits>
 #include <vector>
 
 #include "core/aligned_allocator.h"
@@ -19,18 +18,18 @@ namespace wf {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// K + 1 source rows of weights and radiance (two output rows' sources), a ring: row sy sits in
-// slot sy mod (K + 1). Each slot holds 3 + 2K arrays (r, g, b, the K column weights, the K row
+// K + 1 source rows of weights and radiance (two output rows' sources), a ring of floats
+// (what the weights and radiance are; double sums widen them exactly, and half the bytes
+// stream through the cache): row sy sits in slot sy mod (K + 1). Each slot holds 3 + 2K arrays (r, g, b, the K column weights, the K row
 // weights) of `stride` values; crop column c is at index pad + c, and the pads hold zeros (no
 // sample there).
-template <typename T>
 class SourceRing {
  public:
   SourceRing(const GridGeometry& geo, size_t lanes)
       : k_(geo.dmax - geo.dmin + 1),
         pad_(size_t(std::max(geo.dmax, -geo.dmin))),
         stride_((size_t(geo.width) + 2 * pad_ + 2 * lanes + lanes - 1) / lanes * lanes) {
-    thread_local std::vector<T, AlignedAllocator<T>> storage;
+    thread_local std::vector<float, AlignedAllocator<float>> storage;
     storage.resize(size_t(k_ + 1) * (3 + 2 * size_t(k_)) * stride_);
     data_ = storage.data();
   }
@@ -38,24 +37,23 @@ class SourceRing {
   size_t Pad() const { return pad_; }
   size_t Stride() const { return stride_; }
   // The slot holding row sy, at crop column 0 of its first array (a division: once per row).
-  T* Slot(int sy) { return data_ + size_t(sy % (k_ + 1)) * (3 + 2 * size_t(k_)) * stride_ + pad_; }
+  float* Slot(int sy) { return data_ + size_t(sy % (k_ + 1)) * (3 + 2 * size_t(k_)) * stride_ + pad_; }
   // Array a of a slot.
-  T* Array(T* slot, int a) const { return slot + size_t(a) * stride_; }
-  const T* Array(const T* slot, int a) const { return slot + size_t(a) * stride_; }
+  float* Array(float* slot, int a) const { return slot + size_t(a) * stride_; }
+  const float* Array(const float* slot, int a) const { return slot + size_t(a) * stride_; }
   static constexpr int kR = 0, kG = 1, kB = 2, kColumns = 3;
   int RowWeights() const { return kColumns + k_; }
 
  private:
   int k_;
   size_t pad_, stride_;
-  T* data_;
+  float* data_;
 };
 
 // Row sy of the run into its ring slot: for each sample the gaussian weights of the K columns
 // and K rows of its window, zero outside its footprint; radiance and weights zero for pixels
 // without a (valid) sample.
-void FillRow(SourceRing<float>& ring, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int sy) {
-  using T = float;
+void FillRow(SourceRing& ring, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int sy) {
   const hn::ScalableTag<float> df;
   const hn::RebindToSigned<decltype(df)> di;
   const size_t N = hn::Lanes(df);
@@ -64,16 +62,16 @@ void FillRow(SourceRing<float>& ring, const GridRun& run, const GridGeometry& ge
   const int64_t cLo = std::max<int64_t>(0, int64_t(run.begin) - rowFirst);
   const int64_t cHi = std::min<int64_t>(W, int64_t(run.end) - rowFirst);
   const size_t pad = ring.Pad(), stride = ring.Stride();
-  T* slot = ring.Slot(sy);
-  T* const red = ring.Array(slot, SourceRing<T>::kR);
-  T* const green = ring.Array(slot, SourceRing<T>::kG);
-  T* const blue = ring.Array(slot, SourceRing<T>::kB);
-  T* const columns = ring.Array(slot, SourceRing<T>::kColumns);
-  T* const rows = ring.Array(slot, ring.RowWeights());
+  float* slot = ring.Slot(sy);
+  float* const red = ring.Array(slot, SourceRing::kR);
+  float* const green = ring.Array(slot, SourceRing::kG);
+  float* const blue = ring.Array(slot, SourceRing::kB);
+  float* const columns = ring.Array(slot, SourceRing::kColumns);
+  float* const rows = ring.Array(slot, ring.RowWeights());
   for (int a = 0; a < ring.RowWeights() + K; ++a) {
-    T* base = ring.Array(slot, a) - pad;
-    std::fill(base, base + pad + size_t(cLo), T(0));
-    std::fill(base + pad + size_t(cHi), base + stride, T(0));
+    float* base = ring.Array(slot, a) - pad;
+    std::fill(base, base + pad + size_t(cLo), 0.0f);
+    std::fill(base + pad + size_t(cHi), base + stride, 0.0f);
   }
   const auto iota = hn::Iota(di, 0);
   const auto half = hn::Set(df, 0.5f);
@@ -114,7 +112,7 @@ void FillRow(SourceRing<float>& ring, const GridRun& run, const GridGeometry& ge
 // slots[sy - lo[0]] holds source row sy. Two rows at once share the loads of their common
 // sources' radiance and column weights, and give the adder independent chains.
 template <int kRows, int kV, class D, typename T>
-HWY_INLINE void GatherPixels(D d, const SourceRing<float>& ring, float* const* slots, const GridGeometry& geo, int Y,
+HWY_INLINE void GatherPixels(D d, const SourceRing& ring, float* const* slots, const GridGeometry& geo, int Y,
                              const int* lo, const int* hi, size_t X0, T* const* cells) {
   using V = hn::Vec<D>;
   // The ring's floats as T lanes (float to double is exact: the products are the same).
@@ -133,12 +131,12 @@ HWY_INLINE void GatherPixels(D d, const SourceRing<float>& ring, float* const* s
       float* const slot = slots[sy - lo[0]];
       const float* wy[2];
       for (int r = 0; r < kRows; ++r) wy[r] = ring.Array(slot, ring.RowWeights() + (Y + r - sy - geo.dmin)) + X0;
-      const float* red = ring.Array(slot, SourceRing<float>::kR) + X0;
-      const float* green = ring.Array(slot, SourceRing<float>::kG) + X0;
-      const float* blue = ring.Array(slot, SourceRing<float>::kB) + X0;
+      const float* red = ring.Array(slot, SourceRing::kR) + X0;
+      const float* green = ring.Array(slot, SourceRing::kG) + X0;
+      const float* blue = ring.Array(slot, SourceRing::kB) + X0;
       // Source column X + j takes its column weight for offset -j: array kColumns - j - dmin,
       // which steps back one array (stride values) per step of j.
-      const float* wx = ring.Array(slot, SourceRing<float>::kColumns + geo.dmax - geo.dmin) + X0;
+      const float* wx = ring.Array(slot, SourceRing::kColumns + geo.dmax - geo.dmin) + X0;
       for (int j = -geo.dmax; j <= -geo.dmin; ++j, wx -= stride) {
         for (int v = 0; v < kV; ++v) {
           const size_t o = size_t(v) * N + size_t(ptrdiff_t(j));
@@ -168,7 +166,7 @@ HWY_INLINE void GatherPixels(D d, const SourceRing<float>& ring, float* const* s
 
 // Output rows Y .. Y + kRows - 1 (every one with sources lo[r] .. hi[r]), all their pixels.
 template <int kRows, class D, typename T>
-HWY_INLINE void GatherRows(D d, const SourceRing<float>& ring, float* const* slots, const GridGeometry& geo, T* sums,
+HWY_INLINE void GatherRows(D d, const SourceRing& ring, float* const* slots, const GridGeometry& geo, T* sums,
                            int Y, const int* lo, const int* hi) {
   const size_t N = hn::Lanes(d);
   const int W = geo.width;
@@ -206,10 +204,7 @@ template <typename T>
 void GridFilterRowsT(T* sums, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int rowBegin,
                      int rowEnd) {
   const hn::ScalableTag<T> d;
-  const size_t N = hn::Lanes(d);
-  // The ring holds floats (weights and radiance are floats; T lanes convert them exactly):
-  // half the bytes of doubles to write and to stream through the cache.
-  SourceRing<float> ring(geo, std::max(N, hn::Lanes(hn::ScalableTag<float>())));  // FillRow's lanes
+  SourceRing ring(geo, hn::Lanes(hn::ScalableTag<float>()));  // FillRow writes float vectors
   const int W = geo.width;
   const int rowA = int(run.begin / size_t(W)), rowB = int((run.end - 1) / size_t(W));
   int next = std::max({rowBegin - geo.dmax, rowA, 0});  // the next source row to fill
