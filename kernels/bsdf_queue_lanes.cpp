@@ -77,20 +77,18 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, 
     // Other vectors read the mesh's BSDF and its parameters by lane (kernels/index_column-inl.h).
     const auto geom = hn::BitCast(di, Fetch(du, a, q.geomId.data()));
     const bool oneMesh = hn::AllTrue(di, hn::Eq(geom, hn::Set(di, hn::GetLane(geom))));
-    const int32_t bsdf0 = t.meshBsdf[uint32_t(hn::GetLane(geom))];
+    const int32_t bsdf0 = int32_t(meshBsdf[uint32_t(hn::GetLane(geom))]);
     const auto bsdf = oneMesh ? hn::Set(di, bsdf0) : hn::BitCast(di, meshBsdf.At(geom));
-    auto param = [&](const auto& column, const std::vector<float>& values) {
-      return oneMesh ? hn::Set(d, values[size_t(bsdf0)]) : column.At(bsdf);
-    };
+    auto param = [&](const Params& column) { return oneMesh ? hn::Set(d, column[size_t(bsdf0)]) : column.At(bsdf); };
     if (colour) {
-      hn::Store(param(colR, t.bsdfColour[0]), d, b->colR + j);
-      hn::Store(param(colG, t.bsdfColour[1]), d, b->colG + j);
-      hn::Store(param(colB, t.bsdfColour[2]), d, b->colB + j);
+      hn::Store(param(colR), d, b->colR + j);
+      hn::Store(param(colG), d, b->colG + j);
+      hn::Store(param(colB), d, b->colB + j);
     }
-    if (rough) hn::Store(param(alpha, t.bsdfAlpha), d, b->alpha + j);
+    if (rough) hn::Store(param(alpha), d, b->alpha + j);
     if (ior) {
-      hn::Store(param(intIOR, t.bsdfIntIOR), d, b->intIOR + j);
-      hn::Store(param(extIOR, t.bsdfExtIOR), d, b->extIOR + j);
+      hn::Store(param(intIOR), d, b->intIOR + j);
+      hn::Store(param(extIOR), d, b->extIOR + j);
     }
     const V nx = Fetch(d, a, q.nsX.data()), ny = Fetch(d, a, q.nsY.data()),
             nz = Fetch(d, a, q.nsZ.data());

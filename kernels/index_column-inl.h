@@ -33,6 +33,8 @@ class IndexColumn {
     std::copy(column.begin(), column.end(), v);
     values_ = hn::Load(D(), v);
   }
+  /// The value at index k (valid), for a broadcast.
+  T operator[](size_t k) const { return data_[k]; }
   /// The values at indices g (valid ones).
   hn::Vec<D> At(hn::Vec<hn::RebindToSigned<D>> g) const {
     const D d;

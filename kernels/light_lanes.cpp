@@ -227,10 +227,8 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& light
     if constexpr (hn::MaxLanes(d) == 16) {
       const bool anyNormals = anyArea && !hn::AllFalse(d, hasNormals);
       if (anyArea) {  // 9 or 18 floats per lane: the first 16 loaded whole and transposed
-        HWY_ALIGN uint32_t offset[16];
-        hn::Store(hn::BitCast(du, record), du, offset);
         V column[16];
-        RecordColumns16(lights.records.data(), offset, column);
+        RecordColumns16(lights.records.data(), hn::BitCast(du, record), column);
         for (int k = 0; k < 9; ++k) p[k] = column[k];
         for (int k = 0; k < 7; ++k) nn[k] = column[9 + k];
         if (anyNormals) {

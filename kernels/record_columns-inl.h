@@ -19,9 +19,11 @@ namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 #if HWY_TARGET <= HWY_AVX3
-// Lane l's record starts at records + offset[l]; 16 floats are read from there (the caller's
+// Lane l's record starts at records + offsets[l]; 16 floats are read from there (the caller's
 // table has them).
-HWY_INLINE void RecordColumns16(const float* records, const uint32_t* offset, hn::Vec512<float>* column) {
+HWY_INLINE void RecordColumns16(const float* records, hn::Vec512<uint32_t> offsets, hn::Vec512<float>* column) {
+  HWY_ALIGN uint32_t offset[16];
+  hn::Store(offsets, hn::Full512<uint32_t>(), offset);
   __m512 r[16], t[16], u[16], v[16];
   for (int l = 0; l < 16; ++l) r[l] = _mm512_loadu_ps(records + offset[l]);
   for (int k = 0; k < 16; k += 2) {  // pairs of rows, interleaved per 128-bit block

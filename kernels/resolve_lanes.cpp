@@ -30,10 +30,8 @@ HWY_INLINE void FetchTriangles(D d, const TriangleRecords& t, const IndexColumn<
   const float* records = t.floats.data();
 #if HWY_TARGET <= HWY_AVX3
   if constexpr (hn::MaxLanes(d) == 16) {
-    HWY_ALIGN uint32_t at[16];
-    hn::Store(offset, du, at);
     V column[16];
-    RecordColumns16(records, at, column);
+    RecordColumns16(records, offset, column);
     for (int k = 0; k < 9; ++k) p[k] = column[k];
     if (anyNormals) {
       for (int k = 0; k < 7; ++k) n[k] = column[9 + k];
