@@ -1,7 +1,6 @@
 #include "kernels/trace_rays.h"
 
 #include <atomic>
-#include <cmath>
 
 #include "core/parallel.h"
 #include "kernels/shadow_results.h"
