@@ -115,5 +115,47 @@ TEST(Camera, KernelMatchesOneLaneVersion) {
   }
 }
 
+// A stream of the scheduler fills only its own range of the wavefront's slots: samples
+// [first, first + count) go to slots [slotBase, slotBase + count) and the queue's slot column
+// names them; the slots around it (another stream's) stay as they were, even where the
+// stream ends inside a vector.
+TEST(Camera, StreamWritesOnlyItsOwnSlots) {
+  CameraDesc d;
+  d.width = 37;
+  d.height = 23;
+  const CameraModel cam = MakeCameraModel(d);
+  const WorkRange work{37, 23, 0, 0, 37, 23, 0, 2};
+  const size_t first = 50, count = 37, slotBase = 101, capacity = 512;
+  RayQueue q;
+  SampleSlots slots;
+  q.Reserve(count);
+  slots.Reserve(capacity);
+  const float kSentinel = -3.0f;
+  for (Column<float>* c : {&slots.filmX, &slots.filmY, &slots.radianceR, &slots.radianceG, &slots.radianceB})
+    c->Fill(kSentinel, capacity);
+  slots.pixel.Fill(0xABCDu, capacity);
+  slots.sample.Fill(0xABCDu, capacity);
+  GenerateCameraRays(cam, work, 5, first, count, &q, &slots, slotBase);
+  ASSERT_EQ(q.size, count);
+  for (size_t k = 0; k < capacity; ++k) {
+    const bool mine = k >= slotBase && k < slotBase + count;
+    SCOPED_TRACE("slot " + std::to_string(k));
+    if (!mine) {
+      ASSERT_EQ(slots.pixel[k], 0xABCDu);
+      ASSERT_EQ(slots.sample[k], 0xABCDu);
+      for (Column<float>* c : {&slots.filmX, &slots.filmY, &slots.radianceR, &slots.radianceG, &slots.radianceB})
+        ASSERT_EQ((*c)[k], kSentinel);
+      continue;
+    }
+    int px, py;
+    uint32_t s;
+    work.Item(first + (k - slotBase), px, py, s);
+    ASSERT_EQ(slots.pixel[k], uint32_t(py * 37 + px));
+    ASSERT_EQ(slots.sample[k], s);
+    ASSERT_EQ(slots.radianceR[k], 0.0f);
+    ASSERT_EQ(q.slot[k - slotBase], uint32_t(k));
+  }
+}
+
 }  // namespace
 }  // namespace wf
