@@ -22,7 +22,7 @@ void Gather(BsdfType type, const SceneTables& t, uint64_t seed, const uint32_t* 
   // Directions, parameters and random-number keys on lanes, then the chunk's random numbers
   // in one SIMD call.
   BsdfRngKeys keys;
-  BsdfGatherLanes(type, lanes, padded, t, slots, q, shadows, &b, &keys);
+  BsdfGatherLanes(type, lanes, m, t, slots, q, shadows, &b, &keys);
   Uniform4Batch(seed, keys.pixel, keys.sample, keys.group, padded, b.u1, b.u2, u3, nullptr);
 }
 
@@ -43,7 +43,7 @@ void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, ui
     ShadowQueue* light = evalLight ? shadows : nullptr;
     Gather(type, t, seed, entries + begin, m, padded, slots, *q, light, lanes, u3, b);
     BsdfLanes(int(type), evalLight, padded, &b);
-    BsdfScatterLanes(lanes, padded, mode, u3, b, q, light);
+    BsdfScatterLanes(lanes, m, mode, u3, b, q, light);
   });
 }
 

@@ -37,7 +37,7 @@ HWY_INLINE V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
   return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
 }
 
-void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, const SceneTables& t,
+void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t,
                          const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b,
                          BsdfRngKeys* keys) {
   // The parameters each type reads (core/bsdf_*-inl.h): a diffuse surface needs its albedo only.
@@ -56,11 +56,17 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, 
   using Params = IndexColumn<hn::ScalableTag<float>>;
   const Params colR(t.bsdfColour[0]), colG(t.bsdfColour[1]), colB(t.bsdfColour[2]), alpha(t.bsdfAlpha),
       intIOR(t.bsdfIntIOR), extIOR(t.bsdfExtIOR);
-  for (size_t j = 0; j < padded; j += N) {
+  for (size_t j = 0; j < n; j += N) {
     const EntryAccess<decltype(di)> a(di, entries, j, capacity);
     // The random-number keys: the sample's pixel and index through its slot, the bounce's group.
     // Consecutive slots (paths that all went on, in order) read the slot columns directly.
-    const auto slot = hn::BitCast(di, Fetch(du, a, q.slot.data()));
+    // Lanes of a dense block that are not live (kernels/classify_hits.h) may lie past the
+    // queue's entries: their slot and mesh are the first live lane's, so every index read
+    // below is in range (their results are never stored).
+    auto live = [&](auto v) {
+      return a.allLive ? v : hn::IfThenElse(a.live, v, hn::Set(di, hn::ExtractLane(v, hn::FindKnownFirstTrue(di, a.live))));
+    };
+    const auto slot = live(hn::BitCast(di, Fetch(du, a, q.slot.data())));
     const int32_t slot0 = hn::GetLane(slot);
     if (hn::AllTrue(di, hn::Eq(slot, hn::Add(hn::Set(di, slot0), iota)))) {
       hn::Store(hn::LoadU(du, slots.pixel.data() + slot0), du, keys->pixel + j);
@@ -75,7 +81,7 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, 
     // The parameters of the hit mesh's BSDF.
     // Lanes all on one mesh (the usual vector) broadcast its BSDF's parameters.
     // Other vectors read the mesh's BSDF and its parameters by lane (kernels/index_column-inl.h).
-    const auto geom = hn::BitCast(di, Fetch(du, a, q.geomId.data()));
+    const auto geom = live(hn::BitCast(di, Fetch(du, a, q.geomId.data())));
     const bool oneMesh = hn::AllTrue(di, hn::Eq(geom, hn::Set(di, hn::GetLane(geom))));
     const int32_t bsdf0 = int32_t(meshBsdf[uint32_t(hn::GetLane(geom))]);
     const auto bsdf = oneMesh ? hn::Set(di, bsdf0) : hn::BitCast(di, meshBsdf.At(geom));
@@ -113,7 +119,7 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t padded, 
   }
 }
 
-void BsdfScatterLanesImpl(const uint32_t* entries, size_t padded, const PathMode& mode, const float* u3,
+void BsdfScatterLanesImpl(const uint32_t* entries, size_t n, const PathMode& mode, const float* u3,
                           const BsdfLaneBuffers& b, RayQueue* q, ShadowQueue* sh) {
   const hn::ScalableTag<float> d;
   const hn::RebindToSigned<decltype(d)> di;
@@ -126,7 +132,7 @@ void BsdfScatterLanesImpl(const uint32_t* entries, size_t padded, const PathMode
     return hn::And(hn::And(hn::Lt(hn::Abs(r), inf), hn::Lt(hn::Abs(g), inf)), hn::Lt(hn::Abs(bl), inf));
   };
   auto black = [&](V r, V g, V bl) { return hn::And(hn::And(hn::Eq(r, zero), hn::Eq(g, zero)), hn::Eq(bl, zero)); };
-  for (size_t j = 0; j < padded; j += N) {
+  for (size_t j = 0; j < n; j += N) {
     const EntryAccess<decltype(di)> a(di, entries, j, capacity);
     const V betaR = Fetch(d, a, q->betaR.data()), betaG = Fetch(d, a, q->betaG.data()),
             betaB = Fetch(d, a, q->betaB.data());
@@ -219,14 +225,14 @@ namespace wf {
 HWY_EXPORT(BsdfGatherLanesImpl);
 HWY_EXPORT(BsdfScatterLanesImpl);
 
-void BsdfGatherLanes(BsdfType type, const uint32_t* entries, size_t padded, const SceneTables& t,
+void BsdfGatherLanes(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t,
                      const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b,
                      BsdfRngKeys* keys) {
-  HWY_DYNAMIC_DISPATCH(BsdfGatherLanesImpl)(type, entries, padded, t, slots, q, shadows, b, keys);
+  HWY_DYNAMIC_DISPATCH(BsdfGatherLanesImpl)(type, entries, n, t, slots, q, shadows, b, keys);
 }
-void BsdfScatterLanes(const uint32_t* entries, size_t padded, const PathMode& mode, const float* u3,
+void BsdfScatterLanes(const uint32_t* entries, size_t n, const PathMode& mode, const float* u3,
                       const BsdfLaneBuffers& b, RayQueue* q, ShadowQueue* shadows) {
-  HWY_DYNAMIC_DISPATCH(BsdfScatterLanesImpl)(entries, padded, mode, u3, b, q, shadows);
+  HWY_DYNAMIC_DISPATCH(BsdfScatterLanesImpl)(entries, n, mode, u3, b, q, shadows);
 }
 }  // namespace wf
 #endif  // HWY_ONCE

@@ -14,9 +14,10 @@ namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 // One pass over the queue in entry order, a vector of entries at a time: each present type's
-// entries are compress-stored to its list (on the calling thread: the scheduler runs one
-// stream per thread). The type comes from the tables' per-mesh type (index_column-inl.h). A
-// scalar loop appending one entry at a time waited on its own list counter through memory.
+// entries are compress-stored to its list, or stored as a dense block where they are at least
+// half the vector (classify_hits.h), on the calling thread (the scheduler runs one stream per
+// thread). The type comes from the tables' per-mesh type (index_column-inl.h). A scalar loop
+// appending one entry at a time waited on its own list counter through memory.
 void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* present, const PathMode& mode,
                       BsdfQueues* out) {
   const hn::ScalableTag<uint32_t> du;
@@ -29,6 +30,7 @@ void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* prese
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
   const IndexColumn<hn::ScalableTag<uint32_t>> meshType(t.meshBsdfType);
   const auto maxDepth = hn::Set(du, uint32_t(mode.maxDepth < 0 ? 0 : mode.maxDepth));
+  const auto notLive = hn::Set(du, kEntryNotLive);
   for (size_t i = 0; i < q.size; i += N) {
     const auto g = hn::LoadU(du, q.geomId.data() + i);
     // A hit with bounces left (BouncesLeft) in the queue's range.
@@ -40,7 +42,17 @@ void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* prese
     for (int c = 0; c < count; ++c) {
       const int k = types[c];
       const auto m = hn::And(keep, hn::Eq(type, hn::Set(du, uint32_t(k))));
-      n[k] += hn::CompressBlendedStore(entry, m, du, out->entries[size_t(k)].data() + n[k]);
+      uint32_t* list = out->entries[size_t(k)].data();
+      const size_t hits = hn::CountTrue(du, m);
+      if (N > 1 && 2 * hits >= N) {
+        // A dense block starts a vector of the list: the entries before it are padded to one
+        // by repeating the last (as any vector's padding).
+        for (; n[k] % N != 0; ++n[k]) list[n[k]] = list[n[k] - 1];
+        hn::StoreU(hn::Or(hn::IfThenZeroElse(m, notLive), entry), du, list + n[k]);
+        n[k] += N;
+      } else {
+        n[k] += hn::CompressBlendedStore(entry, m, du, list + n[k]);
+      }
     }
   }
   for (size_t k = 0; k < size_t(kBsdfTypeCount); ++k) out->size[k] = n[k];

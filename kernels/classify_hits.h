@@ -10,7 +10,11 @@
 
 namespace wf {
 
-/// Entry indices of q per BSDF type, in entry order.
+/// Entry indices of q per BSDF type, in entry order. Where a type has at least half of a
+/// vector's N entries, the list holds a dense block instead: the vector's N positions, the
+/// other types' lanes flagged kEntryNotLive, starting a vector of the list (the entries
+/// before it padded by repeating the last). The BSDF kernel then loads and stores the block
+/// as one run, masked, instead of permuting or gathering lanes around the other types' hits.
 struct BsdfQueues {
   std::array<Column<uint32_t>, kBsdfTypeCount> entries;
   std::array<size_t, kBsdfTypeCount> size{};

@@ -8,6 +8,9 @@
 //    other entries in the window;
 //  - otherwise a gather, and scalar stores (AVX-512's scatter is slow on this machine).
 // Padding lanes repeat the last entry with its values, so duplicate positions are harmless.
+// A run may also carry lanes that are not live (kEntryNotLive set: the dense blocks of
+// classify-hits, where most of a vector's hits have the type): they are loaded and computed
+// with the others, and never written.
 #if defined(WF_KERNELS_ENTRY_ACCESS_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef WF_KERNELS_ENTRY_ACCESS_INL_H_
 #undef WF_KERNELS_ENTRY_ACCESS_INL_H_
@@ -19,6 +22,7 @@
 #include <cstdint>
 
 #include "hwy/highway.h"
+#include "kernels/queues.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -32,7 +36,8 @@ constexpr bool kWindowAccess = false;
 #endif
 
 /// How lanes [j, j + N) of an entry list reach columns with at least `capacity` readable
-/// values. Entries increase strictly, then repeat the last one (padding).
+/// values. Entries increase strictly, then repeat the last one (padding); a run of N
+/// consecutive positions may flag some lanes kEntryNotLive.
 template <class DI>
 struct EntryAccess {
   enum class Mode : uint8_t { kRun, kWindow, kGather };
@@ -41,14 +46,21 @@ struct EntryAccess {
   hn::Vec<DI> index;   ///< the entries (gather) or their positions e - e0 (window)
   uint32_t low, high;  ///< window: bit p set for an entry at e0 + p, resp. e0 + N + p
   uint32_t lowCount;   ///< entries in the low vector
+  bool allLive = true;  ///< no lane flagged (only a run can have flagged lanes)
+  hn::Mask<DI> live;    ///< the lanes not flagged
 
   EntryAccess(DI di, const uint32_t* entries, size_t j, size_t capacity) {
     const size_t N = hn::Lanes(di);
     const uint32_t* e = entries + j;
-    e0 = e[0];
-    const uint32_t last = e[N - 1];
     const hn::RebindToUnsigned<DI> du;
-    if (N == 1 || (last != e[N - 2] && last - e0 == N - 1)) {
+    // Flags sit only in dense blocks, which are runs from a lane that is live or not: the
+    // first and last positions decide the mode as for any run.
+    const auto flags = hn::And(hn::LoadU(du, e), hn::Set(du, kEntryNotLive));
+    live = hn::RebindMask(di, hn::Eq(flags, hn::Zero(du)));
+    allLive = hn::AllTrue(di, live);
+    e0 = e[0] & ~kEntryNotLive;
+    const uint32_t last = e[N - 1] & ~kEntryNotLive;
+    if (N == 1 || (last != (e[N - 2] & ~kEntryNotLive) && last - e0 == N - 1)) {
       mode = Mode::kRun;
     } else if (kWindowAccess && N == 16 && last - e0 < 2 * N && size_t(e0) + 2 * N <= capacity) {
       mode = Mode::kWindow;
@@ -103,7 +115,8 @@ HWY_INLINE void Put(D d, const EntryAccess<DI>& a, hn::Vec<D> v, T* col) {
   static_assert(sizeof(L) == 4 && sizeof(T) == 4, "32-bit columns");
   L* c = reinterpret_cast<L*>(col);
   if (a.mode == EntryAccess<DI>::Mode::kRun) {
-    hn::StoreU(v, d, c + a.e0);
+    if (a.allLive) hn::StoreU(v, d, c + a.e0);
+    else hn::BlendedStore(v, hn::RebindMask(d, a.live), d, c + a.e0);
     return;
   }
 #if HWY_TARGET <= HWY_AVX3

@@ -19,6 +19,10 @@
 
 namespace wf {
 
+/// Bit 31 of an entry-list entry (a queue position): the lane is carried along with its
+/// neighbours but is not one of the list's entries (kernels/classify_hits.h, dense blocks).
+inline constexpr uint32_t kEntryNotLive = 0x80000000u;
+
 // Ray columns, in RTCRayNp order (time/mask/id/flags come from ConstantColumns).
 #define WF_RAY_COLUMNS(X) \
   X(float, orgX)          \

@@ -15,7 +15,7 @@ endfunction()
 # Tests are listed here, one line each.
 wf_add_test(NAME film_test SOURCES film_test.cpp LIBS core LABEL fast)
 wf_add_test(NAME film_grid_test SOURCES film_grid_test.cpp LIBS core LABEL fast)
-wf_add_test(NAME entry_access_test SOURCES entry_access_test.cpp LIBS core LABEL fast)
+wf_add_test(NAME entry_access_test SOURCES entry_access_test.cpp LIBS kernels LABEL fast)
 wf_add_test(NAME image_test SOURCES image_test.cpp LIBS core LABEL fast)
 wf_add_test(NAME rng_test SOURCES rng_test.cpp LIBS core LABEL fast)
 wf_add_test(NAME chi2_test_test SOURCES chi2_test_test.cpp LIBS core LABEL stat)

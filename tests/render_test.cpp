@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
+
+#include "hwy/targets.h"
 
 #include "core/error.h"
 #include "core/image.h"
@@ -57,6 +60,29 @@ TEST(Render, BitwiseIdenticalForAnyThreadCountAndWavefrontSize) {
     EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 1, 4096 + 7, 48, 6).image));
     EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 1 << 18, 48, 6, 1000).image));
     EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 4096 + 7, 48, 6, 37).image));
+  }
+}
+
+// The kernels compute every lane alone, so the image must not depend on the SIMD target
+// either: AVX2 and AVX-512 (both with FMA) give the same bits, for scenes that mix BSDF types
+// (the BSDF kernels' lists then end in partial vectors, hold dense blocks with lanes of other
+// types, and pad to 16 lanes where a target has 8).
+TEST(Render, BitwiseIdenticalOnEveryFmaTarget) {
+  std::vector<int64_t> fma;
+  for (int64_t t : hwy::SupportedAndGeneratedTargets())
+    if (t == HWY_AVX3_DL || t == HWY_AVX3 || t == HWY_AVX2) fma.push_back(t);
+  if (fma.size() < 2) GTEST_SKIP() << "fewer than two FMA targets on this CPU";
+  for (const char* file : {"/scenes/veach/veach.xml", "/scenes/glass/glass-grid.xml"}) {
+    SCOPED_TRACE(file);
+    const SceneDesc scene = LoadScene(test::DataDir() + file);
+    std::vector<Image> images;
+    for (int64_t t : fma) {
+      hwy::SetSupportedTargetsForTest(t);
+      images.push_back(RenderWith(scene, 2, 1 << 18, 40, 4, 1000).image);
+    }
+    hwy::SetSupportedTargetsForTest(0);
+    for (size_t k = 1; k < images.size(); ++k)
+      EXPECT_TRUE(BitwiseEqual(images[0], images[k])) << hwy::TargetName(fma[0]) << " vs " << hwy::TargetName(fma[k]);
   }
 }
 
