@@ -107,7 +107,8 @@ void FillRow(SourceRing& ring, const GridRun& run, const GridGeometry& geo, cons
 
 // Sums of output pixels: kRows rows from Y, kV vectors of N pixels each from column X0, with
 // (r, g, b, w) interleaved at cells[row * kV + v]. Each is loaded once, then every source in
-// row-major order adds (wx * wy) * (r, g, b, 1), as the scatter does, then stored. Row r's
+// row-major order adds (wx * wy) * (r, g, b, 1) in fused multiply-adds (w exactly), as the
+// scatter does, then stored. Row r's
 // sources are rows lo[r] .. hi[r] (both rows' ranges ascending, overlapping or adjacent), and
 // slots[sy - lo[0]] holds source row sy. Two rows at once share the loads of their common
 // sources' radiance and column weights, and give the adder independent chains.
@@ -144,9 +145,9 @@ HWY_INLINE void GatherPixels(D d, const SourceRing& ring, float* const* slots, c
           for (int r = 0; r < kRows; ++r) {
             if (!((kMask >> r) & 1u)) continue;
             const V w = hn::Mul(x, load(wy[r] + o));
-            sr[r][v] = hn::Add(sr[r][v], hn::Mul(w, cr));
-            sg[r][v] = hn::Add(sg[r][v], hn::Mul(w, cg));
-            sb[r][v] = hn::Add(sb[r][v], hn::Mul(w, cb));
+            sr[r][v] = hn::MulAdd(w, cr, sr[r][v]);
+            sg[r][v] = hn::MulAdd(w, cg, sg[r][v]);
+            sb[r][v] = hn::MulAdd(w, cb, sb[r][v]);
             sw[r][v] = hn::Add(sw[r][v], w);
           }
         }

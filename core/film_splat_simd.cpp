@@ -22,7 +22,8 @@ constexpr size_t kMaxSlots = 2 * kMaxFootprint + HWY_MAX_BYTES / sizeof(float);
 // float on AVX-512): each lane holds one of a pixel's four sums, the column weights are spread
 // over the lanes once per span (lane i takes column i / 4), and a row costs two multiplies and
 // an add per vector. A last, partial vector is masked so that it never touches the pixel after
-// the footprint. Everything a span needs is built from vectors, never from scalar stores that
+// the footprint. Each sum takes w c in one fused multiply-add (the weight channel's c = 1 adds
+// w exactly), as the grid's gather does. Everything a span needs is built from vectors, never from scalar stores that
 // a vector load would wait for. Targets whose vectors hold less than one pixel take a pixel at
 // a time. wx must be readable N floats past the footprint (the weight buffers are padded).
 template <typename T>
@@ -56,7 +57,7 @@ class SpanAccumulator {
         for (uint32_t x = 0; x < span.nx; ++x, cell += 4) {
           const auto w = hn::Set(d4, T(wx[x]) * weightY);
           for (size_t k = 0; k < 4; k += N)
-            hn::StoreU(hn::Add(hn::LoadU(d4, cell + k), hn::Mul(w, hn::Load(d4, colour + k))), d4, cell + k);
+            hn::StoreU(hn::MulAdd(w, hn::Load(d4, colour + k), hn::LoadU(d4, cell + k)), d4, cell + k);
         }
       }
     }
@@ -109,9 +110,10 @@ class SpanAccumulator {
       T* cell = sums + 4 * (span.firstPixel + y * width);
       const auto weightY = rowWeight(y);
       for (size_t g = 0; g < groups; ++g, cell += N) {
-        const auto sum = hn::Mul(hn::Mul(spread[g], weightY), c);
-        if (g < full) hn::StoreU(hn::Add(hn::LoadU(d_, cell), sum), d_, cell);
-        else hn::BlendedStore(hn::Add(hn::MaskedLoad(tail, d_, cell), sum), tail, d_, cell);
+        // One fused multiply-add per sum (w c + sum, rounded once), as the grid's gather.
+        const auto w = hn::Mul(spread[g], weightY);
+        if (g < full) hn::StoreU(hn::MulAdd(w, c, hn::LoadU(d_, cell)), d_, cell);
+        else hn::BlendedStore(hn::MulAdd(w, c, hn::MaskedLoad(tail, d_, cell)), tail, d_, cell);
       }
     }
   }

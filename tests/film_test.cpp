@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "hwy/targets.h"
 #include "core/error.h"
 #include "core/film.h"
 #include "core/filter.h"
@@ -257,11 +258,13 @@ TEST(FilmTest, ParallelSplattingIsBitwiseDeterministic) {
 
 // The film's SIMD paths (one pixel or several per vector, masked tails, fused gaussian, bands
 // or batch order) against the plain formula, bit for bit: every pixel whose centre is within
-// the radius gets sum += (wx * wy) * L in the film's precision, samples in batch order.
+// the radius gets sum = fma(wx * wy, L, sum) in the film's precision (one rounding, as the
+// film's vectors), samples in batch order.
 TEST(FilmTest, SumsEqualANaiveScalarFilmBitwise) {
   const int width = 37, height = 29;
   const Samples s = RandomSamples(20000, width, height, 9);
   const CropWindow crop{3, 2, 31, 27};
+  const bool fused = (hwy::SupportedTargets() & (HWY_AVX2 | HWY_AVX3 | HWY_AVX3_DL)) != 0;
   auto naive = [&](const FilterDesc& f, auto zero) {
     using T = decltype(zero);
     std::vector<T> sums(4 * size_t(crop.Width()) * crop.Height(), T(0));
@@ -273,9 +276,11 @@ TEST(FilmTest, SumsEqualANaiveScalarFilmBitwise) {
           if (!(std::fabs(dx) <= r && std::fabs(dy) <= r)) continue;
           const T w = T(EvalFilter(f, dx)) * T(EvalFilter(f, dy));
           T* cell = &sums[4 * (size_t(y - crop.y0) * crop.Width() + size_t(x - crop.x0))];
-          cell[0] += w * T(s.r[i]);
-          cell[1] += w * T(s.g[i]);
-          cell[2] += w * T(s.b[i]);
+          // Highway's MulAdd rounds twice on targets without FMA (SSE4 and older).
+          auto add = [&](T& sum, T l) { sum = fused ? std::fma(w, l, sum) : sum + w * l; };
+          add(cell[0], T(s.r[i]));
+          add(cell[1], T(s.g[i]));
+          add(cell[2], T(s.b[i]));
           cell[3] += w;
         }
     return sums;
