@@ -66,23 +66,35 @@ TEST(Render, BitwiseIdenticalForAnyThreadCountAndWavefrontSize) {
 // The kernels compute every lane alone, so the image must not depend on the SIMD target
 // either: AVX2 and AVX-512 (both with FMA) give the same bits, for scenes that mix BSDF types
 // (the BSDF kernels' lists then end in partial vectors, hold dense blocks with lanes of other
-// types, and pad to 16 lanes where a target has 8).
+// types, and pad to 16 lanes where a target has 8), with each family of integrators.
 TEST(Render, BitwiseIdenticalOnEveryFmaTarget) {
   std::vector<int64_t> fma;
   for (int64_t t : hwy::SupportedAndGeneratedTargets())
     if (t == HWY_AVX3_DL || t == HWY_AVX3 || t == HWY_AVX2) fma.push_back(t);
   if (fma.size() < 2) GTEST_SKIP() << "fewer than two FMA targets on this CPU";
-  for (const char* file : {"/scenes/veach/veach.xml", "/scenes/glass/glass-grid.xml"}) {
-    SCOPED_TRACE(file);
-    const SceneDesc scene = LoadScene(test::DataDir() + file);
-    std::vector<Image> images;
-    for (int64_t t : fma) {
-      hwy::SetSupportedTargetsForTest(t);
-      images.push_back(RenderWith(scene, 2, 1 << 18, 40, 4, 1000).image);
+  struct Case {
+    const char* file;
+    std::vector<const char*> integrators;
+  };
+  const Case cases[] = {
+      {"/scenes/veach/veach.xml", {"path_mis", "path_mats", "direct_ems", "direct_mats", "direct_mis"}},
+      {"/scenes/glass/glass-grid.xml", {"path_mis", "path_ems", "whitted"}},
+      {"/scenes/microfacet/microfacet-tori.xml", {"path_mis"}},
+  };
+  for (const Case& c : cases) {
+    for (const char* integrator : c.integrators) {
+      SCOPED_TRACE(std::string(c.file) + " " + integrator);
+      SceneDesc scene = LoadScene(test::DataDir() + c.file);
+      scene.integrator.type = integrator;
+      std::vector<Image> images;
+      for (int64_t t : fma) {
+        hwy::SetSupportedTargetsForTest(t);
+        images.push_back(RenderWith(scene, 2, 1 << 18, 40, 4, 1000).image);
+      }
+      hwy::SetSupportedTargetsForTest(0);
+      for (size_t k = 1; k < images.size(); ++k)
+        EXPECT_TRUE(BitwiseEqual(images[0], images[k])) << hwy::TargetName(fma[0]) << " vs " << hwy::TargetName(fma[k]);
     }
-    hwy::SetSupportedTargetsForTest(0);
-    for (size_t k = 1; k < images.size(); ++k)
-      EXPECT_TRUE(BitwiseEqual(images[0], images[k])) << hwy::TargetName(fma[0]) << " vs " << hwy::TargetName(fma[k]);
   }
 }
 
