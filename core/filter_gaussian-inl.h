@@ -20,11 +20,15 @@ namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 /// |x| <= radius ? max(0, exp(alpha x^2) - offset) : 0 per lane (alpha = -1 / (2 stddev^2),
-/// offset = exp(alpha radius^2)); |x| <= radius also maps NaN offsets to 0.
+/// offset = exp(alpha radius^2)); |x| <= radius also maps NaN offsets to 0. Where every exponent
+/// of the support is at least kExpNonPositiveMin (the float products alpha x x fall with |x|),
+/// the exp is MathExpNonPositive: the same bits for fewer operations.
 template <class D, class V = hn::Vec<D>>
 HWY_INLINE V GaussianWeightLanes(D d, float alpha, float offset, float radius, V x) {
   const V a = hn::Set(d, alpha);
-  const V w = hn::Max(hn::Zero(d), hn::Sub(MathExp(d, hn::Mul(hn::Mul(a, x), x)), hn::Set(d, offset)));
+  const V exponent = hn::Mul(hn::Mul(a, x), x);
+  const V e = alpha * radius * radius >= kExpNonPositiveMin ? MathExpNonPositive(d, exponent) : MathExp(d, exponent);
+  const V w = hn::Max(hn::Zero(d), hn::Sub(e, hn::Set(d, offset)));
   return hn::IfThenElseZero(hn::Le(hn::Abs(x), hn::Set(d, radius)), w);
 }
 

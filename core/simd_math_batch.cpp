@@ -21,6 +21,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <MathFn F, bool kDirect, class D, class V = hn::Vec<D>>
 HWY_INLINE void Apply(D d, V v, V& a, V& b) {
   if constexpr (F == MathFn::kExp) a = kDirect ? hn::Exp(d, v) : MathExp(d, v);
+  else if constexpr (F == MathFn::kExpNonPositive) a = kDirect ? hn::Exp(d, v) : MathExpNonPositive(d, v);
   else if constexpr (F == MathFn::kLog) a = kDirect ? hn::Log(d, v) : MathLog(d, v);
   else if constexpr (F == MathFn::kSin) a = kDirect ? hn::Sin(d, v) : MathSin(d, v);
   else if constexpr (F == MathFn::kCos) a = kDirect ? hn::Cos(d, v) : MathCos(d, v);
@@ -28,7 +29,8 @@ HWY_INLINE void Apply(D d, V v, V& a, V& b) {
   else MathSinCos(d, v, a, b);
 }
 
-// The whole array on tag D; the tail padded with ones (a valid input of every function).
+// The whole array on tag D; the tail padded with ones (a valid input of every function but
+// kExpNonPositive, whose padding lanes are never stored).
 template <MathFn F, bool kDirect, class D>
 void Run(D d, const float* x, size_t n, float* out, float* out2) {
   using V = hn::Vec<D>;
@@ -78,6 +80,8 @@ void SimdMathBatchImpl(MathFn fn, MathLanes lanes, const float* x, size_t n, flo
       return RunLanes<MathFn::kCos>(lanes, x, n, out, out2);
     case MathFn::kSinCos:
       return RunLanes<MathFn::kSinCos>(lanes, x, n, out, out2);
+    case MathFn::kExpNonPositive:
+      return RunLanes<MathFn::kExpNonPositive>(lanes, x, n, out, out2);
   }
 }
 
@@ -104,6 +108,8 @@ const char* MathFnName(MathFn fn) {
       return "cos";
     case MathFn::kSinCos:
       return "sincos";
+    case MathFn::kExpNonPositive:
+      return "exp-";
   }
   return "?";
 }

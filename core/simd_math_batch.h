@@ -8,8 +8,9 @@
 
 namespace wf {
 
-/// The functions the kernels call: exp, log, sin, cos, and sin and cos from one call.
-enum class MathFn : uint8_t { kExp, kLog, kSin, kCos, kSinCos };
+/// The functions the kernels call: exp, log, sin, cos, sin and cos from one call, and exp on
+/// [kExpNonPositiveMin, 0] (the gaussian filter's).
+enum class MathFn : uint8_t { kExp, kLog, kSin, kCos, kSinCos, kExpNonPositive };
 
 /// How a batch is evaluated.
 enum class MathLanes : uint8_t {
@@ -18,7 +19,7 @@ enum class MathLanes : uint8_t {
   kHighwayDirect,  ///< hn::Exp ... called directly on full vectors, bypassing the mode
 };
 
-/// "exp", "log", "sin", "cos", "sincos".
+/// "exp", "log", "sin", "cos", "sincos", "exp-".
 const char* MathFnName(MathFn fn);
 
 /// out[i] = fn(x[i]) for i < n in the current SimdMath mode (kSinCos: sin to out, cos to out2;

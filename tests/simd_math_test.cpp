@@ -179,6 +179,33 @@ TEST(SimdMath, HighwayIsHighwayBitwiseAndWithinItsUlpBound) {
   }
 }
 
+// The gaussian filter's exp (MathExpNonPositive) is every mode's MathExp bit for bit on its
+// domain [kExpNonPositiveMin, 0]: every 509th negative float there (1.8e6 inputs, down to the
+// smallest subnormals), the ends and both zeros; full vectors and one lane, on every target.
+TEST(SimdMath, ExpNonPositiveIsExpBitwise) {
+  std::vector<float> x;
+  AddFloats(x, -0.0f, -87.33f, 509);
+  for (float v : {0.0f, -0.0f, -87.33f, -87.0f, -8.0f, -1.0f, -0x1p-149f}) x.push_back(v);
+  const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  for (int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    SCOPED_TRACE(hwy::TargetName(target));
+    for (SimdMath mode : kModes)
+      for (MathLanes lanes : {MathLanes::kFull, MathLanes::kOneLane}) {
+        if (mode == SimdMath::kExact && lanes == MathLanes::kFull && target != targets.front()) continue;  // libm
+        const std::vector<float> fast = Eval(MathFn::kExpNonPositive, mode, lanes, x);
+        const std::vector<float> exp = Eval(MathFn::kExp, mode, lanes, x);
+        size_t bad = 0;
+        for (size_t i = 0; i < x.size() && bad < 5; ++i)
+          if (Bits(fast[i]) != Bits(exp[i])) {
+            ++bad;
+            ADD_FAILURE() << SimdMathName(mode) << " exp(" << x[i] << "): " << fast[i] << " vs " << exp[i];
+          }
+      }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
 // kApprox against the bounds of core/simd_math-inl.h on the current target.
 void ApproxWithinBounds(const char* target) {
   SCOPED_TRACE(target);

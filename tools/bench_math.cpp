@@ -30,6 +30,9 @@ std::vector<float> Inputs(MathFn fn) {
       case MathFn::kExp:
         x[i] = -20.0f * u;  // Beckmann exponents and gaussian filter weights
         break;
+      case MathFn::kExpNonPositive:
+        x[i] = -8.0f * u;  // Nori's gaussian filter: alpha x^2 in [-8, 0]
+        break;
       case MathFn::kLog:
         x[i] = 1.0f - u;  // LogOneMinus: 1 - u
         break;
@@ -55,7 +58,7 @@ void BenchMath(benchmark::State& state, MathFn fn, SimdMath mode) {
 }
 
 bool RegisterMathBenchmarks() {
-  for (MathFn fn : {MathFn::kExp, MathFn::kLog, MathFn::kSin, MathFn::kCos, MathFn::kSinCos})
+  for (MathFn fn : {MathFn::kExp, MathFn::kExpNonPositive, MathFn::kLog, MathFn::kSin, MathFn::kCos, MathFn::kSinCos})
     for (SimdMath mode : {SimdMath::kExact, SimdMath::kHighway, SimdMath::kApprox})
       benchmark::RegisterBenchmark(("math/" + std::string(MathFnName(fn)) + "/" + SimdMathName(mode)).c_str(),
                                    BenchMath, fn, mode)
