@@ -13,14 +13,13 @@
 
 namespace wf {
 
-void SampleAmbientOcclusion(const RayQueue& q, const SampleSlots& slots, uint64_t seed,
-                            ShadowQueue* shadows) {
+void SampleAmbientOcclusion(const RayQueue& q, uint64_t seed, ShadowQueue* shadows) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   shadows->size = CompactStable(
       q.size, [&](size_t i) { return q.geomId[i] != RayTracer::kInvalidId; },
       [&](size_t i, size_t j) {
         const uint32_t k = q.slot[i];
-        const auto u = Uniform4(seed, slots.pixel[k], slots.sample[k], BsdfGroup(0));
+        const auto u = Uniform4(seed, q.pixel[i], q.sample[i], BsdfGroup(0));
         const Vec3 ns = ShadingNormal(q, i);
         const Vec3 d = Normalize(Frame::FromNormal(ns).ToWorld(SquareToCosineHemisphere({u[0], u[1]})));
         const Vec3 o = OffsetRayOrigin(HitPoint(q, i), GeometricNormal(q, i), q.pError[i], d);

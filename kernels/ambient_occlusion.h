@@ -10,9 +10,8 @@
 
 namespace wf {
 
-/// One shadow ray per hit entry of q (in entry order); samples' pixel/sample keys come from
-/// slots. Random numbers: BsdfGroup(0) of each sample.
-void SampleAmbientOcclusion(const RayQueue& q, const SampleSlots& slots, uint64_t seed,
-                            ShadowQueue* shadows);
+/// One shadow ray per hit entry of q (in entry order). Random numbers: BsdfGroup(0) of each
+/// sample.
+void SampleAmbientOcclusion(const RayQueue& q, uint64_t seed, ShadowQueue* shadows);
 
 }  // namespace wf

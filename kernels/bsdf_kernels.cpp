@@ -16,20 +16,20 @@ namespace {
 // in the same vector as the entry itself, so the scatter's read-modify-writes of the entry all
 // start from its values before the kernel.
 void Gather(BsdfType type, const SceneTables& t, uint64_t seed, const uint32_t* entries, size_t m, size_t padded,
-            const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, uint32_t* lanes, float* u3,
+            const RayQueue& q, const ShadowQueue* shadows, uint32_t* lanes, float* u3,
             BsdfLaneBuffers& b) {
   for (size_t j = 0; j < padded; ++j) lanes[j] = entries[j < m ? j : m - 1];
   // Directions, parameters and random-number keys on lanes, then the chunk's random numbers
   // in one SIMD call.
   BsdfRngKeys keys;
-  BsdfGatherLanes(type, lanes, m, t, slots, q, shadows, &b, &keys);
+  BsdfGatherLanes(type, lanes, m, t, q, shadows, &b, &keys);
   Uniform4Batch(seed, keys.pixel, keys.sample, keys.group, padded, b.u1, b.u2, u3, nullptr);
 }
 
 }  // namespace
 
 void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, uint64_t seed, const uint32_t* entries,
-                   size_t n, const SampleSlots& slots, RayQueue* q, ShadowQueue* shadows) {
+                   size_t n, RayQueue* q, ShadowQueue* shadows) {
   const bool evalLight = shadows != nullptr && !IsDeltaBsdf(type);
   ParallelChunks(n, kBsdfChunk, [&](size_t begin, size_t end) {
     // Lane buffers are per task: 30 KB, too big for some thread stacks.
@@ -41,7 +41,7 @@ void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, ui
     const size_t m = end - begin;
     const size_t padded = RoundUpToLanes(m);
     ShadowQueue* light = evalLight ? shadows : nullptr;
-    Gather(type, t, seed, entries + begin, m, padded, slots, *q, light, lanes, u3, b);
+    Gather(type, t, seed, entries + begin, m, padded, *q, light, lanes, u3, b);
     BsdfLanes(int(type), evalLight, padded, &b);
     BsdfScatterLanes(lanes, m, mode, u3, b, q, light);
   });

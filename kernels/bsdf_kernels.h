@@ -24,7 +24,6 @@ namespace wf {
 /// plan has no next-event estimation. Random numbers: BsdfGroup(depth) (u1, u2 for the BSDF,
 /// the third for whitted's continuation at delta vertices).
 void RunBsdfKernel(BsdfType type, const SceneTables& tables, const PathMode& mode, uint64_t seed,
-                   const uint32_t* entries, size_t n, const SampleSlots& slots, RayQueue* q,
-                   ShadowQueue* shadows);
+                   const uint32_t* entries, size_t n, RayQueue* q, ShadowQueue* shadows);
 
 }  // namespace wf

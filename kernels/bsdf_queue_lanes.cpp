@@ -37,9 +37,8 @@ HWY_INLINE V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
   return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
 }
 
-void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t,
-                         const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b,
-                         BsdfRngKeys* keys) {
+void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t, const RayQueue& q,
+                         const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys) {
   // The parameters each type reads (core/bsdf_*-inl.h): a diffuse surface needs its albedo only.
   const bool colour = type == BsdfType::kDiffuse || type == BsdfType::kMicrofacet;
   const bool rough = type == BsdfType::kMicrofacet || type == BsdfType::kRoughDielectric;
@@ -49,7 +48,6 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t n, const
   const hn::RebindToUnsigned<decltype(d)> du;
   using V = hn::Vec<decltype(d)>;
   const size_t N = hn::Lanes(d);
-  const auto iota = hn::Iota(di, 0);
   // Entries a two-vector window may read: every column of the queues has this many.
   const size_t capacity = shadows ? std::min(q.orgX.Capacity(), shadows->orgX.Capacity()) : q.orgX.Capacity();
   const IndexColumn<hn::ScalableTag<uint32_t>> meshBsdf(t.meshBsdf);
@@ -58,29 +56,21 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t n, const
       intIOR(t.bsdfIntIOR), extIOR(t.bsdfExtIOR);
   for (size_t j = 0; j < n; j += N) {
     const EntryAccess<decltype(di)> a(di, entries, j, capacity);
-    // The random-number keys: the sample's pixel and index through its slot, the bounce's group.
-    // Consecutive slots (paths that all went on, in order) read the slot columns directly.
-    // Lanes of a dense block that are not live (kernels/classify_hits.h) may lie past the
-    // queue's entries: their slot and mesh are the first live lane's, so every index read
-    // below is in range (their results are never stored).
-    auto live = [&](auto v) {
-      return a.allLive ? v : hn::IfThenElse(a.live, v, hn::Set(di, hn::ExtractLane(v, hn::FindKnownFirstTrue(di, a.live))));
-    };
-    const auto slot = live(hn::BitCast(di, Fetch(du, a, q.slot.data())));
-    const int32_t slot0 = hn::GetLane(slot);
-    if (hn::AllTrue(di, hn::Eq(slot, hn::Add(hn::Set(di, slot0), iota)))) {
-      hn::Store(hn::LoadU(du, slots.pixel.data() + slot0), du, keys->pixel + j);
-      hn::Store(hn::LoadU(du, slots.sample.data() + slot0), du, keys->sample + j);
-    } else {
-      hn::Store(hn::GatherIndex(du, slots.pixel.data(), slot), du, keys->pixel + j);
-      hn::Store(hn::GatherIndex(du, slots.sample.data(), slot), du, keys->sample + j);
-    }
+    // The random-number keys: the path's pixel and sample, the bounce's group.
+    hn::Store(Fetch(du, a, q.pixel.data()), du, keys->pixel + j);
+    hn::Store(Fetch(du, a, q.sample.data()), du, keys->sample + j);
     const auto depth = Fetch(du, a, q.depth.data());
     static_assert(BsdfGroup(5) == BsdfGroup(0) + 2 * 5, "the group below is BsdfGroup(depth)");
     hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depth, depth)), du, keys->group + j);
     // The parameters of the hit mesh's BSDF.
     // Lanes all on one mesh (the usual vector) broadcast its BSDF's parameters.
     // Other vectors read the mesh's BSDF and its parameters by lane (kernels/index_column-inl.h).
+    // Lanes of a dense block that are not live (kernels/classify_hits.h) may lie past the
+    // queue's entries: their mesh is the first live lane's, so every index read below is in
+    // range (their results are never stored).
+    auto live = [&](auto v) {
+      return a.allLive ? v : hn::IfThenElse(a.live, v, hn::Set(di, hn::ExtractLane(v, hn::FindKnownFirstTrue(di, a.live))));
+    };
     const auto geom = live(hn::BitCast(di, Fetch(du, a, q.geomId.data())));
     const bool oneMesh = hn::AllTrue(di, hn::Eq(geom, hn::Set(di, hn::GetLane(geom))));
     const int32_t bsdf0 = int32_t(meshBsdf[uint32_t(hn::GetLane(geom))]);
@@ -225,10 +215,9 @@ namespace wf {
 HWY_EXPORT(BsdfGatherLanesImpl);
 HWY_EXPORT(BsdfScatterLanesImpl);
 
-void BsdfGatherLanes(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t,
-                     const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b,
-                     BsdfRngKeys* keys) {
-  HWY_DYNAMIC_DISPATCH(BsdfGatherLanesImpl)(type, entries, n, t, slots, q, shadows, b, keys);
+void BsdfGatherLanes(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t, const RayQueue& q,
+                     const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys) {
+  HWY_DYNAMIC_DISPATCH(BsdfGatherLanesImpl)(type, entries, n, t, q, shadows, b, keys);
 }
 void BsdfScatterLanes(const uint32_t* entries, size_t n, const PathMode& mode, const float* u3,
                       const BsdfLaneBuffers& b, RayQueue* q, ShadowQueue* shadows) {

@@ -27,9 +27,8 @@ struct BsdfRngKeys {
 /// parameters of the entry's BSDF into b's colour / alpha / IOR buffers; its random-number keys
 /// into keys.
 /// Only the parameters `type` reads are gathered (the others' buffers keep what they held).
-void BsdfGatherLanes(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t,
-                     const SampleSlots& slots, const RayQueue& q, const ShadowQueue* shadows, BsdfLaneBuffers* b,
-                     BsdfRngKeys* keys);
+void BsdfGatherLanes(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t, const RayQueue& q,
+                     const ShadowQueue* shadows, BsdfLaneBuffers* b, BsdfRngKeys* keys);
 
 /// For the vectors of lanes [0, n): when shadows is not null, completes the entry's light sample
 /// (throughput x f x |cos| x Le/pdf x MIS weight, or deactivates it); then writes the entry's

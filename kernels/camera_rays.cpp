@@ -93,8 +93,6 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, u
       hn::Store(v, tag, lanes);
       std::copy(lanes, lanes + (e - i), column + k);
     };
-    toSlots(du, hn::Load(du, pixel + j), slots.pixel.data());
-    toSlots(du, hn::Load(du, sample + j), slots.sample.data());
     toSlots(d, filmX, slots.filmX.data());
     toSlots(d, filmY, slots.filmY.data());
     hn::Vec<decltype(d)> ox, oy, oz, dx, dy, dz, tn, tf;
@@ -114,6 +112,8 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, u
     hn::StoreU(hn::Zero(du), du, q.depth.data() + i);
     hn::StoreU(hn::Zero(du), du, q.prevFlags.data() + i);
     hn::StoreU(hn::Iota(du, uint32_t(k)), du, q.slot.data() + i);
+    hn::StoreU(hn::Load(du, pixel + j), du, q.pixel.data() + i);
+    hn::StoreU(hn::Load(du, sample + j), du, q.sample.data() + i);
   }
 }
 

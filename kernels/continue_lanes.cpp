@@ -14,8 +14,8 @@ namespace hn = hwy::HWY_NAMESPACE;
 // The columns below are listed by hand (six of them change on the way); a ray or path column
 // added to kernels/queues.h must be added here too, which this count enforces.
 #define WF_COUNT_COLUMN(type, name) +1
-static_assert(0 WF_RAY_COLUMNS(WF_COUNT_COLUMN) WF_PATH_COLUMNS(WF_COUNT_COLUMN) == 16,
-              "continue-paths moves 16 ray and path columns: update ContinueLanesImpl");
+static_assert(0 WF_RAY_COLUMNS(WF_COUNT_COLUMN) WF_PATH_COLUMNS(WF_COUNT_COLUMN) == 18,
+              "continue-paths moves 18 ray and path columns: update ContinueLanesImpl");
 #undef WF_COUNT_COLUMN
 
 size_t ContinueLanesImpl(const float* factor, size_t n, size_t base, size_t j, RayQueue* q) {
@@ -26,7 +26,7 @@ size_t ContinueLanesImpl(const float* factor, size_t n, size_t base, size_t j, R
   uint32_t* same[] = {reinterpret_cast<uint32_t*>(q->orgX.data()), reinterpret_cast<uint32_t*>(q->orgY.data()),
                       reinterpret_cast<uint32_t*>(q->orgZ.data()), reinterpret_cast<uint32_t*>(q->dirX.data()),
                       reinterpret_cast<uint32_t*>(q->dirY.data()), reinterpret_cast<uint32_t*>(q->dirZ.data()),
-                      q->slot.data(), reinterpret_cast<uint32_t*>(q->eta.data()),
+                      q->slot.data(), q->pixel.data(), q->sample.data(), reinterpret_cast<uint32_t*>(q->eta.data()),
                       reinterpret_cast<uint32_t*>(q->prevPdf.data()), q->prevFlags.data()};
   float* beta[] = {q->betaR.data(), q->betaG.data(), q->betaB.data()};
   const auto zero = hn::Zero(d), inf = hn::Set(d, HUGE_VALF);

@@ -21,7 +21,7 @@ float SurvivalProbability(const RayQueue& q, size_t i, const PathMode& mode) {
 
 }  // namespace
 
-void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, uint64_t seed) {
+void ContinuePaths(RayQueue* q, const PathMode& mode, uint64_t seed) {
   RayQueue& r = *q;
   size_t j = 0;
   for (size_t b = 0; b < r.size; b += kContinueChunk) {
@@ -50,9 +50,8 @@ void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, 
     if (mode.russianRoulette && deepest >= kRouletteDepth)
       for (size_t i = b; i < e; ++i) {
         const float p = SurvivalProbability(r, i, mode);
-        const uint32_t k = r.slot[i];
-        pixel[players] = slots.pixel[k];
-        sample[players] = slots.sample[k];
+        pixel[players] = r.pixel[i];
+        sample[players] = r.sample[i];
         group[players] = BsdfGroup(r.depth[i]);
         survive[players] = p;
         player[players] = uint32_t(i - b);

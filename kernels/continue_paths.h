@@ -16,6 +16,6 @@ namespace wf {
 /// scheduler runs one stream per thread), which makes the in-place compaction stable and
 /// saves the second queue a parallel compaction would need. Random numbers: the roulette
 /// dimension of BsdfGroup(depth).
-void ContinuePaths(RayQueue* q, const SampleSlots& slots, const PathMode& mode, uint64_t seed);
+void ContinuePaths(RayQueue* q, const PathMode& mode, uint64_t seed);
 
 }  // namespace wf

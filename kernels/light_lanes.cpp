@@ -134,17 +134,13 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<D>> ChooseTriangle(D d, const SceneTable
   return i;
 }
 
-void LightRngKeyLanesImpl(const RayQueue& q, size_t base, size_t n, const SampleSlots& slots, uint32_t* pixel,
-                          uint32_t* sample, uint32_t* group) {
+void LightRngKeyLanesImpl(const RayQueue& q, size_t base, size_t n, uint32_t* pixel, uint32_t* sample,
+                          uint32_t* group) {
   const hn::ScalableTag<uint32_t> du;
-  const hn::RebindToSigned<decltype(du)> di;
   const size_t N = hn::Lanes(du);
   for (size_t j = 0; j < n; j += N) {
-    const auto inRange = hn::FirstN(du, n - j);
-    const auto slot = hn::BitCast(di, hn::IfThenElse(inRange, hn::LoadU(du, q.slot.data() + base + j),
-                                                     hn::Set(du, q.slot[base])));
-    hn::Store(hn::GatherIndex(du, slots.pixel.data(), slot), du, pixel + j);
-    hn::Store(hn::GatherIndex(du, slots.sample.data(), slot), du, sample + j);
+    hn::Store(hn::LoadU(du, q.pixel.data() + base + j), du, pixel + j);
+    hn::Store(hn::LoadU(du, q.sample.data() + base + j), du, sample + j);
     const auto depth = hn::LoadU(du, q.depth.data() + base + j);
     static_assert(LightGroup(5) == LightGroup(0) + 2 * 5, "the group below is LightGroup(depth)");
     hn::Store(hn::Add(hn::Set(du, LightGroup(0)), hn::Add(depth, depth)), du, group + j);
@@ -326,9 +322,9 @@ HWY_EXPORT(LightLanesImpl);
 HWY_EXPORT(LightChoiceLanesImpl);
 HWY_EXPORT(LightRngKeyLanesImpl);
 
-void LightRngKeyLanes(const RayQueue& q, size_t base, size_t n, const SampleSlots& slots, uint32_t* pixel,
-                      uint32_t* sample, uint32_t* group) {
-  HWY_DYNAMIC_DISPATCH(LightRngKeyLanesImpl)(q, base, n, slots, pixel, sample, group);
+void LightRngKeyLanes(const RayQueue& q, size_t base, size_t n, uint32_t* pixel, uint32_t* sample,
+                      uint32_t* group) {
+  HWY_DYNAMIC_DISPATCH(LightRngKeyLanesImpl)(q, base, n, pixel, sample, group);
 }
 
 void LightChoiceLanes(const RayQueue& q, size_t base, size_t n, const float* u0, const SceneTables& t,

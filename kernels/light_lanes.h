@@ -38,10 +38,10 @@ void LightChoiceLanes(const RayQueue& q, size_t base, size_t n, const float* u0,
                       int maxDepth, LightLaneBuffers* b);
 
 /// The random-number keys of the light samples of entries [base, base + n) of q, for lanes
-/// [0, RoundUpToLanes(n)): the sample's pixel and index (through its slot) and LightGroup of
-/// its depth. Lanes past n get keys of entry base (valid, unused).
-void LightRngKeyLanes(const RayQueue& q, size_t base, size_t n, const SampleSlots& slots, uint32_t* pixel,
-                      uint32_t* sample, uint32_t* group);
+/// [0, RoundUpToLanes(n)): the path's pixel and sample, and LightGroup of its depth. Lanes
+/// past n get the columns' padding (keys of numbers nobody uses).
+void LightRngKeyLanes(const RayQueue& q, size_t base, size_t n, uint32_t* pixel, uint32_t* sample,
+                      uint32_t* group);
 
 /// Finishes the shadow rays of entries [base, base + n) of q (n <= kLightChunk, buffers
 /// indexed from 0) into the same entries of s, as SampleLights documents: gathers each lane's

@@ -53,10 +53,15 @@ inline constexpr uint32_t kEntryNotLive = 0x80000000u;
   X(float, pError)
 
 // Path state carried from bounce to bounce. `slot` is the path's index in the wavefront's
-// per-sample result arrays; throughput `beta`, accumulated eta (for russian roulette), the pdf
-// (solid angle) and flags of the previous vertex (for MIS of emitter hits).
+// per-sample result arrays; `pixel` (full-image index y * width + x) and `sample` (index
+// within the pixel) are the keys of its random numbers, carried with the path so the kernels
+// that draw them load them in order instead of gathering them through the slot; throughput
+// `beta`, accumulated eta (for russian roulette), the pdf (solid angle) and flags of the
+// previous vertex (for MIS of emitter hits).
 #define WF_PATH_COLUMNS(X) \
   X(uint32_t, slot)        \
+  X(uint32_t, pixel)       \
+  X(uint32_t, sample)      \
   X(uint32_t, depth)       \
   X(float, betaR)          \
   X(float, betaG)          \
@@ -129,20 +134,18 @@ struct ShadowQueue {
 };
 
 /// Per-sample results of one wavefront, indexed by slot (the sample's position in the
-/// wavefront's canonical order): which pixel and sample it is, where on the film it landed and
-/// the radiance its path gathered. Splatting reads these in slot order.
+/// wavefront's canonical order): where on the film it landed and the radiance its path
+/// gathered. Splatting reads these in slot order. (Which pixel and sample it is travels with
+/// the path, RayQueue::pixel and ::sample.)
 struct SampleSlots {
-  Column<uint32_t> pixel;   ///< full-image pixel index y * width + x (the RNG's pixel key)
-  Column<uint32_t> sample;  ///< sample index within the pixel (the RNG's sample key)
   Column<float> filmX, filmY;
   Column<float> radianceR, radianceG, radianceB;
   size_t size = 0;
 
   void Reserve(size_t capacity) {
-    for (auto* c : {&pixel, &sample}) c->Reserve(capacity);
     for (auto* c : {&filmX, &filmY, &radianceR, &radianceG, &radianceB}) c->Reserve(capacity);
   }
-  static constexpr size_t BytesPerEntry() { return 2 * sizeof(uint32_t) + 5 * sizeof(float); }
+  static constexpr size_t BytesPerEntry() { return 5 * sizeof(float); }
 };
 
 /// Embree columns that hold the same value for every ray: time 0, mask all ones, id and flags
@@ -182,9 +185,7 @@ inline void CopyQueue(const ShadowQueue& src, ShadowQueue* dst) {
   dst->size = src.size;
 }
 inline void CopyQueue(const SampleSlots& src, SampleSlots* dst) {
-  dst->Reserve(src.pixel.Capacity());
-  for (auto [from, to] : {std::pair{&src.pixel, &dst->pixel}, std::pair{&src.sample, &dst->sample}})
-    std::memcpy(to->data(), from->data(), RoundUpToLanes(src.size) * sizeof(uint32_t));
+  dst->Reserve(src.filmX.Capacity());
   for (auto [from, to] : {std::pair{&src.filmX, &dst->filmX}, std::pair{&src.filmY, &dst->filmY},
                           std::pair{&src.radianceR, &dst->radianceR}, std::pair{&src.radianceG, &dst->radianceG},
                           std::pair{&src.radianceB, &dst->radianceB}})

@@ -23,8 +23,8 @@ inline float AreaLightPdf(const SceneTables& t, const EmitterView& e, float dist
 /// For each entry of q: a shadow ray at the same index of `shadows` (shadows->size = q.size);
 /// entries with no valid light sample (miss, delta BSDF, no bounces left, light facing away) are inactive
 /// (tfar < tnear) with zero contribution. Random numbers: LightGroup(depth).
-void SampleLights(const SceneTables& tables, const RayQueue& q, const SampleSlots& slots,
-                  const PathMode& mode, uint64_t seed, ShadowQueue* shadows);
+void SampleLights(const SceneTables& tables, const RayQueue& q, const PathMode& mode, uint64_t seed,
+                  ShadowQueue* shadows);
 
 /// Marks shadow ray j inactive: Embree skips it, TraceShadowRays adds nothing.
 inline void DeactivateShadowRay(ShadowQueue& s, size_t j) {

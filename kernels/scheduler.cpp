@@ -52,7 +52,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       ShadeNormals(w.rays, &slots);
       break;
     case Stage::kSampleAmbientOcclusion:
-      SampleAmbientOcclusion(w.rays, slots, in.seed, &w.shadows);
+      SampleAmbientOcclusion(w.rays, in.seed, &w.shadows);
       break;
     case Stage::kSampleSimpleLight:
       SampleSimplePointLight(w.rays, in.integrator->position, in.integrator->energy, &w.shadows);
@@ -67,16 +67,16 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       ClassifyHits(*in.tables, w.rays, in.features->hasBsdf, plan.mode, &w.byBsdf);
       break;
     case Stage::kSampleLights:
-      SampleLights(*in.tables, w.rays, slots, plan.mode, in.seed, &w.shadows);
+      SampleLights(*in.tables, w.rays, plan.mode, in.seed, &w.shadows);
       break;
     case Stage::kBsdf: {
       const size_t t = size_t(step.bsdf);
-      RunBsdfKernel(step.bsdf, *in.tables, plan.mode, in.seed, w.byBsdf.entries[t].data(), w.byBsdf.size[t],
-                    slots, &w.rays, plan.mode.nextEvent && in.features->HasEmitters() ? &w.shadows : nullptr);
+      RunBsdfKernel(step.bsdf, *in.tables, plan.mode, in.seed, w.byBsdf.entries[t].data(), w.byBsdf.size[t], &w.rays,
+                    plan.mode.nextEvent && in.features->HasEmitters() ? &w.shadows : nullptr);
       break;
     }
     case Stage::kContinuePaths:
-      ContinuePaths(&w.rays, slots, plan.mode, in.seed);
+      ContinuePaths(&w.rays, plan.mode, in.seed);
       break;
     case Stage::kSplat:  // RunWavefront splats the whole wavefront in canonical order
       break;

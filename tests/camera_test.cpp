@@ -100,11 +100,11 @@ TEST(Camera, KernelMatchesOneLaneVersion) {
       int px, py;
       uint32_t s;
       work.Item(i, px, py, s);
-      EXPECT_EQ(slots.pixel[i], uint32_t(py * 37 + px));
-      EXPECT_EQ(slots.sample[i], s);
+      EXPECT_EQ(q.pixel[i], uint32_t(py * 37 + px));
+      EXPECT_EQ(q.sample[i], s);
       EXPECT_GE(slots.filmX[i], float(px));
       EXPECT_LT(slots.filmX[i], float(px + 1));
-      const auto u = Uniform4(5, slots.pixel[i], s, 0);
+      const auto u = Uniform4(5, q.pixel[i], s, 0);
       const CameraRay r = GenerateCameraRay(cam, {slots.filmX[i], slots.filmY[i]}, {u[2], u[3]});
       EXPECT_NEAR(q.dirX[i], r.direction.x, 2e-6);
       EXPECT_NEAR(q.dirY[i], r.direction.y, 2e-6);
@@ -133,16 +133,12 @@ TEST(Camera, StreamWritesOnlyItsOwnSlots) {
   const float kSentinel = -3.0f;
   for (Column<float>* c : {&slots.filmX, &slots.filmY, &slots.radianceR, &slots.radianceG, &slots.radianceB})
     c->Fill(kSentinel, capacity);
-  slots.pixel.Fill(0xABCDu, capacity);
-  slots.sample.Fill(0xABCDu, capacity);
   GenerateCameraRays(cam, work, 5, first, count, &q, &slots, slotBase);
   ASSERT_EQ(q.size, count);
   for (size_t k = 0; k < capacity; ++k) {
     const bool mine = k >= slotBase && k < slotBase + count;
     SCOPED_TRACE("slot " + std::to_string(k));
     if (!mine) {
-      ASSERT_EQ(slots.pixel[k], 0xABCDu);
-      ASSERT_EQ(slots.sample[k], 0xABCDu);
       for (Column<float>* c : {&slots.filmX, &slots.filmY, &slots.radianceR, &slots.radianceG, &slots.radianceB})
         ASSERT_EQ((*c)[k], kSentinel);
       continue;
@@ -150,8 +146,8 @@ TEST(Camera, StreamWritesOnlyItsOwnSlots) {
     int px, py;
     uint32_t s;
     work.Item(first + (k - slotBase), px, py, s);
-    ASSERT_EQ(slots.pixel[k], uint32_t(py * 37 + px));
-    ASSERT_EQ(slots.sample[k], s);
+    ASSERT_EQ(q.pixel[k - slotBase], uint32_t(py * 37 + px));
+    ASSERT_EQ(q.sample[k - slotBase], s);
     ASSERT_EQ(slots.radianceR[k], 0.0f);
     ASSERT_EQ(q.slot[k - slotBase], uint32_t(k));
   }

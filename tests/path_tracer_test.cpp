@@ -32,23 +32,22 @@ void ExpectMatchesReference(const SceneDesc& scene, int spp) {
   s.spp = spp;
   s.seed = 3;
   s.wavefrontSize = 1000;  // several wavefronts, partial last one
+  // The wavefronts' samples in canonical order: sample i is pixel i % pixels of layer
+  // i / pixels, row by row (the whole image, no crop).
   std::vector<Color3> wavefront;
-  std::vector<std::pair<uint32_t, uint32_t>> keys;
   s.onSamples = [&](const SampleSlots& w) {
-    for (size_t i = 0; i < w.size; ++i) {
-      wavefront.push_back({w.radianceR[i], w.radianceG[i], w.radianceB[i]});
-      keys.push_back({w.pixel[i], w.sample[i]});
-    }
+    for (size_t i = 0; i < w.size; ++i) wavefront.push_back({w.radianceR[i], w.radianceG[i], w.radianceB[i]});
   };
   RenderScene(scene, s);
   const SceneTables tables = MakeSceneTables(scene);
   const RayTracer tracer(scene);
   const CameraModel cam = MakeCameraModel(scene.camera);
   const PathMode mode = MakePlan(scene.integrator, ComputeSceneFeatures(scene)).mode;
+  const size_t pixels = size_t(cam.width) * size_t(cam.height);
   size_t differ = 0, nonzero = 0;
   for (size_t i = 0; i < wavefront.size(); ++i) {
-    const int px = int(keys[i].first % uint32_t(cam.width)), py = int(keys[i].first / uint32_t(cam.width));
-    const Color3 ref = test::ReferenceSample(tables, tracer, cam, mode, 3, px, py, keys[i].second);
+    const int px = int(i % pixels % size_t(cam.width)), py = int(i % pixels / size_t(cam.width));
+    const Color3 ref = test::ReferenceSample(tables, tracer, cam, mode, 3, px, py, uint32_t(i / pixels));
     const Color3 got = wavefront[i];
     nonzero += !IsBlack(ref);
     for (int c = 0; c < 3; ++c)
