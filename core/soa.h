@@ -3,12 +3,14 @@
 // rounded up to a multiple of kLaneCapacity, so SIMD kernels can process whole vectors with no
 // tail code (the padding lanes hold valid but unused values).
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <new>
+#include <utility>
 
 #include "core/aligned_allocator.h"
 
@@ -22,36 +24,58 @@ inline constexpr size_t RoundUpToLanes(size_t n) {
 }
 
 /// One 64-byte aligned column of trivially copyable T. Contents are uninitialised after Resize.
+///
+/// Columns of 1 MB and more (the wavefront's per-sample columns) sit on 2 MB huge pages
+/// (core/aligned_allocator.h), so element i of every such column would fall in the same cache
+/// set: the camera stage writes five of them side by side with the queue's columns, and ran
+/// 2.5x slower in every other stream of 8192 paths (whose slots start at a multiple of 64 KB).
+/// Each big column therefore starts a different number of 4 KB + 64 bytes into its block
+/// (16 colours in turn); the default wavefront's 1 MB columns still take one 2 MB page each.
 template <class T>
 class Column {
  public:
   Column() = default;
   explicit Column(size_t capacity) { Reserve(capacity); }
-  Column(Column&&) noexcept = default;
-  Column& operator=(Column&&) noexcept = default;
+  Column(Column&& o) noexcept
+      : block_(std::move(o.block_)), data_(std::exchange(o.data_, nullptr)), capacity_(std::exchange(o.capacity_, 0)) {}
+  Column& operator=(Column&& o) noexcept {
+    block_ = std::move(o.block_);
+    data_ = std::exchange(o.data_, nullptr);
+    capacity_ = std::exchange(o.capacity_, 0);
+    return *this;
+  }
 
   /// Makes room for at least `capacity` elements (rounded up to lanes); old contents are lost.
   void Reserve(size_t capacity) {
     const size_t n = RoundUpToLanes(capacity);
     if (n <= capacity_) return;
-    data_.reset(static_cast<T*>(AllocateAligned(n * sizeof(T))));
+    const size_t bytes = n * sizeof(T);
+    const size_t offset = bytes >= kHugePage / 2 ? NextColour() * kColourStep : 0;
+    block_.reset(static_cast<char*>(AllocateAligned(bytes + offset)));
+    data_ = reinterpret_cast<T*>(block_.get() + offset);
     capacity_ = n;
   }
   void Fill(T value, size_t count) {
-    for (size_t i = 0; i < count; ++i) data_.get()[i] = value;
+    for (size_t i = 0; i < count; ++i) data_[i] = value;
   }
   size_t Capacity() const { return capacity_; }
   size_t Bytes() const { return capacity_ * sizeof(T); }
-  T* data() { return data_.get(); }
-  const T* data() const { return data_.get(); }
-  T& operator[](size_t i) { return data_.get()[i]; }
-  const T& operator[](size_t i) const { return data_.get()[i]; }
+  T* data() { return data_; }
+  const T* data() const { return data_; }
+  T& operator[](size_t i) { return data_[i]; }
+  const T& operator[](size_t i) const { return data_[i]; }
 
  private:
+  static constexpr size_t kColourStep = 4096 + 64;  // a page and a line: other L1 and L2 sets
+  static size_t NextColour() {
+    static std::atomic<unsigned> next{0};
+    return next.fetch_add(1, std::memory_order_relaxed) % 16;
+  }
   struct Free {
-    void operator()(T* p) const { std::free(p); }
+    void operator()(char* p) const { std::free(p); }
   };
-  std::unique_ptr<T, Free> data_;
+  std::unique_ptr<char, Free> block_;
+  T* data_ = nullptr;
   size_t capacity_ = 0;
 };
 
