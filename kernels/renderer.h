@@ -29,7 +29,7 @@ struct RenderSettings {
   size_t wavefrontSize = size_t(1) << 18;
   /// Paths one thread carries through all bounces at a time (a stream); the queues in flight
   /// are threads x streamSize x WavefrontQueues::BytesPerPath() bytes.
-  size_t streamSize = size_t(1) << 13;
+  size_t streamSize = size_t(1) << 12;
   AccelOptions accel;
   FilmPrecision filmPrecision = FilmPrecision::kDouble;  ///< film sums (float: half the memory)
   /// > 0: offset rays leaving surfaces by this fixed distance (scene units) instead of by the

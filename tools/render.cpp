@@ -52,7 +52,7 @@ struct Options {
   std::vector<std::string> inputs;
   int spp = 0, threads = 0;
   uint64_t seed = 0;
-  size_t wavefront = size_t(1) << 18, stream = size_t(1) << 13;
+  size_t wavefront = wf::RenderSettings().wavefrontSize, stream = wf::RenderSettings().streamSize;
   std::string accelQuality = "high";
   bool robust = false, filmFloat = false;
   float fixedOffset = 0;
