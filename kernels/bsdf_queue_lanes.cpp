@@ -69,7 +69,8 @@ void BsdfGatherLanesImpl(BsdfType type, const uint32_t* entries, size_t n, const
     // queue's entries: their mesh is the first live lane's, so every index read below is in
     // range (their results are never stored).
     auto live = [&](auto v) {
-      return a.allLive ? v : hn::IfThenElse(a.live, v, hn::Set(di, hn::ExtractLane(v, hn::FindKnownFirstTrue(di, a.live))));
+      if (a.allLive) return v;
+      return hn::IfThenElse(a.live, v, hn::Set(di, hn::ExtractLane(v, hn::FindKnownFirstTrue(di, a.live))));
     };
     const auto geom = live(hn::BitCast(di, Fetch(du, a, q.geomId.data())));
     const bool oneMesh = hn::AllTrue(di, hn::Eq(geom, hn::Set(di, hn::GetLane(geom))));
