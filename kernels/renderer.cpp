@@ -27,6 +27,8 @@ std::string DescribeScenePlan(const SceneDesc& scene) {
 
 RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings) {
   RenderContext ctx(scene, settings);
+  StageTimes times;
+  if (settings.stageTimes) ctx.inputs.times = &times;
   const Plan& plan = ctx.plan;
   const StageInputs& in = ctx.inputs;
   RenderResult r;
@@ -74,6 +76,7 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   r.shadowRays = counters.shadowRays;
   r.rejectedSamples = film.RejectedSamples();
   r.plan = DescribePlan(plan);
+  if (settings.stageTimes) r.stageSeconds = times.Seconds(plan);
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/film.h"
@@ -30,6 +31,8 @@ struct RenderSettings {
   /// Paths one thread carries through all bounces at a time (a stream); the queues in flight
   /// are threads x streamSize x WavefrontQueues::BytesPerPath() bytes.
   size_t streamSize = size_t(1) << 12;
+  /// Time every stage call (RenderResult::stageSeconds); two clock reads per call.
+  bool stageTimes = false;
   AccelOptions accel;
   FilmPrecision filmPrecision = FilmPrecision::kDouble;  ///< film sums (float: half the memory)
   /// > 0: offset rays leaving surfaces by this fixed distance (scene units) instead of by the
@@ -59,6 +62,9 @@ struct RenderResult {
   double buildSeconds = 0, renderSeconds = 0;
   size_t queueBytes = 0;  ///< memory of the stream queues in flight and the wavefront's results
   std::string plan;       ///< DescribePlan of the stages that ran
+  /// With RenderSettings::stageTimes: each plan step's wall time summed over the threads, in
+  /// plan order (StageTimes::Seconds).
+  std::vector<std::pair<std::string, double>> stageSeconds;
 };
 
 /// Renders `scene` (throws wf::Error for an integrator or feature not supported).

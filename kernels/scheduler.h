@@ -14,6 +14,7 @@
 #include "kernels/plan.h"
 #include "kernels/queues.h"
 #include "kernels/scene_tables.h"
+#include "kernels/stage_times.h"
 #include "kernels/work_range.h"
 #include "scene/camera.h"
 
@@ -35,6 +36,8 @@ struct StageInputs {
   /// it will read (the bench captures realistic queues here).
   const std::function<void(const PlanStep& step, int bounce, WavefrontQueues& queues, SampleSlots& slots)>*
       beforeStage = nullptr;
+  /// Optional: every stage call's wall time is added here (render --stage-times).
+  StageTimes* times = nullptr;
   WorkRange work;
   uint64_t seed = 0;
 };

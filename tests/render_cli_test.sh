@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # render batches end to end on tiny renders: a directory (test files skipped), a list file, the
 # summary table, CSV and JSON reports that parse, a bad scene that fails with file:line while the
-# others render (exit 1), --integrator, --time-limit, and exit 2 for bad usage.
+# others render (exit 1), --integrator, --stage-times, --time-limit, and exit 2 for bad usage.
 # Usage: render_cli_test.sh RENDER_BINARY PROJECT_DATA_DIR
 set -uo pipefail
 bin=$1
@@ -80,6 +80,19 @@ fi
 # The override really changed the image: normals differ from direct_mis/path_mis.
 cmp -s "$tmp/out/a.png" "$tmp/out2/a.png" && fail "--integrator normals gave the same image as path_mis"
 grep -q "integrator normals" <("$bin" "$cbox" --plan --integrator normals) || fail "--plan ignores --integrator"
+
+# --stage-times: one more line per scene naming every stage of its plan, shares adding to 100%;
+# no such line without the option.
+"$bin" "$cbox" "${small[@]}" --stage-times --output "$tmp/st.exr" > "$tmp/st.out" 2>&1 ||
+  fail "--stage-times exited $?: $(cat "$tmp/st.out")"
+line=$(grep "stage times" "$tmp/st.out") || fail "--stage-times printed no stage line: $(cat "$tmp/st.out")"
+for stage in camera-rays trace-closest compact-hits resolve-hits emitter-hits classify-hits sample-lights \
+  "bsdf diffuse" trace-shadow-rays continue-paths splat; do
+  grep -Eq -- " $stage [0-9.]+ \([0-9.]+%\)" <<<"$line" || fail "--stage-times misses $stage: $line"
+done
+total=$(grep -Eo "\([0-9.]+%\)" <<<"$line" | tr -d '(%)' | awk '{s += $1} END {print s}')
+awk -v t="$total" 'BEGIN { exit !(t > 99.4 && t < 100.6) }' || fail "--stage-times shares add to $total%"
+"$bin" "$cbox" "${small[@]}" --output "$tmp/st2.exr" | grep -q "stage times" && fail "stage times without --stage-times"
 
 # --- --time-limit: far more samples than fit; each scene stops cleanly with the samples done
 # noted. With wavefronts of whole passes (7680 = 10 x 768 pixels) the image must equal a full

@@ -59,7 +59,7 @@ struct Options {
   std::string output, outputDir, resolution, pass, integrator, report;
   std::vector<int> crop;
   double timeLimit = 0;
-  bool planOnly = false, quiet = false, packets = false;
+  bool planOnly = false, quiet = false, packets = false, stageTimes = false;
   // Derived from the above in main, once the command line is parsed.
   int passIndex = 0, passCount = 0;                   ///< --pass i/n (0: not given)
   std::optional<wf::IntegratorDesc> integratorDesc;  ///< --integrator
@@ -122,6 +122,7 @@ wf::RenderSettings BaseSettings(const Options& o) {
   s.filmPrecision = o.filmFloat ? wf::FilmPrecision::kFloat : wf::FilmPrecision::kDouble;
   s.fixedRayOffset = o.fixedOffset;
   s.accel.api = o.packets ? wf::TraceApi::kPacket16 : wf::TraceApi::kStream;
+  s.stageTimes = o.stageTimes;
   if (!o.resolution.empty()) ParseResolution(o.resolution, s.width, s.height);
   if (!o.crop.empty()) {
     s.cropX0 = o.crop[0];
@@ -315,6 +316,16 @@ void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgre
               item.entry.scene.c_str(), r.width, r.height, r.spp, scene.integrator.type.c_str(), r.renderSeconds,
               r.buildSeconds, row.SamplesPerSecond() * 1e-6, row.RaysPerSecond() * 1e-6, r.queueBytes / 1048576.0,
               r.rejectedSamples ? (", " + row.note).c_str() : "", item.exr.c_str());
+  if (!r.stageSeconds.empty()) {
+    // Then the stages' share of the render: wall time summed over the threads, plan order.
+    double total = 0;
+    for (const auto& [name, seconds] : r.stageSeconds) total += seconds;
+    std::string line = fmt::format("{}: stage times (ms, summed over threads):", item.entry.scene);
+    for (const auto& [name, seconds] : r.stageSeconds)
+      line += fmt::format(" {} {:.2f} ({:.1f}%),", name, seconds * 1e3, total > 0 ? 100.0 * seconds / total : 0.0);
+    line.back() = '\n';
+    std::fputs(line.c_str(), stdout);
+  }
   std::fflush(stdout);
 }
 
@@ -358,6 +369,8 @@ void AddOptions(CLI::App& app, Options& o) {
   app.add_option("--report", o.report, "write the batch summary to FILE.csv or FILE.json (format by extension)");
   app.add_flag("--plan", o.planOnly, "print the stages each scene would run, and exit");
   app.add_flag("--packets", o.packets, "trace with rtcIntersect16 packets instead of the stream API");
+  app.add_flag("--stage-times", o.stageTimes,
+               "after each scene, print each stage's wall time summed over the threads, and its share");
   app.add_flag("-q,--quiet", o.quiet, "no progress display");
 }
 
