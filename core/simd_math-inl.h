@@ -135,27 +135,23 @@ HWY_INLINE V MathExp(D d, V x) {
   return hn::Exp(d, x);
 }
 
-/// Lowest x for ExpNonPositive: q = round(x / ln 2) stays >= -126, so 2^q is a normal float.
+/// Lowest x for HighwayExpNonPositive: q = round(x / ln 2) stays >= -126, so 2^q is a normal
+/// float.
 inline constexpr float kExpNonPositiveMin = -87.33f;
 
 /// hn::Exp bit for bit on [kExpNonPositiveMin, 0] (the gaussian filter's exponents), with about
-/// a third fewer operations: x <= 0 fixes the rounding offset's sign (-0.5, as Highway's
-/// Or(0.5, sign of x), and +0 and -0.5 truncate to the same q), 2^q is normal, so one
-/// multiply scales exactly as Highway's two (the first of which is exact), and no lane is below
-/// Highway's flush-to-zero bound. Other x give unspecified values.
+/// a third fewer operations. It calls Highway's own reduction, polynomial and 2^q
+/// (contrib/math's ExpImpl<float>) and leaves out what this range does not need: x <= 0 fixes
+/// the rounding offset's sign (-0.5, as Highway's Or(0.5, sign of x), and +0 and -0.5
+/// truncate to the same q); 2^q is normal, so one multiply scales exactly as Highway's two
+/// (the first of which is exact); and no lane is below Highway's flush-to-zero bound. Other x
+/// give unspecified values.
 template <class D, class V>
 HWY_INLINE V HighwayExpNonPositive(D d, V x) {
-  const hn::Rebind<int32_t, D> di;
-  const auto q = hn::ConvertTo(di, hn::MulAdd(x, hn::Set(d, 1.442695040888963407359924681f), hn::Set(d, -0.5f)));
-  // Highway's reduction and polynomial (contrib/math's ExpImpl<float>), unchanged.
-  const V qf = hn::ConvertTo(d, q);
-  V r = hn::MulAdd(qf, hn::Set(d, -0.693145751953125f), x);
-  r = hn::MulAdd(qf, hn::Set(d, -1.428606765330187045e-6f), r);
-  const V k0 = hn::Set(d, +0.5f), k1 = hn::Set(d, +0.166666671633720397949219f),
-          k2 = hn::Set(d, +0.0416664853692054748535156f), k3 = hn::Set(d, +0.00833336077630519866943359f),
-          k4 = hn::Set(d, +0.00139304355252534151077271f), k5 = hn::Set(d, +0.000198527617612853646278381f);
-  const V y = hn::Add(hn::MulAdd(hn::impl::Estrin(r, k0, k1, k2, k3, k4, k5), hn::Mul(r, r), r), hn::Set(d, 1.0f));
-  return hn::Mul(y, hn::BitCast(d, hn::ShiftLeft<23>(hn::Add(q, hn::Set(di, 0x7F)))));
+  hn::impl::ExpImpl<float> impl;
+  const auto q = impl.ToInt32(d, hn::MulAdd(x, hn::Set(d, 1.442695040888963407359924681f), hn::Set(d, -0.5f)));
+  const V y = hn::Add(impl.ExpPoly(d, impl.ExpReduce(d, x, q)), hn::Set(d, 1.0f));
+  return hn::Mul(y, impl.Pow2I(d, q));
 }
 
 /// e^x for x in [kExpNonPositiveMin, 0] in the current mode: MathExp's value bit for bit.
