@@ -121,6 +121,12 @@ Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
   return p;
 }
 
+std::string StepName(const PlanStep& step) {
+  std::string name = StageName(step.stage);
+  if (step.stage == Stage::kBsdf) name += std::string(" ") + BsdfTypeName(step.bsdf);
+  return name;
+}
+
 std::string DescribePlan(const Plan& p) {
   std::string s = fmt::format("integrator {}: per wavefront\n", p.integrator);
   for (const PlanStep& st : p.camera) s += fmt::format("  {}\n", StageName(st.stage));
@@ -134,8 +140,7 @@ std::string DescribePlan(const Plan& p) {
       extra = st.coherence == Coherence::kIncoherent ? " (incoherent)"
               : p.maxBounces > 1                     ? " (coherent from the camera's hits, then incoherent)"
                                                      : " (coherent)";
-    if (st.stage == Stage::kBsdf) extra = std::string(" ") + BsdfTypeName(st.bsdf);
-    s += fmt::format("    {}{}\n", StageName(st.stage), extra);
+    s += fmt::format("    {}{}\n", StepName(st), extra);
   }
   for (const PlanStep& st : p.finish) s += fmt::format("  {}\n", StageName(st.stage));
   for (const std::string& why : p.skipped) s += fmt::format("  skipped: {}\n", why);

@@ -38,6 +38,9 @@ struct PlanStep {
   Coherence coherence = Coherence::kIncoherent;  ///< camera rays / first bounce
   BsdfType bsdf = BsdfType::kDiffuse;
 };
+/// The step's name as `render --plan` prints it: the stage's, plus the type for a BSDF kernel
+/// ("bsdf diffuse").
+std::string StepName(const PlanStep& step);
 
 /// A whole integrator. Per wavefront: `camera` once, then `bounce` while paths are alive
 /// (at most maxBounces times), then `finish`. Tracing after the first bounce is incoherent.

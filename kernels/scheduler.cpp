@@ -4,7 +4,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <utility>
 
@@ -23,13 +22,6 @@
 #include "kernels/trace_rays.h"
 
 namespace wf {
-namespace {
-
-uint64_t NanosecondsSince(std::chrono::steady_clock::time_point start) {
-  return uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count());
-}
-
-}  // namespace
 
 void WavefrontQueues::Reserve(size_t capacity, bool withSlots) {
   rays.Reserve(capacity);
@@ -41,7 +33,7 @@ void WavefrontQueues::Reserve(size_t capacity, bool withSlots) {
 void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInputs& in, uint64_t first,
               size_t count, WavefrontQueues& w, SampleSlots& slots, size_t slotBase, TraceCounters& counters) {
   if (in.beforeStage) (*in.beforeStage)(step, bounce, w, slots);
-  const auto start = in.times ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
+  const StageTimes::Scope timed(in.times, step);
   const Coherence coherence = bounce == 0 ? step.coherence : Coherence::kIncoherent;
   switch (step.stage) {
     case Stage::kCameraRays:
@@ -90,7 +82,6 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
     case Stage::kSplat:  // RunWavefront splats the whole wavefront in canonical order
       break;
   }
-  if (in.times) in.times->Add(step, NanosecondsSince(start));
 }
 
 void WavefrontQueues::CopyTo(WavefrontQueues* dst) const {
@@ -170,11 +161,10 @@ void RunWavefront(const Plan& plan, const StageInputs& in, uint64_t first, size_
   for (const PlanStep& s : plan.finish)
     if (s.stage == Stage::kSplat) {
       if (in.onSamples && *in.onSamples) (*in.onSamples)(*slots);
-      const auto start = in.times ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
+      const StageTimes::Scope timed(in.times, s);
       film->SplatGrid(CropWindow{in.work.x0, in.work.y0, in.work.x1, in.work.y1}, first, slots->filmX.data(),
                       slots->filmY.data(), slots->radianceR.data(), slots->radianceG.data(), slots->radianceB.data(),
                       slots->size);
-      if (in.times) in.times->Add(s, NanosecondsSince(start));
     }
 }
 
