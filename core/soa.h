@@ -37,7 +37,9 @@ class Column {
   Column() = default;
   explicit Column(size_t capacity) { Reserve(capacity); }
   Column(Column&& o) noexcept
-      : block_(std::move(o.block_)), data_(std::exchange(o.data_, nullptr)), capacity_(std::exchange(o.capacity_, 0)) {}
+      : block_(std::move(o.block_)),
+        data_(std::exchange(o.data_, nullptr)),
+        capacity_(std::exchange(o.capacity_, 0)) {}
   Column& operator=(Column&& o) noexcept {
     block_ = std::move(o.block_);
     data_ = std::exchange(o.data_, nullptr);

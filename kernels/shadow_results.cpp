@@ -26,8 +26,10 @@ void AddUnoccludedImpl(const ShadowQueue& s, size_t begin, size_t end, SampleSlo
     const EntryAccess<decltype(di)> a(di, s.slot.data(), i, capacity);
     // Embree marks a blocked segment with tfar = -inf; inactive entries have tfar < tnear = 0.
     const auto open = hn::Ge(hn::LoadU(d, s.tfar.data() + i), hn::Zero(d));
-    for (int c = 0; c < 3; ++c)
-      Put(d, a, hn::Add(Fetch(d, a, radiance[c]), hn::IfThenElseZero(open, hn::LoadU(d, contrib[c] + i))), radiance[c]);
+    for (int c = 0; c < 3; ++c) {
+      const auto add = hn::IfThenElseZero(open, hn::LoadU(d, contrib[c] + i));
+      Put(d, a, hn::Add(Fetch(d, a, radiance[c]), add), radiance[c]);
+    }
   }
   for (; i < end; ++i) {
     if (!(s.tfar[i] >= 0.0f)) continue;

@@ -2,6 +2,7 @@
 // rejection of invalid samples, and bitwise determinism of parallel splatting.
 
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 #include <tbb/global_control.h>
 
 #include <cmath>
@@ -9,7 +10,6 @@
 #include <random>
 #include <vector>
 
-#include "hwy/targets.h"
 #include "core/error.h"
 #include "core/film.h"
 #include "core/filter.h"

@@ -93,7 +93,8 @@ TEST(Render, BitwiseIdenticalOnEveryFmaTarget) {
       }
       hwy::SetSupportedTargetsForTest(0);
       for (size_t k = 1; k < images.size(); ++k)
-        EXPECT_TRUE(BitwiseEqual(images[0], images[k])) << hwy::TargetName(fma[0]) << " vs " << hwy::TargetName(fma[k]);
+        EXPECT_TRUE(BitwiseEqual(images[0], images[k]))
+            << hwy::TargetName(fma[0]) << " vs " << hwy::TargetName(fma[k]);
     }
   }
 }
