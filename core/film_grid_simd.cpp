@@ -50,14 +50,30 @@ class SourceRing {
   float* data_;
 };
 
-// Row sy of the run into its ring slot: for each sample the gaussian weights of the K columns
+// The box's weight on lanes: 1 for |x| <= radius, else 0 (Film's BoxFilterWeight).
+template <class D>
+class BoxLanes {
+ public:
+  using V = hn::Vec<D>;
+  BoxLanes(D d, float radius) : radius_(hn::Set(d, radius)) {}
+  HWY_INLINE V operator()(V x) const { return hn::IfThenElseZero(hn::Le(hn::Abs(x), radius_), hn::Set(D(), 1.0f)); }
+
+ private:
+  V radius_;
+};
+
+// Row sy of the run into its ring slot: for each sample the filter weights of the K columns
 // and K rows of its window, zero outside its footprint; radiance and weights zero for pixels
-// without a (valid) sample.
-void FillRow(SourceRing& ring, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int sy) {
+// without a (valid) sample. kK is K when known at compile time (the common windows: the K
+// offsets of a vector then run unrolled, their exps side by side), else 0.
+template <int kK, class Weight>
+void FillRowT(SourceRing& ring, const GridRun& run, const GridGeometry& geo, float radius, const Weight& weight,
+              int sy) {
   const hn::ScalableTag<float> df;
   const hn::RebindToSigned<decltype(df)> di;
   const size_t N = hn::Lanes(df);
-  const int K = ring.K();
+  const int K = kK > 0 ? kK : ring.K();
+  const int dmin = geo.dmin;
   const int64_t W = geo.width, rowFirst = int64_t(sy) * W;
   const int64_t cLo = std::max<int64_t>(0, int64_t(run.begin) - rowFirst);
   const int64_t cHi = std::min<int64_t>(W, int64_t(run.end) - rowFirst);
@@ -75,25 +91,18 @@ void FillRow(SourceRing& ring, const GridRun& run, const GridGeometry& geo, cons
   }
   const auto iota = hn::Iota(di, 0);
   const auto half = hn::Set(df, 0.5f);
-  const auto one = hn::Set(df, 1.0f), radius = hn::Set(df, f.radius);
-  // The filter's weight at offset x: the gaussian's formula (core/filter_gaussian-inl.h), or
-  // the box's BoxFilterWeight.
-  auto weight = [&](hn::Vec<decltype(df)> x) {
-    if (f.kind == GridFilter::Kind::kBox) return hn::IfThenElseZero(hn::Le(hn::Abs(x), radius), one);
-    return GaussianWeightLanes(df, f.alpha, f.offset, f.radius, x);
-  };
   const auto syFull = hn::Set(di, geo.y0 + sy);
   for (int64_t c = cLo; c < cHi; c += int64_t(N)) {
     const size_t lanes = size_t(std::min<int64_t>(int64_t(N), cHi - c));
-    const SampleLanes<decltype(df)> s(df, run, size_t(rowFirst + c) - run.begin, lanes, f.radius);
+    const SampleLanes<decltype(df)> s(df, run, size_t(rowFirst + c) - run.begin, lanes, radius);
     const auto sxFull = hn::Add(hn::Set(di, geo.x0 + int32_t(c)), iota);
     hn::StoreU(hn::IfThenElseZero(s.valid, s.r), df, red + c);
     hn::StoreU(hn::IfThenElseZero(s.valid, s.g), df, green + c);
     hn::StoreU(hn::IfThenElseZero(s.valid, s.b), df, blue + c);
     for (int k = 0; k < K; ++k) {
       // The weights of pixel (window start + k) on each axis: (pixel + 0.5) - p, as the scatter.
-      const auto x = hn::Add(sxFull, hn::Set(di, geo.dmin + k));
-      const auto y = hn::Add(syFull, hn::Set(di, geo.dmin + k));
+      const auto x = hn::Add(sxFull, hn::Set(di, dmin + k));
+      const auto y = hn::Add(syFull, hn::Set(di, dmin + k));
       // Int comparisons are Lt and Gt only in this Highway.
       const auto inX = hn::RebindMask(df, hn::Not(hn::Or(hn::Lt(x, s.x0), hn::Gt(x, s.x1))));
       const auto inY = hn::RebindMask(df, hn::Not(hn::Or(hn::Lt(y, s.y0), hn::Gt(y, s.y1))));
@@ -103,6 +112,27 @@ void FillRow(SourceRing& ring, const GridRun& run, const GridGeometry& geo, cons
       hn::StoreU(hn::IfThenElseZero(hn::And(s.valid, inY), wy), df, rows + size_t(k) * stride + c);
     }
   }
+}
+
+// FillRowT for the ring's K.
+template <class Weight>
+void FillRowWith(SourceRing& ring, const GridRun& run, const GridGeometry& geo, float radius, const Weight& weight,
+                 int sy) {
+  switch (ring.K()) {
+    case 2: return FillRowT<2>(ring, run, geo, radius, weight, sy);  // the box of radius 0.5
+    case 3: return FillRowT<3>(ring, run, geo, radius, weight, sy);
+    case 4: return FillRowT<4>(ring, run, geo, radius, weight, sy);
+    case 5: return FillRowT<5>(ring, run, geo, radius, weight, sy);  // Nori's gaussian (radius 2)
+    default: return FillRowT<0>(ring, run, geo, radius, weight, sy);
+  }
+}
+
+// Row sy under the filter `f`: the weight and the exp chosen once per row.
+void FillRow(SourceRing& ring, const GridRun& run, const GridGeometry& geo, const GridFilter& f, int sy) {
+  const hn::ScalableTag<float> df;
+  if (f.kind == GridFilter::Kind::kBox) return FillRowWith(ring, run, geo, f.radius, BoxLanes(df, f.radius), sy);
+  WithGaussianLanes(df, f.alpha, f.offset, f.radius,
+                    [&](const auto& gaussian) { FillRowWith(ring, run, geo, f.radius, gaussian, sy); });
 }
 
 // Sums of output pixels: kRows rows from Y, kV vectors of N pixels each from column X0, with

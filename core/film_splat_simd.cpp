@@ -173,25 +173,26 @@ void AccumulateGaussianSplatsT(T* sums, size_t width, const SplatSpan* spans, si
   // Nori's default gaussian (radius 2: footprints up to 8 pixels) fits one 16-lane vector of
   // slots: its weights never leave the register.
   const bool inRegister = SpanAccumulator<T>::Wide() && N == 16 && slots <= N;
-  for (size_t s = 0; s < count; ++s) {
-    const SplatSpan& span = spans[s];
-    const auto x0 = hn::Set(di, span.x0), y0 = hn::Sub(hn::Set(di, span.y0), rowStart);
-    const auto px = hn::Set(df, span.px), py = hn::Set(df, span.py);
-    auto weights = [&](size_t k) {
-      const auto slot = hn::Add(iota, hn::Set(di, int32_t(k)));
-      const auto isColumn = hn::Lt(slot, rowStart);
-      const auto pixel = hn::Add(slot, hn::IfThenElse(isColumn, x0, y0));
-      const auto p = hn::IfThenElse(hn::RebindMask(df, isColumn), px, py);
-      const auto offset = hn::Sub(hn::Add(hn::ConvertTo(df, pixel), half), p);
-      return GaussianWeightLanes(df, g.alpha, g.offset, g.radius, offset);
-    };
-    if (inRegister) {
-      accumulate.FromLanes(sums, width, span, weights(0), maxFootprint);
-      continue;
+  WithGaussianLanes(df, g.alpha, g.offset, g.radius, [&](const auto& gaussian) {
+    for (size_t s = 0; s < count; ++s) {
+      const SplatSpan& span = spans[s];
+      const auto x0 = hn::Set(di, span.x0), y0 = hn::Sub(hn::Set(di, span.y0), rowStart);
+      const auto px = hn::Set(df, span.px), py = hn::Set(df, span.py);
+      auto weights = [&](size_t k) {
+        const auto slot = hn::Add(iota, hn::Set(di, int32_t(k)));
+        const auto isColumn = hn::Lt(slot, rowStart);
+        const auto pixel = hn::Add(slot, hn::IfThenElse(isColumn, x0, y0));
+        const auto p = hn::IfThenElse(hn::RebindMask(df, isColumn), px, py);
+        return gaussian(hn::Sub(hn::Add(hn::ConvertTo(df, pixel), half), p));
+      };
+      if (inRegister) {
+        accumulate.FromLanes(sums, width, span, weights(0), maxFootprint);
+        continue;
+      }
+      for (size_t k = 0; k < slots; k += N) hn::Store(weights(k), df, w + k);
+      accumulate(sums, width, span, w, w + maxFootprint);
     }
-    for (size_t k = 0; k < slots; k += N) hn::Store(weights(k), df, w + k);
-    accumulate(sums, width, span, w, w + maxFootprint);
-  }
+  });
 }
 
 void AccumulateDoubleImpl(double* sums, size_t width, const SplatSpan* spans, size_t count,

@@ -20,16 +20,39 @@ namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 /// |x| <= radius ? max(0, exp(alpha x^2) - offset) : 0 per lane (alpha = -1 / (2 stddev^2),
-/// offset = exp(alpha radius^2)); |x| <= radius also maps NaN offsets to 0. Where every exponent
-/// of the support is at least kExpNonPositiveMin (the float products alpha x x fall with |x|),
-/// the exp is MathExpNonPositive: the same bits for fewer operations.
-template <class D, class V = hn::Vec<D>>
-HWY_INLINE V GaussianWeightLanes(D d, float alpha, float offset, float radius, V x) {
-  const V a = hn::Set(d, alpha);
-  const V exponent = hn::Mul(hn::Mul(a, x), x);
-  const V e = alpha * radius * radius >= kExpNonPositiveMin ? MathExpNonPositive(d, exponent) : MathExp(d, exponent);
-  const V w = hn::Max(hn::Zero(d), hn::Sub(e, hn::Set(d, offset)));
-  return hn::IfThenElseZero(hn::Le(hn::Abs(x), hn::Set(d, radius)), w);
+/// offset = exp(alpha radius^2)); |x| <= radius also maps NaN offsets to 0. The exp is MathExp,
+/// or with kNonPositive (for Highway's exp where every exponent of the support is at least
+/// kExpNonPositiveMin: the float products alpha x x fall with |x|) HighwayExpNonPositive, the
+/// same bits for fewer operations. The filter's constants and the exp are fixed at
+/// construction, so a loop over many lanes neither reloads them nor re-tests the mode.
+template <class D, bool kNonPositive>
+class GaussianLanes {
+ public:
+  using V = hn::Vec<D>;
+  GaussianLanes(D d, float alpha, float offset, float radius)
+      : a_(hn::Set(d, alpha)), offset_(hn::Set(d, offset)), radius_(hn::Set(d, radius)) {}
+  HWY_INLINE V operator()(V x) const {
+    const D d;
+    const V exponent = hn::Mul(hn::Mul(a_, x), x);
+    const V e = kNonPositive ? HighwayExpNonPositive(d, exponent) : MathExp(d, exponent);
+    const V w = hn::Max(hn::Zero(d), hn::Sub(e, offset_));
+    return hn::IfThenElseZero(hn::Le(hn::Abs(x), radius_), w);
+  }
+
+ private:
+  V a_, offset_, radius_;
+};
+
+/// Whether GaussianLanes<D, true> gives the current mode's weights for these constants.
+inline bool GaussianNonPositiveExp(float alpha, float radius) {
+  return GetSimdMath() == SimdMath::kHighway && alpha * radius * radius >= kExpNonPositiveMin;
+}
+
+/// Calls body(weight) with the GaussianLanes for the constants and the current mode.
+template <class D, class Body>
+HWY_INLINE void WithGaussianLanes(D d, float alpha, float offset, float radius, const Body& body) {
+  if (GaussianNonPositiveExp(alpha, radius)) body(GaussianLanes<D, true>(d, alpha, offset, radius));
+  else body(GaussianLanes<D, false>(d, alpha, offset, radius));
 }
 
 }  // namespace HWY_NAMESPACE

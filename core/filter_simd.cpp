@@ -22,17 +22,18 @@ void GaussianWeightsImpl(float alpha, float offset, float radius, const float* x
   HWY_ALIGN float in[HWY_MAX_BYTES / sizeof(float)];
   HWY_ALIGN float res[HWY_MAX_BYTES / sizeof(float)];
   // The formula the film's fused splat evaluates too (core/filter_gaussian-inl.h).
-  auto weights = [&](hn::Vec<decltype(d)> v) { return GaussianWeightLanes(d, alpha, offset, radius, v); };
-  size_t i = 0;
-  for (; i + N <= n; i += N) hn::StoreU(weights(hn::LoadU(d, x + i)), d, out + i);
-  if (i < n) {
-    // The tail through a whole vector too, padded with zeros: same lanes, same result.
-    const size_t m = n - i;
-    std::fill(in, in + N, 0.0f);
-    std::copy(x + i, x + n, in);
-    hn::Store(weights(hn::Load(d, in)), d, res);
-    std::copy(res, res + m, out + i);
-  }
+  WithGaussianLanes(d, alpha, offset, radius, [&](const auto& weights) {
+    size_t i = 0;
+    for (; i + N <= n; i += N) hn::StoreU(weights(hn::LoadU(d, x + i)), d, out + i);
+    if (i < n) {
+      // The tail through a whole vector too, padded with zeros: same lanes, same result.
+      const size_t m = n - i;
+      std::fill(in, in + N, 0.0f);
+      std::copy(x + i, x + n, in);
+      hn::Store(weights(hn::Load(d, in)), d, res);
+      std::copy(res, res + m, out + i);
+    }
+  });
 }
 
 }  // namespace HWY_NAMESPACE
