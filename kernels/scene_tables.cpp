@@ -119,6 +119,7 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
     t.meshBsdfType.push_back(uint32_t(t.bsdfs[size_t(v.bsdf)].type));
     t.meshBsdf.push_back(uint32_t(v.bsdf));
     t.meshDelta.push_back(IsDeltaBsdf(t.bsdfs[size_t(v.bsdf)].type) ? 1u : 0u);
+    t.meshEmitter.push_back(v.emitter >= 0 ? uint32_t(v.emitter) : SceneTables::kNoEmitter);
   }
   for (const BsdfDesc& b : t.bsdfs) {
     const Color3 c = b.type == BsdfType::kMicrofacet ? b.kd : b.albedo;

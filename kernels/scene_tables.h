@@ -75,6 +75,10 @@ struct SceneTables {
   /// Each mesh's index into bsdfs (by geomID), and per BSDF the parameters its kernel reads
   /// (colour: the albedo, or kd for microfacet), as columns the BSDF kernels gather on lanes.
   std::vector<uint32_t> meshBsdf;
+  /// Each mesh's index into emitters (by geomID), kNoEmitter for meshes that emit nothing: for
+  /// lanes (emitter-hits).
+  static constexpr uint32_t kNoEmitter = 0xFFFFFFFFu;
+  std::vector<uint32_t> meshEmitter;
   /// Per mesh 1 when its BSDF is delta (no light sampling at its hits), else 0: for lanes.
   std::vector<uint32_t> meshDelta;
   std::vector<float> bsdfColour[3], bsdfAlpha, bsdfIntIOR, bsdfExtIOR;
