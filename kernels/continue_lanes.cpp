@@ -3,8 +3,11 @@
 #define HWY_TARGET_INCLUDE "kernels/continue_lanes.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
+#include "core/soa.h"
 #include "hwy/highway.h"
 #include "kernels/continue_lanes.h"
+#include "kernels/intersect.h"
+#include "kernels/sample_dims.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -17,6 +20,84 @@ namespace hn = hwy::HWY_NAMESPACE;
 static_assert(0 WF_RAY_COLUMNS(WF_COUNT_COLUMN) WF_PATH_COLUMNS(WF_COUNT_COLUMN) == 18,
               "continue-paths moves 18 ray and path columns: update ContinueLanesImpl");
 #undef WF_COUNT_COLUMN
+
+// As the scalar rules (kernels/path_mode.h): alive = hit & tfar > 0 & BouncesLeft(depth) &
+// NextHitCounts(depth, flags); a survival probability min(max(beta) eta eta, 0.99) from
+// kRouletteDepth on, in the scalar operations' order.
+size_t ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode& mode, float* factor,
+                         RoulettePlayers* players) {
+  const hn::ScalableTag<float> d;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  const hn::RebindToSigned<decltype(d)> di;
+  const size_t N = hn::Lanes(d);
+  const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  const bool capped = mode.maxDepth >= 0;
+  const auto maxDepth = hn::Set(di, int32_t(mode.maxDepth));
+  // NextHitCounts at the cap: emission there counts (for every flag, or only after delta).
+  const bool capCountsAll = mode.emittersToHit && mode.emission != EmissionWeight::kAfterDelta;
+  const bool capCountsDelta = mode.emittersToHit && !capCountsAll;
+  const auto invalid = hn::Set(du, RayTracer::kInvalidId);
+  size_t count = 0;
+  for (size_t k = 0; k < n; k += N) {
+    const size_t i = base + k;
+    const auto lanes = hn::FirstN(du, n - k);
+    const auto depthU = hn::LoadU(du, q.depth.data() + i);
+    const auto depth = hn::BitCast(di, depthU);
+    auto alive = hn::And(lanes, hn::Ne(hn::LoadU(du, q.geomId.data() + i), invalid));
+    alive = hn::And(alive, hn::RebindMask(du, hn::Gt(hn::LoadU(d, q.tfar.data() + i), zero)));
+    if (capped) {
+      alive = hn::And(alive, hn::RebindMask(du, hn::Lt(depth, maxDepth)));
+      // NextHitCounts: depth + 1 < maxDepth, or the next hit's emission counts.
+      if (!capCountsAll) {
+        auto counts = hn::RebindMask(du, hn::Lt(hn::Add(depth, hn::Set(di, 1)), maxDepth));
+        if (capCountsDelta)
+          counts = hn::Or(counts, hn::Ne(hn::And(hn::LoadU(du, q.prevFlags.data() + i), hn::Set(du, kPrevDelta)),
+                                         hn::Zero(du)));
+        alive = hn::And(alive, counts);
+      }
+    }
+    const auto aliveF = hn::RebindMask(d, alive);
+    hn::Store(hn::IfThenElseZero(aliveF, one), d, factor + k);
+    if (!mode.russianRoulette) continue;
+    const auto deep = hn::RebindMask(d, hn::Gt(depth, hn::Set(di, int32_t(kRouletteDepth) - 1)));
+    const auto play0 = hn::And(aliveF, deep);
+    if (hn::AllFalse(d, play0)) continue;
+    const auto maxBeta = hn::Max(hn::LoadU(d, q.betaR.data() + i),
+                                 hn::Max(hn::LoadU(d, q.betaG.data() + i), hn::LoadU(d, q.betaB.data() + i)));
+    const auto eta = hn::LoadU(d, q.eta.data() + i);
+    const auto p = hn::Min(hn::Mul(hn::Mul(maxBeta, eta), eta), hn::Set(d, kRouletteMaxProbability));
+    const auto play = hn::And(play0, hn::Lt(p, one));
+    const auto playU = hn::RebindMask(du, play);
+    const auto group = hn::Add(hn::Set(du, 1u), hn::Add(depthU, depthU));  // BsdfGroup(depth)
+    hn::CompressStore(hn::LoadU(du, q.pixel.data() + i), playU, du, players->pixel + count);
+    hn::CompressStore(hn::LoadU(du, q.sample.data() + i), playU, du, players->sample + count);
+    hn::CompressStore(group, playU, du, players->group + count);
+    hn::CompressStore(hn::Iota(du, uint32_t(k)), playU, du, players->player + count);
+    count += hn::CompressStore(p, play, d, players->survive + count);
+  }
+  // Whole vectors of players (padding repeats the last): no scalar Philox for the tail.
+  const size_t padded = RoundUpToLanes(count);
+  for (size_t k = count; k < padded; ++k) {
+    players->pixel[k] = players->pixel[count - 1];
+    players->sample[k] = players->sample[count - 1];
+    players->group[k] = players->group[count - 1];
+    players->player[k] = players->player[count - 1];
+    players->survive[k] = players->survive[count - 1];
+  }
+  return count;
+}
+
+void RouletteFactorsImpl(const RoulettePlayers& players, const float* u, size_t padded, float* factor) {
+  const hn::ScalableTag<float> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  const size_t N = hn::Lanes(d);
+  for (size_t k = 0; k < padded; k += N) {
+    const auto p = hn::LoadU(d, players.survive + k);
+    const auto f = hn::IfThenElseZero(hn::Lt(hn::LoadU(d, u + k), p), hn::Div(hn::Set(d, 1.0f), p));
+    // Padding lanes repeat the last player: the same index with the same value.
+    hn::ScatterIndex(f, d, factor, hn::BitCast(di, hn::LoadU(hn::RebindToUnsigned<decltype(d)>(), players.player + k)));
+  }
+}
 
 size_t ContinueLanesImpl(const float* factor, size_t n, size_t base, size_t j, RayQueue* q) {
   const hn::ScalableTag<float> d;
@@ -56,6 +137,15 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace wf {
 HWY_EXPORT(ContinueLanesImpl);
+HWY_EXPORT(ContinueFatesImpl);
+HWY_EXPORT(RouletteFactorsImpl);
+size_t ContinueFates(const RayQueue& q, size_t base, size_t n, const PathMode& mode, float* factor,
+                     RoulettePlayers* players) {
+  return HWY_DYNAMIC_DISPATCH(ContinueFatesImpl)(q, base, n, mode, factor, players);
+}
+void RouletteFactors(const RoulettePlayers& players, const float* u, size_t padded, float* factor) {
+  HWY_DYNAMIC_DISPATCH(RouletteFactorsImpl)(players, u, padded, factor);
+}
 size_t ContinueLanes(const float* factor, size_t n, size_t base, size_t j, RayQueue* q) {
   return HWY_DYNAMIC_DISPATCH(ContinueLanesImpl)(factor, n, base, j, q);
 }
