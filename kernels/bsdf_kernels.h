@@ -10,7 +10,7 @@
 //
 // Maths: core/bsdf_*-inl.h on full SIMD vectors (Highway dynamic dispatch). Per-entry table
 // lookups (BSDF parameters, random-number keys) are scalar; the directions are gathered and
-// the results scattered on lanes (kernels/bsdf_queue_lanes.h).
+// the results written back on lanes (kernels/bsdf_vectors.h).
 
 #include <cstdint>
 
