@@ -38,11 +38,14 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, u
   int px, py;
   uint32_t s;
   work.Item(first + b, px, py, s);
+  // Lane offsets 0, 1, ...: Iota with a first lane known only at run time stores its lanes one
+  // by one and loads them back (this Highway), a stalled store forwarding per vector.
+  const auto lane = hn::Iota(di, 0);
   for (size_t j = 0; j < n;) {
     const size_t run = std::min(n - j, size_t(work.x1 - px));
     const auto row = hn::Set(du, uint32_t(py) * uint32_t(work.width));
     for (size_t k = 0; k < run; k += N) {
-      const auto x = hn::Iota(di, int32_t(px) + int32_t(k));
+      const auto x = hn::Add(lane, hn::Set(di, int32_t(px) + int32_t(k)));
       hn::StoreU(hn::Add(row, hn::BitCast(du, x)), du, pixel + j + k);
       hn::StoreU(hn::Set(du, s), du, sample + j + k);
       hn::StoreU(hn::ConvertTo(d, x), d, fx + j + k);
@@ -111,7 +114,7 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, u
     for (float* c : {q.betaR.data(), q.betaG.data(), q.betaB.data(), q.eta.data()}) hn::StoreU(one, d, c + i);
     hn::StoreU(hn::Zero(du), du, q.depth.data() + i);
     hn::StoreU(hn::Zero(du), du, q.prevFlags.data() + i);
-    hn::StoreU(hn::Iota(du, uint32_t(k)), du, q.slot.data() + i);
+    hn::StoreU(hn::Add(hn::BitCast(du, lane), hn::Set(du, uint32_t(k))), du, q.slot.data() + i);
     hn::StoreU(hn::Load(du, pixel + j), du, q.pixel.data() + i);
     hn::StoreU(hn::Load(du, sample + j), du, q.sample.data() + i);
   }

@@ -31,6 +31,8 @@ void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* prese
   const IndexColumn<hn::ScalableTag<uint32_t>> meshType(t.meshBsdfType);
   const auto maxDepth = hn::Set(du, uint32_t(mode.maxDepth < 0 ? 0 : mode.maxDepth));
   const auto notLive = hn::Set(du, kEntryNotLive);
+  // Lane offsets (Iota from a run-time first lane goes through memory in this Highway).
+  const auto lane = hn::Iota(du, 0);
   for (size_t i = 0; i < q.size; i += N) {
     const auto g = hn::LoadU(du, q.geomId.data() + i);
     // A hit with bounces left (BouncesLeft) in the queue's range.
@@ -38,7 +40,7 @@ void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* prese
     if (mode.maxDepth >= 0) keep = hn::And(keep, hn::Lt(hn::LoadU(du, q.depth.data() + i), maxDepth));
     if (hn::AllFalse(du, keep)) continue;
     const auto type = meshType.At(hn::BitCast(di, hn::IfThenElseZero(keep, g)));
-    const auto entry = hn::Iota(du, uint32_t(i));
+    const auto entry = hn::Add(lane, hn::Set(du, uint32_t(i)));
     for (int c = 0; c < count; ++c) {
       const int k = types[c];
       const auto m = hn::And(keep, hn::Eq(type, hn::Set(du, uint32_t(k))));

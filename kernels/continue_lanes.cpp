@@ -24,8 +24,8 @@ static_assert(0 WF_RAY_COLUMNS(WF_COUNT_COLUMN) WF_PATH_COLUMNS(WF_COUNT_COLUMN)
 // As the scalar rules (kernels/path_mode.h): alive = hit & tfar > 0 & BouncesLeft(depth) &
 // NextHitCounts(depth, flags); a survival probability min(max(beta) eta eta, 0.99) from
 // kRouletteDepth on, in the scalar operations' order.
-size_t ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode& mode, float* factor,
-                         RoulettePlayers* players) {
+bool ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode& mode, float* factor,
+                       RouletteLanes* roulette) {
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;
   const hn::RebindToSigned<decltype(d)> di;
@@ -37,7 +37,7 @@ size_t ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMod
   const bool capCountsAll = mode.emittersToHit && mode.emission != EmissionWeight::kAfterDelta;
   const bool capCountsDelta = mode.emittersToHit && !capCountsAll;
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
-  size_t count = 0;
+  bool plays = false;
   for (size_t k = 0; k < n; k += N) {
     const size_t i = base + k;
     const auto lanes = hn::FirstN(du, n - k);
@@ -59,43 +59,36 @@ size_t ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMod
     const auto aliveF = hn::RebindMask(d, alive);
     hn::Store(hn::IfThenElseZero(aliveF, one), d, factor + k);
     if (!mode.russianRoulette) continue;
-    const auto deep = hn::RebindMask(d, hn::Gt(depth, hn::Set(di, int32_t(kRouletteDepth) - 1)));
-    const auto play0 = hn::And(aliveF, deep);
-    if (hn::AllFalse(d, play0)) continue;
+    const auto deep = hn::And(aliveF, hn::RebindMask(d, hn::Gt(depth, hn::Set(di, int32_t(kRouletteDepth) - 1))));
+    if (hn::AllFalse(d, deep)) {  // before roulette's depth (every entry, the first bounces)
+      hn::Store(one, d, roulette->survive + k);
+      hn::Store(hn::Zero(du), du, roulette->group + k);
+      continue;
+    }
     const auto maxBeta = hn::Max(hn::LoadU(d, q.betaR.data() + i),
                                  hn::Max(hn::LoadU(d, q.betaG.data() + i), hn::LoadU(d, q.betaB.data() + i)));
     const auto eta = hn::LoadU(d, q.eta.data() + i);
     const auto p = hn::Min(hn::Mul(hn::Mul(maxBeta, eta), eta), hn::Set(d, kRouletteMaxProbability));
-    const auto play = hn::And(play0, hn::Lt(p, one));
-    const auto playU = hn::RebindMask(du, play);
-    const auto group = hn::Add(hn::Set(du, 1u), hn::Add(depthU, depthU));  // BsdfGroup(depth)
-    hn::CompressStore(hn::LoadU(du, q.pixel.data() + i), playU, du, players->pixel + count);
-    hn::CompressStore(hn::LoadU(du, q.sample.data() + i), playU, du, players->sample + count);
-    hn::CompressStore(group, playU, du, players->group + count);
-    hn::CompressStore(hn::Iota(du, uint32_t(k)), playU, du, players->player + count);
-    count += hn::CompressStore(p, play, d, players->survive + count);
+    const auto survive = hn::IfThenElse(deep, p, one);
+    plays |= !hn::AllFalse(d, hn::Lt(survive, one));
+    hn::Store(survive, d, roulette->survive + k);
+    hn::Store(hn::Add(hn::Set(du, 1u), hn::Add(depthU, depthU)), du, roulette->group + k);  // BsdfGroup(depth)
   }
-  // Whole vectors of players (padding repeats the last): no scalar Philox for the tail.
-  const size_t padded = RoundUpToLanes(count);
-  for (size_t k = count; k < padded; ++k) {
-    players->pixel[k] = players->pixel[count - 1];
-    players->sample[k] = players->sample[count - 1];
-    players->group[k] = players->group[count - 1];
-    players->player[k] = players->player[count - 1];
-    players->survive[k] = players->survive[count - 1];
-  }
-  return count;
+  // Keys past the last vector up to the 16-lane padding Philox runs on: defined, unused.
+  if (mode.russianRoulette)
+    for (size_t k = (n + N - 1) / N * N; k < RoundUpToLanes(n); ++k) roulette->group[k] = 0;
+  return plays;
 }
 
-void RouletteFactorsImpl(const RoulettePlayers& players, const float* u, size_t padded, float* factor) {
+void RouletteFactorsImpl(const RouletteLanes& roulette, const float* u, size_t n, float* factor) {
   const hn::ScalableTag<float> d;
-  const hn::RebindToSigned<decltype(d)> di;
   const size_t N = hn::Lanes(d);
-  for (size_t k = 0; k < padded; k += N) {
-    const auto p = hn::LoadU(d, players.survive + k);
-    const auto f = hn::IfThenElseZero(hn::Lt(hn::LoadU(d, u + k), p), hn::Div(hn::Set(d, 1.0f), p));
-    // Padding lanes repeat the last player: the same index with the same value.
-    hn::ScatterIndex(f, d, factor, hn::BitCast(di, hn::LoadU(hn::RebindToUnsigned<decltype(d)>(), players.player + k)));
+  const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  for (size_t k = 0; k < n; k += N) {
+    const auto f = hn::Load(d, factor + k), p = hn::Load(d, roulette.survive + k);
+    const auto play = hn::And(hn::Gt(f, zero), hn::Lt(p, one));
+    const auto fate = hn::IfThenElseZero(hn::Lt(hn::Load(d, u + k), p), hn::Div(one, p));
+    hn::Store(hn::IfThenElse(play, fate, f), d, factor + k);
   }
 }
 
@@ -139,12 +132,12 @@ namespace wf {
 HWY_EXPORT(ContinueLanesImpl);
 HWY_EXPORT(ContinueFatesImpl);
 HWY_EXPORT(RouletteFactorsImpl);
-size_t ContinueFates(const RayQueue& q, size_t base, size_t n, const PathMode& mode, float* factor,
-                     RoulettePlayers* players) {
-  return HWY_DYNAMIC_DISPATCH(ContinueFatesImpl)(q, base, n, mode, factor, players);
+bool ContinueFates(const RayQueue& q, size_t base, size_t n, const PathMode& mode, float* factor,
+                   RouletteLanes* roulette) {
+  return HWY_DYNAMIC_DISPATCH(ContinueFatesImpl)(q, base, n, mode, factor, roulette);
 }
-void RouletteFactors(const RoulettePlayers& players, const float* u, size_t padded, float* factor) {
-  HWY_DYNAMIC_DISPATCH(RouletteFactorsImpl)(players, u, padded, factor);
+void RouletteFactors(const RouletteLanes& roulette, const float* u, size_t n, float* factor) {
+  HWY_DYNAMIC_DISPATCH(RouletteFactorsImpl)(roulette, u, n, factor);
 }
 size_t ContinueLanes(const float* factor, size_t n, size_t base, size_t j, RayQueue* q) {
   return HWY_DYNAMIC_DISPATCH(ContinueLanesImpl)(factor, n, base, j, q);

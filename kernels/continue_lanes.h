@@ -1,8 +1,9 @@
 #pragma once
 // The SIMD passes of continue-paths, a chunk of entries at a time:
-//  - ContinueFates: which entries go on, and the ones that play roulette (listed with their
-//    random-number keys and survival probabilities);
-//  - RouletteFactors: the players' factors from their random numbers;
+//  - ContinueFates: which entries go on, and their survival probabilities where roulette
+//    applies;
+//  - RouletteFactors: the players' factors from their random numbers (drawn for every entry of
+//    the chunk, straight from the queue's keys: no list of players to build and scatter back);
 //  - ContinueLanes: given each entry's survival factor (0: the path ends; else 1 / survival
 //    probability, 1 where roulette does not apply), moves the survivors down to position j
 //    onwards with depth + 1, reset ray extents and scaled throughput, by compress-stores in
@@ -19,25 +20,23 @@ namespace wf {
 /// Entries per pass.
 inline constexpr size_t kContinueChunk = 256;
 
-/// The roulette players of a chunk: entry (player[k], relative to the chunk) with its random
-/// numbers' keys and survival probability survive[k] < 1. Each array holds kContinueChunk
-/// plus a vector of entries.
-struct RoulettePlayers {
-  uint32_t pixel[kContinueChunk + 16], sample[kContinueChunk + 16], group[kContinueChunk + 16];
-  uint32_t player[kContinueChunk + 16];
-  float survive[kContinueChunk + 16];
+/// Roulette's part of a chunk: each entry's survival probability (1 where it does not play)
+/// and its random numbers' group, for kContinueChunk entries plus a vector.
+struct RouletteLanes {
+  alignas(64) float survive[kContinueChunk + 16];
+  alignas(64) uint32_t group[kContinueChunk + 16];
 };
 
 /// Entries [base, base + n) of q (n <= kContinueChunk): factor[k] = 1 for entry base + k when
 /// it goes on (a hit, a continuation, and bounces left to gain from), else 0, for k up to n
-/// rounded up to whole vectors (0 past n). Lists the entries that go on and play roulette in
-/// *players, padded to RoundUpToLanes(count) by copies of the last; returns their count.
-size_t ContinueFates(const RayQueue& q, size_t base, size_t n, const PathMode& mode, float* factor,
-                     RoulettePlayers* players);
+/// rounded up to whole vectors (0 past n). With roulette, fills *roulette for those lanes;
+/// returns whether any entry that goes on plays (survival probability below 1).
+bool ContinueFates(const RayQueue& q, size_t base, size_t n, const PathMode& mode, float* factor,
+                   RouletteLanes* roulette);
 
-/// factor[player[k]] = u[k] < survive[k] ? 1 / survive[k] : 0 for the padded players
-/// (padded: RoundUpToLanes of their count).
-void RouletteFactors(const RoulettePlayers& players, const float* u, size_t padded, float* factor);
+/// For the n entries: where one plays, factor = u < survive ? 1 / survive : 0 (u: each entry's
+/// roulette number, whole vectors of it).
+void RouletteFactors(const RouletteLanes& roulette, const float* u, size_t n, float* factor);
 
 /// Compacts entries [base, base + n) of q (n <= kContinueChunk; factor[0, n)) to positions
 /// j, j + 1, ... (j <= base); returns the next free position.

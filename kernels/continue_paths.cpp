@@ -15,14 +15,15 @@ void ContinuePaths(RayQueue* q, const PathMode& mode, uint64_t seed) {
     // Each entry's fate: 0 ends it (miss, no continuation, bounce cap, roulette), else the
     // factor its throughput is scaled by (1 / survival probability, 1 without roulette).
     alignas(64) float factor[kContinueChunk];
-    alignas(64) RoulettePlayers players;
-    const size_t count = ContinueFates(r, b, e - b, mode, factor, &players);
-    if (count > 0) {
-      // Roulette's random numbers for the chunk's players in one SIMD call (whole vectors).
+    alignas(64) RouletteLanes roulette;
+    if (ContinueFates(r, b, e - b, mode, factor, &roulette)) {
+      // Roulette's random numbers for the whole chunk in one SIMD call, keyed straight from the
+      // queue's pixel and sample columns (whole vectors: the columns are padded to them).
       alignas(64) float u[kContinueChunk + 16];
-      const size_t padded = RoundUpToLanes(count);
-      Uniform4Batch(seed, players.pixel, players.sample, players.group, padded, nullptr, nullptr, nullptr, u);
-      RouletteFactors(players, u, padded, factor);
+      const size_t padded = RoundUpToLanes(e - b);
+      Uniform4Batch(seed, r.pixel.data() + b, r.sample.data() + b, roulette.group, padded, nullptr, nullptr, nullptr,
+                    u);
+      RouletteFactors(roulette, u, e - b, factor);
     }
     j = ContinueLanes(factor, e - b, b, j, q);
   }
