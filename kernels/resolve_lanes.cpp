@@ -28,6 +28,17 @@ HWY_INLINE void FetchTriangles(D d, const TriangleRecords& t, const IndexColumn<
   *withNormals = hn::RebindMask(d, hn::And(liveU, hn::Eq(strides, hn::Set(du, 18u))));
   const bool anyNormals = !hn::AllFalse(d, *withNormals);
   const float* records = t.floats.data();
+  // Every live lane on one triangle (camera rays across a floor or a wall, mostly): its record
+  // broadcast, instead of a load per lane and a transpose.
+  if (!hn::AllFalse(du, liveU)) {
+    const uint32_t o = hn::ExtractLane(offset, hn::FindKnownFirstTrue(du, liveU));
+    if (hn::AllTrue(du, hn::Or(hn::Not(liveU), hn::Eq(offset, hn::Set(du, o))))) {
+      for (int k = 0; k < 9; ++k) p[k] = hn::Set(d, records[o + uint32_t(k)]);
+      if (anyNormals)
+        for (int k = 0; k < 9; ++k) n[k] = hn::Set(d, records[o + 9 + uint32_t(k)]);
+      return;
+    }
+  }
 #if HWY_TARGET <= HWY_AVX3
   if constexpr (hn::MaxLanes(d) == 16) {
     V column[16];
