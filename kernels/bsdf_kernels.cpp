@@ -22,7 +22,9 @@ void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, ui
     BsdfRngKeys keys;
     BsdfKeyLanes(lanes, m, *q, &keys);
     BsdfRandom u;
-    Uniform4Batch(seed, keys.pixel, keys.sample, keys.group, padded, u.u1, u.u2, u.u3, nullptr);
+    // u3 only decides Whitted's continuation at delta vertices.
+    float* const u3 = mode.deltaContinueProbability < 1.0f ? u.u3 : nullptr;
+    Uniform4Batch(seed, keys.pixel, keys.sample, keys.group, padded, u.u1, u.u2, u3, nullptr);
     BsdfVectors(type, lanes, m, t, mode, u, q, light);
   });
 }

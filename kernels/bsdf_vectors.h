@@ -32,7 +32,7 @@ struct BsdfRngKeys {
 };
 
 /// The entries' random numbers: u1, u2 for the BSDF sample, u3 for Whitted's continuation at
-/// delta vertices.
+/// delta vertices (drawn only when the plan's mode asks for it).
 struct BsdfRandom {
   alignas(64) float u1[kBsdfChunk], u2[kBsdfChunk], u3[kBsdfChunk];
 };
