@@ -134,6 +134,7 @@ void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, uint64_t 
     HWY_DYNAMIC_DISPATCH(CameraChunk)(cam, work, seed, first, b, e, count, slotBase, *q, *slots);
   });
   q->size = count;
+  q->live = count;
 }
 
 }  // namespace wf

@@ -49,6 +49,6 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace wf {
 HWY_EXPORT(CompactHitsImpl);
-void CompactHits(RayQueue* q) { q->size = HWY_DYNAMIC_DISPATCH(CompactHitsImpl)(q); }
+void CompactHits(RayQueue* q) { q->size = q->live = HWY_DYNAMIC_DISPATCH(CompactHitsImpl)(q); }
 }  // namespace wf
 #endif  // HWY_ONCE

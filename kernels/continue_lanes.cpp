@@ -14,13 +14,6 @@ namespace wf {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// The columns below are listed by hand (six of them change on the way); a ray or path column
-// added to kernels/queues.h must be added here too, which this count enforces.
-#define WF_COUNT_COLUMN(type, name) +1
-static_assert(0 WF_RAY_COLUMNS(WF_COUNT_COLUMN) WF_PATH_COLUMNS(WF_COUNT_COLUMN) == 18,
-              "continue-paths moves 18 ray and path columns: update ContinueLanesImpl");
-#undef WF_COUNT_COLUMN
-
 // As the scalar rules (kernels/path_mode.h): alive = hit & tfar > 0 & BouncesLeft(depth) &
 // NextHitCounts(depth, flags); a survival probability min(max(beta) eta eta, 0.99) from
 // kRouletteDepth on, in the scalar operations' order.
@@ -92,35 +85,25 @@ void RouletteFactorsImpl(const RouletteLanes& roulette, const float* u, size_t n
   }
 }
 
-size_t ContinueLanesImpl(const float* factor, size_t n, size_t base, size_t j, RayQueue* q) {
+size_t ContinueLanesImpl(const float* factor, size_t n, size_t base, RayQueue* q) {
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;
   const size_t N = hn::Lanes(d);
-  // Columns carried unchanged, as 32-bit words.
-  uint32_t* same[] = {reinterpret_cast<uint32_t*>(q->orgX.data()), reinterpret_cast<uint32_t*>(q->orgY.data()),
-                      reinterpret_cast<uint32_t*>(q->orgZ.data()), reinterpret_cast<uint32_t*>(q->dirX.data()),
-                      reinterpret_cast<uint32_t*>(q->dirY.data()), reinterpret_cast<uint32_t*>(q->dirZ.data()),
-                      q->slot.data(), q->pixel.data(), q->sample.data(), reinterpret_cast<uint32_t*>(q->eta.data()),
-                      reinterpret_cast<uint32_t*>(q->prevPdf.data()), q->prevFlags.data()};
   float* beta[] = {q->betaR.data(), q->betaG.data(), q->betaB.data()};
-  const auto zero = hn::Zero(d), inf = hn::Set(d, HUGE_VALF);
+  const auto zero = hn::Zero(d), inf = hn::Set(d, HUGE_VALF), ended = hn::Set(d, -1.0f);
+  size_t survivors = 0;
+  // Whole vectors: lanes past the queue's size lie in its padding and are never read.
   for (size_t k = 0; k < n; k += N) {
     const size_t i = base + k;
     const auto f = hn::LoadU(d, factor + k);
     const auto keep = hn::And(hn::FirstN(d, n - k), hn::Gt(f, zero));
-    const auto keepU = hn::RebindMask(du, keep);
-    const size_t count = hn::CountTrue(d, keep);
-    // j <= i: a compress-store writes at most a vector at j, never past this column's unread
-    // entries (from i + N on).
-    for (uint32_t* c : same) hn::CompressStore(hn::LoadU(du, c + i), keepU, du, c + j);
-    for (float* c : beta) hn::CompressStore(hn::Mul(hn::LoadU(d, c + i), f), keep, d, c + j);
-    const auto depth = hn::Add(hn::LoadU(du, q->depth.data() + i), hn::Set(du, 1u));
-    hn::CompressStore(depth, keepU, du, q->depth.data() + j);
-    hn::CompressStore(zero, keep, d, q->tnear.data() + j);
-    hn::CompressStore(inf, keep, d, q->tfar.data() + j);
-    j += count;
+    survivors += hn::CountTrue(d, keep);
+    for (float* c : beta) hn::StoreU(hn::Mul(hn::LoadU(d, c + i), f), d, c + i);
+    hn::StoreU(hn::Add(hn::LoadU(du, q->depth.data() + i), hn::Set(du, 1u)), du, q->depth.data() + i);
+    hn::StoreU(zero, d, q->tnear.data() + i);
+    hn::StoreU(hn::IfThenElse(keep, inf, ended), d, q->tfar.data() + i);
   }
-  return j;
+  return survivors;
 }
 
 }  // namespace HWY_NAMESPACE
@@ -139,8 +122,8 @@ bool ContinueFates(const RayQueue& q, size_t base, size_t n, const PathMode& mod
 void RouletteFactors(const RouletteLanes& roulette, const float* u, size_t n, float* factor) {
   HWY_DYNAMIC_DISPATCH(RouletteFactorsImpl)(roulette, u, n, factor);
 }
-size_t ContinueLanes(const float* factor, size_t n, size_t base, size_t j, RayQueue* q) {
-  return HWY_DYNAMIC_DISPATCH(ContinueLanesImpl)(factor, n, base, j, q);
+size_t ContinueLanes(const float* factor, size_t n, size_t base, RayQueue* q) {
+  return HWY_DYNAMIC_DISPATCH(ContinueLanesImpl)(factor, n, base, q);
 }
 }  // namespace wf
 #endif  // HWY_ONCE

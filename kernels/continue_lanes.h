@@ -5,9 +5,10 @@
 //  - RouletteFactors: the players' factors from their random numbers (drawn for every entry of
 //    the chunk, straight from the queue's keys: no list of players to build and scatter back);
 //  - ContinueLanes: given each entry's survival factor (0: the path ends; else 1 / survival
-//    probability, 1 where roulette does not apply), moves the survivors down to position j
-//    onwards with depth + 1, reset ray extents and scaled throughput, by compress-stores in
-//    place.
+//    probability, 1 where roulette does not apply), readies the survivors for the next bounce
+//    and marks the others ended, in place: the queue is compacted once per bounce, by
+//    compact-hits after the next trace, which drops the ended paths with the misses (moving
+//    every column of every survivor here as well cost a second compaction per bounce).
 
 #include <cstddef>
 #include <cstdint>
@@ -38,8 +39,10 @@ bool ContinueFates(const RayQueue& q, size_t base, size_t n, const PathMode& mod
 /// roulette number, whole vectors of it).
 void RouletteFactors(const RouletteLanes& roulette, const float* u, size_t n, float* factor);
 
-/// Compacts entries [base, base + n) of q (n <= kContinueChunk; factor[0, n)) to positions
-/// j, j + 1, ... (j <= base); returns the next free position.
-size_t ContinueLanes(const float* factor, size_t n, size_t base, size_t j, RayQueue* q);
+/// Entries [base, base + n) of q (n <= kContinueChunk; factor[0, n)), in place: a survivor
+/// (factor > 0) gets depth + 1, reset ray extents [0, inf) and its throughput times the
+/// factor; an entry that ends gets the empty extent [0, -1], which Embree skips and
+/// compact-hits then drops with the misses. Returns the survivors.
+size_t ContinueLanes(const float* factor, size_t n, size_t base, RayQueue* q);
 
 }  // namespace wf

@@ -9,7 +9,7 @@ namespace wf {
 
 void ContinuePaths(RayQueue* q, const PathMode& mode, uint64_t seed) {
   RayQueue& r = *q;
-  size_t j = 0;
+  size_t survivors = 0;
   for (size_t b = 0; b < r.size; b += kContinueChunk) {
     const size_t e = std::min(r.size, b + kContinueChunk);
     // Each entry's fate: 0 ends it (miss, no continuation, bounce cap, roulette), else the
@@ -25,9 +25,11 @@ void ContinuePaths(RayQueue* q, const PathMode& mode, uint64_t seed) {
                     u);
       RouletteFactors(roulette, u, e - b, factor);
     }
-    j = ContinueLanes(factor, e - b, b, j, q);
+    survivors += ContinueLanes(factor, e - b, b, q);
   }
-  r.size = j;
+  // The ended paths stay in the queue until compact-hits; a queue with no survivor is empty.
+  r.live = survivors;
+  if (survivors == 0) r.size = 0;
 }
 
 }  // namespace wf

@@ -1,8 +1,11 @@
 #pragma once
-// Stage: russian roulette and queue compaction. Entries whose BSDF kernel produced a
+// Stage: russian roulette and the paths' fates. Entries whose BSDF kernel produced a
 // continuation (tfar > 0) survive roulette (after kRouletteDepth bounces, with probability
 // min(max(throughput) * eta^2, 0.99), throughput divided by it) and the bounce cap; survivors
-// are copied, in order, to the next bounce's queue with depth + 1.
+// get depth + 1 and their ray's extent for the next bounce, in place. The others are marked
+// ended (an empty extent): the next trace skips them and compact-hits drops them with the
+// misses, so a plan with continue-paths must have compact-hits after its trace (every path
+// plan does).
 
 #include <cstdint>
 
@@ -11,11 +14,10 @@
 
 namespace wf {
 
-/// Compacts the surviving paths of q to its front, in entry order (q->size set): their rays
-/// and path state, ready for the next bounce's intersection. Runs on the calling thread (the
-/// scheduler runs one stream per thread), which makes the in-place compaction stable and
-/// saves the second queue a parallel compaction would need. Random numbers: the roulette
-/// dimension of BsdfGroup(depth).
+/// Readies the surviving paths of q for the next bounce's intersection and marks the others
+/// ended (q->live set to the survivors; q->size to 0 when there are none). Runs on the calling
+/// thread (the scheduler runs one stream per thread). Random numbers: the roulette dimension
+/// of BsdfGroup(depth).
 void ContinuePaths(RayQueue* q, const PathMode& mode, uint64_t seed);
 
 }  // namespace wf

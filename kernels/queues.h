@@ -94,7 +94,11 @@ struct RayQueue {
   WF_HIT_COLUMNS(WF_DECLARE_COLUMN)
   WF_SURFACE_COLUMNS(WF_DECLARE_COLUMN)
   WF_PATH_COLUMNS(WF_DECLARE_COLUMN)
-  size_t size = 0;  ///< live entries [0, size)
+  size_t size = 0;  ///< entries [0, size)
+  /// Entries whose ray the next trace follows. After continue-paths the others (at most
+  /// size - live) are paths that ended, with an empty ray extent (tnear > tfar): Embree skips
+  /// them and compact-hits drops them with the misses.
+  size_t live = 0;
 
   void Reserve(size_t capacity) {
     WF_RAY_COLUMNS(WF_RESERVE_COLUMN)
@@ -177,6 +181,7 @@ inline void CopyQueue(const RayQueue& src, RayQueue* dst) {
   WF_SURFACE_COLUMNS(WF_COPY_COLUMN)
   WF_PATH_COLUMNS(WF_COPY_COLUMN)
   dst->size = src.size;
+  dst->live = src.live;
 }
 inline void CopyQueue(const ShadowQueue& src, ShadowQueue* dst) {
   dst->Reserve(src.Capacity());

@@ -41,7 +41,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       break;
     case Stage::kTraceClosest:
       TraceClosestHits(*in.tracer, coherence, &w.rays);
-      counters.closestRays += w.rays.size;
+      counters.closestRays += w.rays.live;  // not the ended paths, which Embree skips
       break;
     case Stage::kCompactHits:
       CompactHits(&w.rays);

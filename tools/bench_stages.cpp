@@ -14,6 +14,8 @@ size_t StageSnapshot::Items() const {
       return queues.shadows.size;
     case Stage::kSplat:
       return queues.slots.size;
+    case Stage::kTraceClosest:
+      return queues.rays.live;  // the ended paths in the queue are skipped
     default:
       return queues.rays.size;
   }
