@@ -34,6 +34,7 @@ size_t CompactHitsImpl(RayQueue* q) {
       j += N;
       continue;
     }
+    if (count == 0) continue;  // all misses or ended paths: nothing to move
     // j <= i: a compress-store may write a whole vector at j, which never reaches entries of
     // this column not yet loaded (they start at i + N >= j + N).
     for (uint32_t* c : columns) hn::CompressStore(hn::LoadU(d, c + i), keep, d, c + j);
