@@ -170,7 +170,10 @@ template <class Queue, class Packet>
 void CopyRaysToPacket(const Queue& q, size_t i, size_t n, Packet& p, int* valid) {
   for (size_t k = 0; k < 16; ++k) {
     const size_t j = i + std::min(k, n - 1);  // pad with a copy of the last ray
-    valid[k] = k < n ? -1 : 0;
+    // Rays with an empty extent (ended paths, inactive shadow rays) are left out: Embree's
+    // packet calls check every valid lane's ray for finite values, which an ended path's
+    // need not have.
+    valid[k] = k < n && q.tnear[j] <= q.tfar[j] ? -1 : 0;
     p.org_x[k] = q.orgX[j];
     p.org_y[k] = q.orgY[j];
     p.org_z[k] = q.orgZ[j];
@@ -213,6 +216,10 @@ void RayTracer::Intersect(RayQueue& q, size_t begin, size_t end, Coherence coher
   }
   if (impl_->api == TraceApi::kSingle) {
     for (size_t i = begin; i < end; ++i) {
+      if (!(q.tnear[i] <= q.tfar[i])) {  // an ended path: no query (see CopyRaysToPacket)
+        q.geomId[i] = RTC_INVALID_GEOMETRY_ID;
+        continue;
+      }
       RTCRayHit h;
       h.ray = MakeRay1({q.orgX[i], q.orgY[i], q.orgZ[i]}, {q.dirX[i], q.dirY[i], q.dirZ[i]}, q.tnear[i], q.tfar[i]);
       h.hit.geomID = RTC_INVALID_GEOMETRY_ID;
