@@ -29,9 +29,16 @@ class IndexColumn {
   explicit IndexColumn(const std::vector<T>& column)
       : data_(column.data()), inRegister_(column.size() <= hn::Lanes(D())), values_(hn::Zero(D())) {
     if (!inRegister_) return;
+#if HWY_TARGET <= HWY_AVX2
+    // A masked load (it does not touch the lanes past the column): copying the column into a
+    // stack array and loading that back stalled on the store forwarding, 3% of a BSDF kernel
+    // that builds seven of these per chunk.
+    values_ = hn::MaskedLoad(hn::FirstN(D(), column.size()), D(), column.data());
+#else
     HWY_ALIGN T v[hn::MaxLanes(D())] = {};
     std::copy(column.begin(), column.end(), v);
     values_ = hn::Load(D(), v);
+#endif
   }
   /// The value at index k (valid), for a broadcast.
   T operator[](size_t k) const { return data_[k]; }
