@@ -163,7 +163,7 @@ size_row "render binary (bytes)" "$(stat -c %s "$full/tools/render")" "$(stat -c
 command -v size >/dev/null && size_row "render .text (bytes)" "$(text_of "$full/tools/render")" "$(text_of "$lean/tools/render")"
 if command -v nm >/dev/null; then
   # One lane loop per (SIMD target, BSDF type): the kernels the lean build must not contain.
-  loops() { nm -C "$1" | grep -c 'LanesOfType<' || true; }
+  loops() { nm -C "$1" | grep -c 'VectorsOfType<' || true; }
   printf "%-52s %12s %12s\n" "BSDF lane loops in render (targets x types)" "$(loops "$full/tools/render")" \
       "$(loops "$lean/tools/render")"
 fi
