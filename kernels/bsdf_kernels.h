@@ -8,9 +8,9 @@
 // flag (for MIS at the next emitter hit) and eta. A path that ends (absorbed, invalid sample,
 // or the integrator does not continue here) gets tfar = -1, which ContinuePaths drops.
 //
-// Maths: core/bsdf_*-inl.h on full SIMD vectors (Highway dynamic dispatch). Per-entry table
-// lookups (BSDF parameters, random-number keys) are scalar; the directions are gathered and
-// the results written back on lanes (kernels/bsdf_vectors.h).
+// Maths: core/bsdf_*-inl.h on full SIMD vectors (Highway dynamic dispatch), one pass per
+// vector of entries: the BSDF parameters, the directions and the write-back all on lanes
+// (kernels/bsdf_vectors.h); the random numbers in one batched Philox call per chunk.
 
 #include <cstdint>
 
