@@ -7,6 +7,7 @@
 #include "kernels/classify_hits.h"
 #include "kernels/intersect.h"
 #include "kernels/index_column-inl.h"
+#include "kernels/path_mode-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -29,7 +30,6 @@ void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* prese
     if (present[k]) types[count++] = k;
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
   const IndexColumn<hn::ScalableTag<uint32_t>> meshType(t.meshBsdfType);
-  const auto maxDepth = hn::Set(du, uint32_t(mode.maxDepth < 0 ? 0 : mode.maxDepth));
   const auto notLive = hn::Set(du, kEntryNotLive);
   // Lane offsets (Iota from a run-time first lane goes through memory in this Highway).
   const auto lane = hn::Iota(du, 0);
@@ -37,7 +37,7 @@ void ClassifyHitsImpl(const SceneTables& t, const RayQueue& q, const bool* prese
     const auto g = hn::LoadU(du, q.geomId.data() + i);
     // A hit with bounces left (BouncesLeft) in the queue's range.
     auto keep = hn::And(hn::FirstN(du, q.size - i), hn::Ne(g, invalid));
-    if (mode.maxDepth >= 0) keep = hn::And(keep, hn::Lt(hn::LoadU(du, q.depth.data() + i), maxDepth));
+    if (mode.maxDepth >= 0) keep = hn::And(keep, BouncesLeftLanes(du, mode.maxDepth, hn::LoadU(du, q.depth.data() + i)));
     if (hn::AllFalse(du, keep)) continue;
     const auto type = meshType.At(hn::BitCast(di, hn::IfThenElseZero(keep, g)));
     const auto entry = hn::Add(lane, hn::Set(du, uint32_t(i)));

@@ -7,6 +7,7 @@
 #include "hwy/highway.h"
 #include "kernels/continue_lanes.h"
 #include "kernels/intersect.h"
+#include "kernels/path_mode-inl.h"
 #include "kernels/sample_dims.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -14,9 +15,9 @@ namespace wf {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// As the scalar rules (kernels/path_mode.h): alive = hit & tfar > 0 & BouncesLeft(depth) &
-// NextHitCounts(depth, flags); a survival probability min(max(beta) eta eta, 0.99) from
-// kRouletteDepth on, in the scalar operations' order.
+// alive = hit & tfar > 0 & bounces left & the next hit counts (kernels/path_mode-inl.h); a
+// survival probability min(max(beta) eta eta, 0.99) from kRouletteDepth on, in the scalar
+// operations' order.
 bool ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode& mode, float* factor,
                        RouletteLanes* roulette) {
   const hn::ScalableTag<float> d;
@@ -24,11 +25,6 @@ bool ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode&
   const hn::RebindToSigned<decltype(d)> di;
   const size_t N = hn::Lanes(d);
   const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  const bool capped = mode.maxDepth >= 0;
-  const auto maxDepth = hn::Set(di, int32_t(mode.maxDepth));
-  // NextHitCounts at the cap: emission there counts (for every flag, or only after delta).
-  const bool capCountsAll = mode.emittersToHit && mode.emission != EmissionWeight::kAfterDelta;
-  const bool capCountsDelta = mode.emittersToHit && !capCountsAll;
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
   bool plays = false;
   for (size_t k = 0; k < n; k += N) {
@@ -38,17 +34,9 @@ bool ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode&
     const auto depth = hn::BitCast(di, depthU);
     auto alive = hn::And(lanes, hn::Ne(hn::LoadU(du, q.geomId.data() + i), invalid));
     alive = hn::And(alive, hn::RebindMask(du, hn::Gt(hn::LoadU(d, q.tfar.data() + i), zero)));
-    if (capped) {
-      alive = hn::And(alive, hn::RebindMask(du, hn::Lt(depth, maxDepth)));
-      // NextHitCounts: depth + 1 < maxDepth, or the next hit's emission counts.
-      if (!capCountsAll) {
-        auto counts = hn::RebindMask(du, hn::Lt(hn::Add(depth, hn::Set(di, 1)), maxDepth));
-        if (capCountsDelta)
-          counts = hn::Or(counts, hn::Ne(hn::And(hn::LoadU(du, q.prevFlags.data() + i), hn::Set(du, kPrevDelta)),
-                                         hn::Zero(du)));
-        alive = hn::And(alive, counts);
-      }
-    }
+    if (mode.maxDepth >= 0)
+      alive = hn::And(alive, hn::And(BouncesLeftLanes(du, mode.maxDepth, depthU),
+                                     NextHitCountsLanes(du, mode, depthU, q.prevFlags.data() + i)));
     const auto aliveF = hn::RebindMask(d, alive);
     hn::Store(hn::IfThenElseZero(aliveF, one), d, factor + k);
     if (!mode.russianRoulette) continue;
@@ -65,7 +53,8 @@ bool ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode&
     const auto survive = hn::IfThenElse(deep, p, one);
     plays |= !hn::AllFalse(d, hn::Lt(survive, one));
     hn::Store(survive, d, roulette->survive + k);
-    hn::Store(hn::Add(hn::Set(du, 1u), hn::Add(depthU, depthU)), du, roulette->group + k);  // BsdfGroup(depth)
+    static_assert(BsdfGroup(5) == BsdfGroup(0) + 2 * 5, "the group below is BsdfGroup(depth)");
+    hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depthU, depthU)), du, roulette->group + k);
   }
   // Keys past the last vector up to the 16-lane padding Philox runs on: defined, unused.
   if (mode.russianRoulette)

@@ -10,6 +10,7 @@
 #include "core/parallel.h"
 #include "hwy/highway.h"
 #include "kernels/emitter_hits.h"
+#include "kernels/area_light_pdf-inl.h"
 #include "kernels/index_column-inl.h"
 #include "kernels/intersect.h"
 
@@ -18,9 +19,9 @@ namespace wf {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// Rays [b, e) of q. The arithmetic is the scalar formula's, operation for operation:
-// cos = -((n.x d.x + n.y d.y) + n.z d.z); pdf_light = ((pick dist) dist) / (area cos); and the
-// contribution (beta Le) w per channel.
+// Rays [b, e) of q: cos = -((n.x d.x + n.y d.y) + n.z d.z), the light's solid-angle pdf as
+// light sampling computes it (kernels/area_light_pdf-inl.h), and the contribution (beta Le) w
+// per channel.
 void EmitterHitsImpl(const SceneTables& t, const RayQueue& q, EmissionWeight weight, SampleSlots* slots, size_t b,
                      size_t e) {
   const hn::ScalableTag<float> d;
@@ -56,9 +57,7 @@ void EmitterHitsImpl(const SceneTables& t, const RayQueue& q, EmissionWeight wei
     if (weight == EmissionWeight::kAfterDelta) {
       add = hn::And(add, direct);
     } else if (weight == EmissionWeight::kBalance) {
-      const V dist = hn::LoadU(d, q.tfar.data() + i);
-      // add implies cos > 0, AreaLightPdf's own condition.
-      const V pdfLight = hn::Div(hn::Mul(hn::Mul(pick, dist), dist), hn::Mul(area.At(emitter), cosLight));
+      const V pdfLight = AreaLightPdfLanes(d, pick, hn::LoadU(d, q.tfar.data() + i), area.At(emitter), cosLight);
       const V pdfBsdf = hn::LoadU(d, q.prevPdf.data() + i);
       const V sum = hn::Add(pdfBsdf, pdfLight);
       const V balance = hn::IfThenElseZero(hn::Gt(sum, zero), hn::Div(pdfBsdf, sum));

@@ -11,7 +11,9 @@
 #include "core/discrete_pdf.h"
 #include "kernels/intersect.h"
 #include "kernels/light_lanes.h"
+#include "kernels/area_light_pdf-inl.h"
 #include "kernels/index_column-inl.h"
+#include "kernels/path_mode-inl.h"
 #include "kernels/sample_dims.h"
 #include "kernels/ray_offset-inl.h"
 #include "kernels/record_columns-inl.h"
@@ -175,8 +177,7 @@ void LightChoiceLanesImpl(const RayQueue& q, size_t base, size_t n, const float*
     const auto hit = hn::And(inRange, hn::Ne(geom, invalid));
     const auto safeGeom = hn::BitCast(di, hn::IfThenElseZero(hit, geom));
     auto active = hn::And(hit, hn::Eq(meshDelta.At(safeGeom), hn::Zero(du)));
-    if (maxDepth >= 0)  // BouncesLeft
-      active = hn::And(active, hn::Lt(hn::LoadU(du, q.depth.data() + i), hn::Set(du, uint32_t(maxDepth))));
+    if (maxDepth >= 0) active = hn::And(active, BouncesLeftLanes(du, maxDepth, hn::LoadU(du, q.depth.data() + i)));
     // min(size_t(u0 * emitters), emitters - 1), as the scalar pick.
     const auto pick = hn::Min(hn::ConvertTo(di, hn::Mul(hn::Load(d, u0 + j), count)), lastEmitter);
     const auto em = hn::BitCast(du, hn::IfThenElseZero(hn::RebindMask(di, active), pick));
@@ -272,9 +273,7 @@ void LightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable& light
     const auto distOk = hn::Gt(dist, zero);
     // Area lights: solid-angle pdf, zero when the light faces away (one-sided emitters).
     const V cosLight = hn::IfThenElseZero(distOk, hn::Div(hn::Neg(Dot3<decltype(d)>(nx, ny, nz, vx, vy, vz)), dist));
-    const auto facing = hn::Gt(cosLight, zero);
-    const V pdfArea = hn::IfThenElseZero(
-        facing, hn::Div(hn::Mul(hn::Mul(pick, dist), dist), hn::Mul(area.At(emitter), cosLight)));
+    const V pdfArea = AreaLightPdfLanes(d, pick, dist, area.At(emitter), cosLight);
     const auto pdfOk = hn::And(hn::Gt(pdfArea, zero), hn::Lt(hn::Abs(pdfArea), hn::Set(d, HUGE_VALF)));
     const V scaleArea = hn::IfThenElseZero(pdfOk, hn::Div(one, pdfArea));
     // Point lights: intensity / (dist^2 pick pdf); the buffer holds the intensity.

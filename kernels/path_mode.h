@@ -31,12 +31,8 @@ inline bool BouncesLeft(const PathMode& mode, uint32_t depth) {
   return mode.maxDepth < 0 || int(depth) < mode.maxDepth;
 }
 
-/// Whether a path leaving a vertex at `depth` (flags: what that vertex sampled) has anything to
-/// gain from its next hit: scattering there, or emission that the integrator counts.
-inline bool NextHitCounts(const PathMode& mode, uint32_t depth, uint32_t flags) {
-  if (mode.maxDepth < 0 || int(depth) + 1 < mode.maxDepth) return true;
-  return mode.emittersToHit && (mode.emission != EmissionWeight::kAfterDelta || (flags & kPrevDelta));
-}
+/// (On lanes, with the rule for the next hit that continue-paths applies:
+/// kernels/path_mode-inl.h.)
 
 /// Russian roulette starts at this vertex depth (Nori: after 3 bounces).
 inline constexpr uint32_t kRouletteDepth = 3;

@@ -13,13 +13,6 @@
 
 namespace wf {
 
-/// Solid-angle pdf of sampling the point y of an area emitter (seen at distance `dist` under
-/// cosine `cosLight`) by SampleLights: pick * (1 / area) * dist^2 / cosLight. Shared with the
-/// emitter-hit stage so both MIS weights use the same number.
-inline float AreaLightPdf(const SceneTables& t, const EmitterView& e, float dist, float cosLight) {
-  return cosLight > 0 ? t.emitterPickPdf * dist * dist / (e.area * cosLight) : 0.0f;
-}
-
 /// For each entry of q: a shadow ray at the same index of `shadows` (shadows->size = q.size);
 /// entries with no valid light sample (miss, delta BSDF, no bounces left, light facing away) are inactive
 /// (tfar < tnear) with zero contribution. Random numbers: LightGroup(depth).
