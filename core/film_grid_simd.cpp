@@ -21,8 +21,8 @@ namespace hn = hwy::HWY_NAMESPACE;
 // K + 1 source rows of weights and radiance (two output rows' sources), a ring of floats
 // (what the weights and radiance are; double sums widen them exactly, and half the bytes
 // stream through the cache): row sy sits in slot sy mod (K + 1). Each slot holds 3 + 2K
-// arrays (r, g, b, the K column weights, the K row weights) of `stride` values; crop column c is at index pad + c, and the pads hold zeros (no
-// sample there).
+// arrays (r, g, b, the K column weights, the K row weights) of `stride` values; crop column c
+// is at index pad + c, and the pads hold zeros (no sample there).
 class SourceRing {
  public:
   SourceRing(const GridGeometry& geo, size_t lanes)

@@ -24,8 +24,9 @@ constexpr size_t kMaxSlots = 2 * kMaxFootprint + HWY_MAX_BYTES / sizeof(float);
 // an add per vector. A last, partial vector is masked so that it never touches the pixel after
 // the footprint. Each sum takes w c in one fused multiply-add (the weight channel's c = 1 adds
 // w exactly), as the grid's gather does. Everything a span needs is built from vectors, never
-// from scalar stores that a vector load would wait for. Targets whose vectors hold less than one pixel take a pixel at
-// a time. wx must be readable N floats past the footprint (the weight buffers are padded).
+// from scalar stores that a vector load would wait for. Targets whose vectors hold less than
+// one pixel take a pixel at a time. wx must be readable N floats past the footprint (the
+// weight buffers are padded).
 template <typename T>
 class SpanAccumulator {
  public:

@@ -95,9 +95,9 @@ struct RayQueue {
   WF_SURFACE_COLUMNS(WF_DECLARE_COLUMN)
   WF_PATH_COLUMNS(WF_DECLARE_COLUMN)
   size_t size = 0;  ///< entries [0, size)
-  /// Entries whose ray the next trace follows. After continue-paths the others (at most
-  /// size - live) are paths that ended, with an empty ray extent (tnear > tfar): Embree skips
-  /// them and compact-hits drops them with the misses.
+  /// Entries whose ray the next trace follows. After continue-paths the other size - live
+  /// entries are paths that ended, with an empty ray extent (tnear > tfar): Embree skips them
+  /// and compact-hits drops them with the misses.
   size_t live = 0;
 
   void Reserve(size_t capacity) {
