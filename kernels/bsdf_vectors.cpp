@@ -128,8 +128,10 @@ void VectorsOfType(const uint32_t* entries, size_t n, const SceneTables& t, cons
   constexpr bool kColour = T == BsdfType::kDiffuse || T == BsdfType::kMicrofacet;
   constexpr bool kRough = T == BsdfType::kMicrofacet || T == BsdfType::kRoughDielectric;
   constexpr bool kIor = kRough || T == BsdfType::kDielectric;
+  constexpr bool kRefracts = T == BsdfType::kDielectric || T == BsdfType::kRoughDielectric;
   // Delta BSDFs are never evaluated towards a light sample (the kernel gets no shadow queue).
   const bool evalLight = sh != nullptr && !IsDeltaBsdf(T);
+  const PathColumns columns = ReadColumns(mode);
   using D = hn::ScalableTag<float>;
   const D d;
   const hn::RebindToSigned<decltype(d)> di;
@@ -255,9 +257,12 @@ void VectorsOfType(const uint32_t* entries, size_t n, const SceneTables& t, cons
     Put(d, a, nbR, q->betaR.data());
     Put(d, a, nbG, q->betaG.data());
     Put(d, a, nbB, q->betaB.data());
-    Put(d, a, hn::Mul(Fetch(d, a, q->eta.data()), smp.eta), q->eta.data());
-    Put(d, a, smp.pdf, q->prevPdf.data());
-    Put(du, a, hn::IfThenElse(hn::RebindMask(du, delta), hn::Set(du, kPrevDelta), hn::Zero(du)), q->prevFlags.data());
+    // The path columns the mode reads (PathColumns; each a scatter where the entries are
+    // sparse). Only a refraction changes eta: every other type's sample has eta exactly 1.
+    if (kRefracts && columns.eta) Put(d, a, hn::Mul(Fetch(d, a, q->eta.data()), smp.eta), q->eta.data());
+    if (columns.prevPdf) Put(d, a, smp.pdf, q->prevPdf.data());
+    if (columns.prevFlags)
+      Put(du, a, hn::IfThenElse(hn::RebindMask(du, delta), hn::Set(du, kPrevDelta), hn::Zero(du)), q->prevFlags.data());
   }
 }
 

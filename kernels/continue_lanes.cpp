@@ -27,6 +27,7 @@ bool ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode&
   const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
   const auto invalid = hn::Set(du, RayTracer::kInvalidId);
   bool plays = false;
+  const bool readEta = ReadColumns(mode).eta;
   for (size_t k = 0; k < n; k += N) {
     const size_t i = base + k;
     const auto lanes = hn::FirstN(du, n - k);
@@ -48,7 +49,8 @@ bool ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode&
     }
     const auto maxBeta = hn::Max(hn::LoadU(d, q.betaR.data() + i),
                                  hn::Max(hn::LoadU(d, q.betaG.data() + i), hn::LoadU(d, q.betaB.data() + i)));
-    const auto eta = hn::LoadU(d, q.eta.data() + i);
+    // Without refraction eta is 1 (the camera's), and the BSDF kernels leave it there.
+    const auto eta = readEta ? hn::LoadU(d, q.eta.data() + i) : one;
     const auto p = hn::Min(hn::Mul(hn::Mul(maxBeta, eta), eta), hn::Set(d, kRouletteMaxProbability));
     const auto survive = hn::IfThenElse(deep, p, one);
     plays |= !hn::AllFalse(d, hn::Lt(survive, one));

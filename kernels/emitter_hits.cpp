@@ -50,18 +50,22 @@ void EmitterHitsImpl(const SceneTables& t, const RayQueue& q, EmissionWeight wei
     const V cosLight = hn::Neg(dot);
     // Its emitting side only (a one-sided emitter's back adds nothing).
     auto add = hn::And(hn::RebindMask(d, onEmitter), hn::Gt(cosLight, zero));
-    const auto direct = hn::RebindMask(
-        d, hn::Or(hn::Eq(hn::LoadU(du, q.depth.data() + i), hn::Zero(du)),
-                  hn::Ne(hn::And(hn::LoadU(du, q.prevFlags.data() + i), hn::Set(du, kPrevDelta)), hn::Zero(du))));
+    // Seen from the camera or through a delta lobe. Only the weights below read the previous
+    // vertex's columns: kAlways leaves them unwritten (kernels/bsdf_vectors.cpp).
+    auto direct = [&] {
+      return hn::RebindMask(
+          d, hn::Or(hn::Eq(hn::LoadU(du, q.depth.data() + i), hn::Zero(du)),
+                    hn::Ne(hn::And(hn::LoadU(du, q.prevFlags.data() + i), hn::Set(du, kPrevDelta)), hn::Zero(du))));
+    };
     V w = one;
     if (weight == EmissionWeight::kAfterDelta) {
-      add = hn::And(add, direct);
+      add = hn::And(add, direct());
     } else if (weight == EmissionWeight::kBalance) {
       const V pdfLight = AreaLightPdfLanes(d, pick, hn::LoadU(d, q.tfar.data() + i), area.At(emitter), cosLight);
       const V pdfBsdf = hn::LoadU(d, q.prevPdf.data() + i);
       const V sum = hn::Add(pdfBsdf, pdfLight);
       const V balance = hn::IfThenElseZero(hn::Gt(sum, zero), hn::Div(pdfBsdf, sum));
-      w = hn::IfThenElse(direct, one, balance);
+      w = hn::IfThenElse(direct(), one, balance);
     }
     if (hn::AllFalse(d, add)) continue;
     hn::Store(hn::Mul(hn::Mul(hn::LoadU(d, q.betaR.data() + i), leR.At(emitter)), w), d, cr);

@@ -24,7 +24,24 @@ struct PathMode {
   /// Whether rays can hit an emitter (the scene has area lights). Without, a ray whose hit
   /// could only add emission (from depth maxDepth - 1) is not traced. Set from the scene.
   bool emittersToHit = true;
+  /// Whether the scene has BSDFs that refract (the only ones that change eta). Set from the
+  /// scene.
+  bool refraction = true;
 };
+
+/// The optional path columns the mode reads after the camera's first bounce. The ones it does
+/// not read are left as the camera set them: the BSDF kernels do not update them and
+/// compact-hits does not move them (a path-state column costs a load and a store, or a
+/// scatter, in each).
+struct PathColumns {
+  bool eta = true;        ///< russian roulette's eta^2, where the scene refracts
+  bool prevPdf = true;    ///< MIS of emitter hits
+  bool prevFlags = true;  ///< emission weighted by the previous vertex being delta
+};
+inline PathColumns ReadColumns(const PathMode& m) {
+  return {m.russianRoulette && m.refraction, m.emission == EmissionWeight::kBalance,
+          m.emission != EmissionWeight::kAlways};
+}
 
 /// Whether a path vertex at `depth` may still scatter (sample lights, continue).
 inline bool BouncesLeft(const PathMode& mode, uint32_t depth) {

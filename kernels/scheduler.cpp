@@ -44,7 +44,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       counters.closestRays += w.rays.live;  // not the ended paths, which Embree skips
       break;
     case Stage::kCompactHits:
-      CompactHits(&w.rays);
+      CompactHits(&w.rays, ReadColumns(plan.mode));
       break;
     case Stage::kResolveHits:
       ResolveHits(*in.tables, &w.rays);
