@@ -63,14 +63,15 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, u
   }
   for (size_t j = 0; j < n; j += N) hn::Store(hn::Set(du, kCameraGroup), du, group + j);
   // The lens samples live only until the rays exist: they borrow the hit columns u/v, which
-  // intersection overwrites anyway.
+  // intersection overwrites anyway. A pinhole reads none: they are not converted or stored.
+  const bool lens = cam.apertureRadius > 0;
   float* const lensU = q.u.data();
   float* const lensV = q.v.data();
   HWY_ALIGN float u0[kRoom], u1[kRoom];
   // GCC cannot see that the loops above fill [0, n) (every run is at least one pixel long).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-  Uniform4Batch(seed, pixel, sample, group, n, u0, u1, lensU + b, lensV + b);
+  Uniform4Batch(seed, pixel, sample, group, n, u0, u1, lens ? lensU + b : nullptr, lens ? lensV + b : nullptr);
 #pragma GCC diagnostic pop
   for (size_t j = n; j < RoundUpToLanes(n); ++j) {  // the last chunk's padding lanes: defined values
     pixel[j] = sample[j] = 0;
@@ -85,8 +86,8 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, uint64_t seed, u
     const auto valid = hn::FirstN(d, e - i);
     const auto filmX = hn::IfThenElse(valid, hn::Add(hn::Load(d, fx + j), hn::Load(d, u0 + j)), half);
     const auto filmY = hn::IfThenElse(valid, hn::Add(hn::Load(d, fy + j), hn::Load(d, u1 + j)), half);
-    const auto lu = hn::IfThenElseZero(valid, hn::LoadU(d, lensU + i));
-    const auto lv = hn::IfThenElseZero(valid, hn::LoadU(d, lensV + i));
+    const auto lu = lens ? hn::IfThenElseZero(valid, hn::LoadU(d, lensU + i)) : zero;
+    const auto lv = lens ? hn::IfThenElseZero(valid, hn::LoadU(d, lensV + i)) : zero;
     const size_t k = slotBase + i;  // the sample's slot
     // The slots past the stream's last sample are the next stream's: a partial vector stores
     // only its own lanes (a lane copy, not a blend, which would rewrite the others' lanes).
