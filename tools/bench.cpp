@@ -4,10 +4,11 @@
 //                                    render gave it (1 spp frame, second bounce by default)
 //   frame/<integrator>/<scene>       a whole frame at 1 spp: paths/s, rays/s
 //   embree/<integrator>/<scene>      only the Embree calls of that frame, on its very rays
+//   paired/<integrator>/<scene>      the two back to back in every iteration: the median ratio
 //   intersect_<kind>/<api>/<scene>   camera, first-bounce and shadow rays: stream, packet16 and single-ray calls
 //   camera_rays/<scene>              camera ray generation alone
 // After the run a table gives each frame's time over its bare Embree time (the overhead of
-// everything that is not traversal). Usage: bench [scene.xml ...] [--benchmark_filter=...];
+// everything that is not traversal), and the paired ratio where paired/ ran. Usage: bench [scene.xml ...] [--benchmark_filter=...];
 // default scenes: data/bench/embree_cornell.xml, our Cornell box and, when ../shared is there,
 // Nori's veach_mis and table_mis.
 #include <benchmark/benchmark.h>
@@ -15,6 +16,8 @@
 
 #include <malloc.h>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -163,32 +166,74 @@ void BenchFrame(benchmark::State& state, std::string path, std::string integrato
   state.counters["Mrays/s"] = benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// Only the Embree calls of the same frame, on copies of the rays it traced.
-void BenchFrameEmbree(benchmark::State& state, std::string path, std::string integrator) {
-  StageCapture& c = Capture(path, integrator);
-  const RayTracer& tracer = *c.context->tracer;
-  RayQueue rays;
-  ShadowQueue shadows;
-  rays.Reserve(size_t(c.paths));
-  shadows.Reserve(size_t(c.paths));
-  double count = 0;
-  for (auto _ : state) {
-    count = 0;
-    for (const RayBatch& b : c.batches) {
-      state.PauseTiming();
+// The Embree calls of a captured frame, each batch on a fresh copy of its rays (the copies not
+// timed): the seconds spent in the calls, and the rays traced.
+struct Replay {
+  explicit Replay(const StageCapture& c) : capture(c) {
+    rays.Reserve(size_t(c.paths));
+    shadows.Reserve(size_t(c.paths));
+  }
+  double Run(double* count) {
+    const RayTracer& tracer = *capture.context->tracer;
+    double seconds = 0;
+    *count = 0;
+    for (const RayBatch& b : capture.batches) {
       if (b.closest) CopyRays(b.rays, &rays);
       else CopyRays(b.shadows, &shadows);
-      state.ResumeTiming();
       const size_t n = b.closest ? b.rays.size : b.shadows.size;
+      const auto t0 = std::chrono::steady_clock::now();
       for (size_t i = 0; i < n; i += kTraceChunk) {
         if (b.closest) tracer.Intersect(rays, i, std::min(n, i + kTraceChunk), b.coherence);
         else tracer.Occluded(shadows, i, std::min(n, i + kTraceChunk), b.coherence);
       }
-      count += double(n);
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      *count += double(n);
     }
     benchmark::ClobberMemory();
+    return seconds;
   }
+  const StageCapture& capture;
+  RayQueue rays;
+  ShadowQueue shadows;
+};
+
+// Only the Embree calls of the same frame, on copies of the rays it traced.
+void BenchFrameEmbree(benchmark::State& state, std::string path, std::string integrator) {
+  Replay replay(Capture(path, integrator));
+  double count = 0;
+  for (auto _ : state) state.SetIterationTime(replay.Run(&count));
   state.counters["Mrays/s"] = benchmark::Counter(count * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t m = v.size() / 2;
+  return v.empty() ? 0.0 : v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// A frame and its Embree replay back to back in every iteration. The two halves of a pair run
+// within some 20 ms of each other, so a change in the other tenants' load mostly falls on
+// both: the median of the pairs' ratios ("overhead") is the steadiest figure of the overhead
+// on a shared machine. frame_ms and embree_ms are the halves' medians.
+void BenchPaired(benchmark::State& state, std::string path, std::string integrator) {
+  SceneDesc scene = LoadScene(path);
+  scene.integrator.type = integrator;
+  RenderSettings settings;
+  settings.spp = 1;
+  FrameSize(path, settings.width, settings.height);
+  Replay replay(Capture(path, integrator));
+  std::vector<double> frames, replays, ratios;
+  double count = 0;
+  for (auto _ : state) {
+    const double frame = RenderScene(scene, settings).renderSeconds, embree = replay.Run(&count);
+    state.SetIterationTime(frame + embree);
+    frames.push_back(frame);
+    replays.push_back(embree);
+    ratios.push_back(frame / embree);
+  }
+  state.counters["frame_ms"] = Median(frames) * 1e3;
+  state.counters["embree_ms"] = Median(replays) * 1e3;
+  state.counters["overhead"] = Median(ratios);
 }
 
 // Integrators for whole frames: the three path tracers, with the scene's own maxDepth and
@@ -213,6 +258,11 @@ void RegisterAll(const std::vector<std::string>& scenes) {
           ->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark(("embree/" + std::string(integrator) + "/" + name).c_str(), BenchFrameEmbree, path,
                                    std::string(integrator))
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("paired/" + std::string(integrator) + "/" + name).c_str(), BenchPaired, path,
+                                   std::string(integrator))
+          ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
     }
     benchmark::RegisterBenchmark(("camera_rays/" + name).c_str(), BenchCameraRays, path)->Unit(benchmark::kMillisecond);
@@ -244,6 +294,10 @@ class OverheadReporter : public benchmark::ConsoleReporter {
       if (r.error_occurred) continue;
       const double t = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
       const std::string name = r.run_name.str();
+      if (r.run_type == Run::RT_Iteration && name.rfind("paired/", 0) == 0) {
+        const auto o = r.counters.find("overhead");
+        if (o != r.counters.end()) paired_[name.substr(7, name.find("/manual_time") - 7)].push_back(o->second.value);
+      }
       if (r.run_type == Run::RT_Iteration) {
         const auto m = minimums_.find(name);
         minimums_[name] = m == minimums_.end() ? t : std::min(m->second, t);
@@ -261,22 +315,27 @@ class OverheadReporter : public benchmark::ConsoleReporter {
       if (name.rfind("frame/", 0) != 0) continue;
       std::string rest = name.substr(6);
       rest = rest.substr(0, rest.find("/manual_time"));
-      const auto e = seconds.find("embree/" + rest);
+      const auto e = seconds.find("embree/" + rest + "/manual_time");
       if (e == seconds.end()) continue;
       if (!header) {
         std::printf("\n%-40s %12s %12s %9s", "frame", "whole (ms)", "embree (ms)", "overhead");
         if (repeated) std::printf(" %13s", "fastest reps");
+        if (!paired_.empty()) std::printf(" %8s", "paired");
         std::printf("\n");
       }
       header = true;
       std::printf("%-40s %12.3f %12.3f %8.2fx", rest.c_str(), t * 1e3, e->second * 1e3, t / e->second);
       if (repeated) std::printf(" %12.2fx", minimums_.at(name) / minimums_.at(e->first));
+      // The median over the repetitions of each repetition's median pair ratio.
+      const auto p = paired_.find(rest);
+      if (p != paired_.end()) std::printf(" %7.2fx", Median(p->second));
       std::printf("\n");
     }
   }
 
  private:
   std::map<std::string, double> medians_, minimums_;
+  std::map<std::string, std::vector<double>> paired_;  ///< "integrator/scene": each repetition's ratio
 };
 
 }  // namespace

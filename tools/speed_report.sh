@@ -3,7 +3,7 @@
 # a shared machine):
 #   tutorial   Embree's own pathtracer on its Cornell box vs our render of data/bench/embree_cornell.xml
 #              (whole process, 512x512, 16 spp, 8 bounces, no roulette), 1 and 2 threads
-#   overhead   bench: whole 1-spp frames vs their bare Embree calls (cbox, veach, table)
+#   overhead   bench: whole 1-spp frames vs their bare Embree calls (cbox, veach, table), also paired
 #   stream     paths/s against the stream size (paths per thread in flight) and queue memory
 #   triangles  paths/s against triangle count (a tessellated sphere in the box, 32 .. 1M triangles)
 #   knobs      the accuracy-versus-time knobs: time and relMSE against a reference on cbox, veach, table
@@ -60,12 +60,12 @@ tutorial() {
 
 overhead() {
   local reps=${OVERHEAD_REPS:-5}
-  echo "## Whole frames vs their bare Embree calls (bench, 1 thread, 1 spp, ~65536 paths; medians of $reps interleaved repetitions, and the ratio of the fastest ones)"
+  echo "## Whole frames vs their bare Embree calls (bench, 1 thread, 1 spp, ~65536 paths; medians of $reps interleaved repetitions, the ratio of the fastest ones, and the median ratio of frames and replays run back to back)"
   local scenes=("$scene" "$here/data/scenes/cbox/cbox.xml")
   for s in veach_mi/veach_mis.xml table/table_mis.xml; do
     [ -f "$nori/scenes/pa5/$s" ] && scenes+=("$nori/scenes/pa5/$s")
   done
-  "$build/tools/bench" "${scenes[@]}" --benchmark_filter='^(frame|embree)/' --benchmark_min_time=0.2 \
+  "$build/tools/bench" "${scenes[@]}" --benchmark_filter='^(frame|embree|paired)/' --benchmark_min_time=0.2 \
       --benchmark_repetitions="$reps" --benchmark_enable_random_interleaving=true --benchmark_color=false 2>/dev/null | sed -n '/^frame  /,$p'
 }
 
