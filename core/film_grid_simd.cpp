@@ -65,7 +65,7 @@ class BoxLanes {
 // Row sy of the run into its ring slot: for each sample the filter weights of the K columns
 // and K rows of its window, zero outside its footprint; radiance and weights zero for pixels
 // without a (valid) sample. kK is K when known at compile time (the common windows: the K
-// offsets of a vector then run unrolled, their exps side by side), else 0.
+// offsets of a vector then run with constant bounds), else 0.
 template <int kK, class Weight>
 void FillRowT(SourceRing& ring, const GridRun& run, const GridGeometry& geo, float radius, const Weight& weight,
               int sy) {
@@ -89,27 +89,45 @@ void FillRowT(SourceRing& ring, const GridRun& run, const GridGeometry& geo, flo
     std::fill(base, base + pad + size_t(cLo), 0.0f);
     std::fill(base + pad + size_t(cHi), base + stride, 0.0f);
   }
+  const hn::RebindToUnsigned<decltype(df)> du;
+  const Weight w = weight;  // a local copy: its constants stay in registers across the stores
   const auto iota = hn::Iota(di, 0);
   const auto half = hn::Set(df, 0.5f);
-  const auto syFull = hn::Set(di, geo.y0 + sy);
+  const auto firstY = hn::Add(hn::Set(di, geo.y0 + sy), hn::Set(di, dmin));
+  // (pixel + 0.5) at the window's first row, and the same plus the offset k: exact in float
+  // (pixel coordinates stay far below 2^23), so the same bits as converting each pixel.
+  const auto firstYh = hn::Add(hn::ConvertTo(df, firstY), half);
   for (int64_t c = cLo; c < cHi; c += int64_t(N)) {
     const size_t lanes = size_t(std::min<int64_t>(int64_t(N), cHi - c));
     const SampleLanes<decltype(df)> s(df, run, size_t(rowFirst + c) - run.begin, lanes, radius);
-    const auto sxFull = hn::Add(hn::Set(di, geo.x0 + int32_t(c)), iota);
+    const auto firstX = hn::Add(hn::Add(hn::Set(di, geo.x0 + int32_t(c)), iota), hn::Set(di, dmin));
+    const auto firstXh = hn::Add(hn::ConvertTo(df, firstX), half);
     hn::StoreU(hn::IfThenElseZero(s.valid, s.r), df, red + c);
     hn::StoreU(hn::IfThenElseZero(s.valid, s.g), df, green + c);
     hn::StoreU(hn::IfThenElseZero(s.valid, s.b), df, blue + c);
+    // Offset k of the window lies in the footprint [lo, hi] iff k - (lo - first) <= hi - lo as
+    // unsigned numbers: one compare per offset. Lanes without a valid sample, or with an empty
+    // footprint, start past every offset.
+    const auto validI = hn::RebindMask(di, s.valid);
+    auto range = [&](hn::Vec<decltype(di)> first, hn::Vec<decltype(di)> lo, hn::Vec<decltype(di)> hi,
+                     hn::Vec<decltype(du)>* start, hn::Vec<decltype(du)>* span) {
+      const auto some = hn::AndNot(hn::Lt(hi, lo), validI);
+      *start = hn::BitCast(du, hn::IfThenElse(some, hn::Sub(lo, first), hn::Set(di, int32_t(1) << 30)));
+      *span = hn::BitCast(du, hn::IfThenElseZero(some, hn::Sub(hi, lo)));
+    };
+    hn::Vec<decltype(du)> startX, spanX, startY, spanY;
+    range(firstX, s.x0, s.x1, &startX, &spanX);
+    range(firstY, s.y0, s.y1, &startY, &spanY);
     for (int k = 0; k < K; ++k) {
       // The weights of pixel (window start + k) on each axis: (pixel + 0.5) - p, as the scatter.
-      const auto x = hn::Add(sxFull, hn::Set(di, dmin + k));
-      const auto y = hn::Add(syFull, hn::Set(di, dmin + k));
-      // Int comparisons are Lt and Gt only in this Highway.
-      const auto inX = hn::RebindMask(df, hn::Not(hn::Or(hn::Lt(x, s.x0), hn::Gt(x, s.x1))));
-      const auto inY = hn::RebindMask(df, hn::Not(hn::Or(hn::Lt(y, s.y0), hn::Gt(y, s.y1))));
-      const auto wx = weight(hn::Sub(hn::Add(hn::ConvertTo(df, x), half), s.px));
-      const auto wy = weight(hn::Sub(hn::Add(hn::ConvertTo(df, y), half), s.py));
-      hn::StoreU(hn::IfThenElseZero(hn::And(s.valid, inX), wx), df, columns + size_t(k) * stride + c);
-      hn::StoreU(hn::IfThenElseZero(hn::And(s.valid, inY), wy), df, rows + size_t(k) * stride + c);
+      const auto kU = hn::Set(du, uint32_t(k));
+      const auto kF = hn::Set(df, float(k));
+      const auto outX = hn::RebindMask(df, hn::Gt(hn::Sub(kU, startX), spanX));
+      const auto outY = hn::RebindMask(df, hn::Gt(hn::Sub(kU, startY), spanY));
+      const auto wx = w(hn::Sub(hn::Add(firstXh, kF), s.px));
+      const auto wy = w(hn::Sub(hn::Add(firstYh, kF), s.py));
+      hn::StoreU(hn::IfThenZeroElse(outX, wx), df, columns + size_t(k) * stride + c);
+      hn::StoreU(hn::IfThenZeroElse(outY, wy), df, rows + size_t(k) * stride + c);
     }
   }
 }
