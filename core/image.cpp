@@ -22,6 +22,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/srgb8.h"
 
 namespace wf {
 
@@ -292,13 +293,6 @@ bool EncodePng(png_structp png, png_infop info, std::FILE* file, int width, int 
   png_write_image(png, rows);
   png_write_end(png, nullptr);
   return true;
-}
-
-unsigned char EncodeSrgb8(float linear) {
-  if (!(linear > 0.0f)) return 0;  // negative, zero and NaN
-  if (linear >= 1.0f) return 255;
-  const float e = LinearToSrgb(linear) * 255.0f + 0.5f;
-  return static_cast<unsigned char>(std::min(e, 255.0f));
 }
 
 }  // namespace
