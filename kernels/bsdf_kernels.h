@@ -4,9 +4,10 @@
 // Per entry (a path at a surface): with next-event estimation, finish the light sample that
 // SampleLights left in the shadow queue: contribution = throughput * f * |cos| * Le/pdf * w,
 // w the balance heuristic against the BSDF's pdf (or 1); then sample the BSDF for the
-// continuation: new direction, origin offset, throughput * weight, the sampled pdf and delta
-// flag (for MIS at the next emitter hit) and eta. A path that ends (absorbed, invalid sample,
-// or the integrator does not continue here) gets tfar = -1, which ContinuePaths drops.
+// continuation: new direction, origin offset, throughput * weight, and where the plan reads
+// them (PathColumns) the sampled pdf and delta flag (for the next emitter hit's weight) and
+// eta. A path that ends (absorbed, invalid sample, or the integrator does not continue here)
+// gets tfar = -1, by which continue-paths ends it (compact-hits then drops it).
 //
 // Maths: core/bsdf_*-inl.h on full SIMD vectors (Highway dynamic dispatch), one pass per
 // vector of entries: the BSDF parameters, the directions and the write-back all on lanes

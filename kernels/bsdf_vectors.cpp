@@ -30,7 +30,7 @@
 #include "kernels/entry_access-inl.h"
 #include "kernels/index_column-inl.h"
 #include "kernels/ray_offset-inl.h"
-#include "kernels/sample_dims.h"
+#include "kernels/sample_dims-inl.h"
 #include "scene/scene_desc.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -116,8 +116,7 @@ void BsdfKeyLanesImpl(const uint32_t* entries, size_t n, const RayQueue& q, Bsdf
     hn::Store(Fetch(du, a, q.pixel.data()), du, keys->pixel + j);
     hn::Store(Fetch(du, a, q.sample.data()), du, keys->sample + j);
     const auto depth = Fetch(du, a, q.depth.data());
-    static_assert(BsdfGroup(5) == BsdfGroup(0) + 2 * 5, "the group below is BsdfGroup(depth)");
-    hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depth, depth)), du, keys->group + j);
+    hn::Store(BsdfGroupLanes(du, depth), du, keys->group + j);
   }
 }
 
@@ -244,7 +243,7 @@ void VectorsOfType(const uint32_t* entries, size_t n, const SceneTables& t, cons
     V rx, ry, rz;
     OffsetRayOriginLanes(d, px, py, pz, Fetch(d, a, q->ngX.data()), Fetch(d, a, q->ngY.data()),
                          Fetch(d, a, q->ngZ.data()), Fetch(d, a, q->pError.data()), dx, dy, dz, rx, ry, rz);
-    // An ended path gets tfar -1, which continue-paths drops it by; nothing reads its other
+    // An ended path gets tfar -1, which continue-paths ends it by; nothing reads its other
     // columns after this, so they take the lanes' values as they are (no blend with the old
     // values, and no fetch of them).
     Put(d, a, rx, q->orgX.data());

@@ -43,8 +43,8 @@ void BsdfKeyLanes(const uint32_t* entries, size_t n, const RayQueue& q, BsdfRngK
 /// The `type` kernel over the entries at lanes [0, n): when shadows is not null (next-event
 /// estimation at a BSDF that is not delta), completes the entry's light sample (throughput x
 /// f x |cos| x Le/pdf x MIS weight, or deactivates it); then writes the entry's continuation
-/// (offset origin, world direction, throughput, eta, pdf, delta flag) or ends the path
-/// (tfar = -1).
+/// (offset origin, world direction, throughput, and of eta, pdf and delta flag the ones the
+/// mode reads: PathColumns) or ends the path (tfar = -1).
 void BsdfVectors(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t, const PathMode& mode,
                  const BsdfRandom& u, RayQueue* q, ShadowQueue* shadows);
 

@@ -8,7 +8,7 @@
 #include "kernels/continue_lanes.h"
 #include "kernels/intersect.h"
 #include "kernels/path_mode-inl.h"
-#include "kernels/sample_dims.h"
+#include "kernels/sample_dims-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -55,8 +55,7 @@ bool ContinueFatesImpl(const RayQueue& q, size_t base, size_t n, const PathMode&
     const auto survive = hn::IfThenElse(deep, p, one);
     plays |= !hn::AllFalse(d, hn::Lt(survive, one));
     hn::Store(survive, d, roulette->survive + k);
-    static_assert(BsdfGroup(5) == BsdfGroup(0) + 2 * 5, "the group below is BsdfGroup(depth)");
-    hn::Store(hn::Add(hn::Set(du, BsdfGroup(0)), hn::Add(depthU, depthU)), du, roulette->group + k);
+    hn::Store(BsdfGroupLanes(du, depthU), du, roulette->group + k);
   }
   // Keys past the last vector up to the 16-lane padding Philox runs on: defined, unused.
   if (mode.russianRoulette)

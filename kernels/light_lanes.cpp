@@ -14,7 +14,7 @@
 #include "kernels/area_light_pdf-inl.h"
 #include "kernels/index_column-inl.h"
 #include "kernels/path_mode-inl.h"
-#include "kernels/sample_dims.h"
+#include "kernels/sample_dims-inl.h"
 #include "kernels/ray_offset-inl.h"
 #include "kernels/record_columns-inl.h"
 
@@ -144,8 +144,7 @@ void LightRngKeyLanesImpl(const RayQueue& q, size_t base, size_t n, uint32_t* pi
     hn::Store(hn::LoadU(du, q.pixel.data() + base + j), du, pixel + j);
     hn::Store(hn::LoadU(du, q.sample.data() + base + j), du, sample + j);
     const auto depth = hn::LoadU(du, q.depth.data() + base + j);
-    static_assert(LightGroup(5) == LightGroup(0) + 2 * 5, "the group below is LightGroup(depth)");
-    hn::Store(hn::Add(hn::Set(du, LightGroup(0)), hn::Add(depth, depth)), du, group + j);
+    hn::Store(LightGroupLanes(du, depth), du, group + j);
   }
 }
 

@@ -101,8 +101,7 @@ void BenchCameraRays(benchmark::State& state, std::string path) {
 
 // About 65536 paths per frame (one stream), at the scene's aspect ratio: big enough for
 // realistic queues, small enough to capture every stage's input.
-void FrameSize(const std::string& path, int& w, int& h) {
-  const SceneDesc d = LoadScene(path);
+void FrameSize(const SceneDesc& d, int& w, int& h) {
   const double scale = std::sqrt(65536.0 / (double(d.camera.width) * d.camera.height));
   w = std::max(16, int(std::lround(d.camera.width * scale)));
   h = std::max(16, int(std::lround(d.camera.height * scale)));
@@ -115,7 +114,7 @@ StageCapture& Capture(const std::string& path, const std::string& integrator) {
   auto& slot = cache[{path, integrator}];
   if (!slot) {
     int w, h;
-    FrameSize(path, w, h);
+    FrameSize(LoadScene(path), w, h);
     slot = CaptureStages(path, integrator, w, h, 1, integrator.empty() ? 0 : RenderSettings().streamSize);
   }
   return *slot;
@@ -148,16 +147,24 @@ void BenchStage(benchmark::State& state, std::string path, size_t index) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(snap.Items()));
 }
 
+// The scene under `integrator` and the settings of a 1-spp frame of FrameSize.
+struct FrameSetup {
+  FrameSetup(const std::string& path, const std::string& integrator) : scene(LoadScene(path)) {
+    scene.integrator.type = integrator;
+    settings.spp = 1;
+    FrameSize(scene, settings.width, settings.height);
+  }
+  double Render() const { return RenderScene(scene, settings).renderSeconds; }
+  SceneDesc scene;
+  RenderSettings settings;
+};
+
 // A whole 1-spp frame through RenderScene (BVH build excluded: manual time is the render's).
 void BenchFrame(benchmark::State& state, std::string path, std::string integrator) {
-  SceneDesc scene = LoadScene(path);
-  scene.integrator.type = integrator;
-  RenderSettings settings;
-  settings.spp = 1;
-  FrameSize(path, settings.width, settings.height);
+  const FrameSetup frame(path, integrator);
   double paths = 0, rays = 0;
   for (auto _ : state) {
-    const RenderResult r = RenderScene(scene, settings);
+    const RenderResult r = RenderScene(frame.scene, frame.settings);
     state.SetIterationTime(r.renderSeconds);
     paths = double(r.samples);
     rays = double(r.closestRays + r.shadowRays);
@@ -216,16 +223,12 @@ double Median(std::vector<double> v) {
 // both: the median of the pairs' ratios ("overhead") is the steadiest figure of the overhead
 // on a shared machine. frame_ms and embree_ms are the halves' medians.
 void BenchPaired(benchmark::State& state, std::string path, std::string integrator) {
-  SceneDesc scene = LoadScene(path);
-  scene.integrator.type = integrator;
-  RenderSettings settings;
-  settings.spp = 1;
-  FrameSize(path, settings.width, settings.height);
+  const FrameSetup setup(path, integrator);
   Replay replay(Capture(path, integrator));
   std::vector<double> frames, replays, ratios;
   double count = 0;
   for (auto _ : state) {
-    const double frame = RenderScene(scene, settings).renderSeconds, embree = replay.Run(&count);
+    const double frame = setup.Render(), embree = replay.Run(&count);
     state.SetIterationTime(frame + embree);
     frames.push_back(frame);
     replays.push_back(embree);
