@@ -92,20 +92,26 @@ HWY_INLINE BsdfSampleLanes<D> SampleMicrofacet(D d, V wix, V wiy, V wiz, V u1, V
   auto valid = Normalize3(d, wix, wiy, wiz);
   valid = hn::And(valid, hn::Gt(wiz, zero));
 
-  // Lobe choice and the two rescaled samples (divisors guarded: both branches are computed).
+  // Lobe choice, and each lobe's rescaled sample (its divisor guarded).
   const V ks = MicrofacetKs(d, kdR, kdG, kdB);
   const V u = ClampSample(d, u1);
   const auto specular = hn::Lt(u, ks);
-  const V uSpec = DivOrZero(d, hn::Gt(ks, zero), u, ks);
   const V oneMinusKs = hn::Sub(one, ks);
-  const V uDiff = DivOrZero(d, hn::Gt(oneMinusKs, zero), hn::Sub(u, ks), oneMinusKs);
 
-  V hx, hy, hz;
-  SquareToBeckmann(d, uSpec, u2, alpha, hx, hy, hz);
-  V rx, ry, rz;
-  Reflect(d, wix, wiy, wiz, hx, hy, hz, rx, ry, rz);
-  V cx, cy, cz;
-  SquareToCosineHemisphere(d, uDiff, u2, cx, cy, cz);
+  // Each lane takes one lobe; a lobe no lane of the vector takes is not computed (a vector of
+  // lanes that all chose the same lobe, the usual case where ks is near 0 or 1). The lanes'
+  // values are the same either way.
+  const bool anySpecular = !hn::AllFalse(d, specular), anyDiffuse = !hn::AllTrue(d, specular);
+  V hx = zero, hy = zero, hz = one, rx = zero, ry = zero, rz = one, cx = zero, cy = zero, cz = one;
+  if (anySpecular) {
+    const V uSpec = DivOrZero(d, hn::Gt(ks, zero), u, ks);
+    SquareToBeckmann(d, uSpec, u2, alpha, hx, hy, hz);
+    Reflect(d, wix, wiy, wiz, hx, hy, hz, rx, ry, rz);
+  }
+  if (anyDiffuse) {
+    const V uDiff = DivOrZero(d, hn::Gt(oneMinusKs, zero), hn::Sub(u, ks), oneMinusKs);
+    SquareToCosineHemisphere(d, uDiff, u2, cx, cy, cz);
+  }
 
   BsdfSampleLanes<D> s;
   s.wox = hn::IfThenElse(specular, rx, cx);
@@ -115,11 +121,13 @@ HWY_INLINE BsdfSampleLanes<D> SampleMicrofacet(D d, V wix, V wiy, V wiz, V u1, V
   valid = hn::And(valid, hn::Gt(s.woz, zero));
 
   // The diffuse lobe's wo has no sampled wh: use the half vector of the pair.
-  V px = hn::Add(wix, s.wox), py = hn::Add(wiy, s.woy), pz = hn::Add(wiz, s.woz);
-  Normalize3(d, px, py, pz);
-  hx = hn::IfThenElse(specular, hx, px);
-  hy = hn::IfThenElse(specular, hy, py);
-  hz = hn::IfThenElse(specular, hz, pz);
+  if (anyDiffuse) {
+    V px = hn::Add(wix, s.wox), py = hn::Add(wiy, s.woy), pz = hn::Add(wiz, s.woz);
+    Normalize3(d, px, py, pz);
+    hx = hn::IfThenElse(specular, hx, px);
+    hy = hn::IfThenElse(specular, hy, py);
+    hz = hn::IfThenElse(specular, hz, pz);
+  }
   const BsdfEvalLanes<D> e = MicrofacetTerms(d, wix, wiy, wiz, s.wox, s.woy, s.woz, hx, hy, hz,
                                              alpha, intIOR, extIOR, kdR, kdG, kdB);
   valid = hn::And(valid, hn::Gt(e.pdf, zero));
