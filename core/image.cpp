@@ -110,8 +110,52 @@ Image ReadExr(const std::string& path) {
 
 void SetImageWriteThreads(int threads) { Imf::setGlobalThreadCount(threads > 1 ? threads : 0); }
 
+namespace {
+
+struct CompressionName {
+  ExrCompression ours;
+  Imf::Compression exr;
+  const char* name;
+};
+constexpr CompressionName kCompressions[] = {{ExrCompression::kNone, Imf::NO_COMPRESSION, "none"},
+                                             {ExrCompression::kRle, Imf::RLE_COMPRESSION, "rle"},
+                                             {ExrCompression::kZips, Imf::ZIPS_COMPRESSION, "zips"},
+                                             {ExrCompression::kZip, Imf::ZIP_COMPRESSION, "zip"},
+                                             {ExrCompression::kPiz, Imf::PIZ_COMPRESSION, "piz"}};
+
+}  // namespace
+
+const char* ExrCompressionName(ExrCompression c) {
+  for (const CompressionName& k : kCompressions)
+    if (k.ours == c) return k.name;
+  return "?";
+}
+
+bool ParseExrCompression(const std::string& name, ExrCompression* out) {
+  for (const CompressionName& k : kCompressions)
+    if (name == k.name) {
+      *out = k.ours;
+      return true;
+    }
+  return false;
+}
+
+ExrCompression ReadExrCompression(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw ReadError(path, "file not found");
+  Imf::Compression c;
+  try {
+    c = Imf::InputFile(path.c_str()).header().compression();
+  } catch (const std::exception& e) {
+    throw ReadError(path, FirstLine(e.what()));
+  }
+  for (const CompressionName& k : kCompressions)
+    if (k.exr == c) return k.ours;
+  throw ReadError(path, fmt::format("EXR compression {} is not one this renderer writes", int(c)));
+}
+
 void WriteExr(const std::string& path, const Image& image,
-              const std::map<std::string, std::string>& headerAttributes, const std::vector<float>* weights) {
+              const std::map<std::string, std::string>& headerAttributes, const std::vector<float>* weights,
+              ExrCompression compression) {
   if (weights && weights->size() != image.PixelCount())
     throw Error(fmt::format("cannot write '{}': {} weights for {} pixels", path, weights->size(), image.PixelCount()));
   if (image.Empty()) throw Error(fmt::format("cannot write '{}': the image is empty", path));
@@ -119,8 +163,10 @@ void WriteExr(const std::string& path, const Image& image,
     try {
       Imf::Header header(image.Width(), image.Height());
       header.compression() = Imf::ZIP_COMPRESSION;
-      // zlib level 1: noisy float renders barely compress better at 6, and writing took ~6%
-      // of a 512x512 16-spp render's whole-process time.
+      for (const CompressionName& k : kCompressions)
+        if (k.ours == compression) header.compression() = k.exr;
+      // zlib level 1 (ZIP, ZIPS): noisy float renders barely compress better at 6, and writing
+      // took ~6% of a 512x512 16-spp render's whole-process time.
       header.zipCompressionLevel() = 1;
       for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
       if (weights) header.channels().insert("W", Imf::Channel(Imf::FLOAT));

@@ -67,15 +67,29 @@ Image ReadImage(const std::string& path);
 /// parallel, and the time after the last sample no longer grows serial as threads are added.
 void SetImageWriteThreads(int threads);
 
-/// Writes a 32-bit float RGB EXR (ZIP compression) with each entry of `headerAttributes` as a
-/// string attribute of the header (e.g. sample counts of a partial render). Atomic: an existing
-/// file at `path` is replaced only by a completely written one. Throws wf::Error on failure,
-/// including an attribute name that the EXR header already uses ("channels", ...). `weights`,
-/// one per pixel, adds a float channel "W": a partial render's filter-weight sums, which merging
+/// How WriteExr compresses the pixels: OpenEXR's lossless schemes for 32-bit floats (the lossy
+/// ones, which would change a render's values, are left out). ZIP is Nori's and the default;
+/// noisy float renders barely compress, so batch renders of big images may prefer none (a
+/// 4K render's ZIP takes seconds, see README, Speed).
+enum class ExrCompression : uint8_t { kNone, kRle, kZips, kZip, kPiz };
+
+/// "none", "rle", "zips", "zip", "piz".
+const char* ExrCompressionName(ExrCompression c);
+/// The compression of that name (as ExrCompressionName), or false.
+bool ParseExrCompression(const std::string& name, ExrCompression* out);
+
+/// Writes a 32-bit float RGB EXR with each entry of `headerAttributes` as a string attribute of
+/// the header (e.g. sample counts of a partial render). Atomic: an existing file at `path` is
+/// replaced only by a completely written one. Throws wf::Error on failure, including an
+/// attribute name that the EXR header already uses ("channels", ...). `weights`, one per
+/// pixel, adds a float channel "W": a partial render's filter-weight sums, which merging
 /// partial renders needs.
 void WriteExr(const std::string& path, const Image& image,
               const std::map<std::string, std::string>& headerAttributes = {},
-              const std::vector<float>* weights = nullptr);
+              const std::vector<float>* weights = nullptr, ExrCompression compression = ExrCompression::kZip);
+/// The compression an EXR file's pixels were written with. Throws wf::Error if the file cannot
+/// be read as EXR or uses a scheme WriteExr does not write.
+ExrCompression ReadExrCompression(const std::string& path);
 /// The per-pixel filter-weight sums of a partial render (channel "W"), row-major. Throws
 /// wf::Error when the file has none.
 std::vector<float> ReadExrWeights(const std::string& path);

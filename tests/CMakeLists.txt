@@ -50,7 +50,7 @@ add_test(NAME convergence_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/conv
 set_tests_properties(convergence_cli_test PROPERTIES LABELS image TIMEOUT 60)
 wf_add_test(NAME batch_report_test SOURCES batch_report_test.cpp LIBS render_batch tool_support LABEL fast)
 add_test(NAME render_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh
-         $<TARGET_FILE:render> ${PROJECT_DATA_DIR})
+         $<TARGET_FILE:render> ${PROJECT_DATA_DIR} $<TARGET_FILE:merge>)
 set_tests_properties(render_cli_test PROPERTIES LABELS image TIMEOUT 60)
 add_test(NAME bench_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh
          $<TARGET_FILE:bench> ${PROJECT_DATA_DIR})

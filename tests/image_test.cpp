@@ -7,8 +7,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -178,6 +180,44 @@ TEST_F(ImageFileTest, ExrRoundTripIsBitExactWithAttributes) {
     ASSERT_TRUE(read.count(name)) << name;
     EXPECT_EQ(read.at(name), value);
   }
+  EXPECT_EQ(TempFileCount(), 0);
+}
+
+// Every compression WriteExr offers is lossless (the same bits back, the weights channel too)
+// and is the one the file says it has; the files' sizes tell the schemes apart: a smooth image
+// compresses under zip, and none stores every float.
+TEST_F(ImageFileTest, ExrCompressionsAreLosslessAndRecorded) {
+  Image noisy = RandomImage(61, 29, 3, -1.0f, 50.0f);
+  noisy.Set(1, 2, Color3(1e-40f, 3e38f, -0.0f));
+  std::vector<float> weights(noisy.PixelCount());
+  for (size_t i = 0; i < weights.size(); ++i) weights[i] = 0.25f * float(i % 7);
+  Image smooth(64, 64);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) smooth.Set(x, y, Color3(float(x) / 64, float(y) / 64, 0.5f));
+  const size_t rawBytes = smooth.PixelCount() * 3 * sizeof(float);
+  std::map<std::string, uintmax_t> smoothSize;
+  for (const char* name : {"none", "rle", "zips", "zip", "piz"}) {
+    ExrCompression c = ExrCompression::kZip;
+    ASSERT_TRUE(ParseExrCompression(name, &c)) << name;
+    EXPECT_STREQ(ExrCompressionName(c), name);
+    WriteExr(Path("n.exr"), noisy, {{"wf.note", name}}, &weights, c);
+    EXPECT_EQ(ReadExrCompression(Path("n.exr")), c) << name;
+    EXPECT_TRUE(ReadImage(Path("n.exr")).BitwiseEqual(noisy)) << name;
+    EXPECT_EQ(ReadExrWeights(Path("n.exr")), weights) << name;
+    EXPECT_EQ(ReadExrAttributes(Path("n.exr")).at("wf.note"), name);
+    WriteExr(Path("s.exr"), smooth, {}, nullptr, c);
+    EXPECT_TRUE(ReadImage(Path("s.exr")).BitwiseEqual(smooth)) << name;
+    smoothSize[name] = fs::file_size(Path("s.exr"));
+  }
+  EXPECT_GE(smoothSize["none"], rawBytes);
+  EXPECT_LT(smoothSize["zip"], rawBytes / 2);
+  EXPECT_LT(smoothSize["zip"], smoothSize["none"]);
+  ExrCompression c = ExrCompression::kZip;
+  EXPECT_FALSE(ParseExrCompression("b44", &c));  // lossy: not offered
+  EXPECT_FALSE(ParseExrCompression("ZIP", &c));
+  EXPECT_EQ(c, ExrCompression::kZip);
+  EXPECT_EQ(ReadExrCompression(Path("s.exr")), ExrCompression::kPiz);
+  EXPECT_THROW(ReadExrCompression(Path("missing.exr")), Error);
   EXPECT_EQ(TempFileCount(), 0);
 }
 

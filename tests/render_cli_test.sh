@@ -2,10 +2,12 @@
 # render batches end to end on tiny renders: a directory (test files skipped), a list file, the
 # summary table, CSV and JSON reports that parse, a bad scene that fails with file:line while the
 # others render (exit 1), --integrator, --stage-times, --time-limit, and exit 2 for bad usage.
-# Usage: render_cli_test.sh RENDER_BINARY PROJECT_DATA_DIR
+# Also merge's --exr-compression on two passes of a render.
+# Usage: render_cli_test.sh RENDER_BINARY PROJECT_DATA_DIR [MERGE_BINARY]
 set -uo pipefail
 bin=$1
 data=$2
+merge=${3:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -123,6 +125,26 @@ expect_usage() {
   grep -q -- "$pattern" "$tmp/usage.err" || fail "$what: stderr lacks '$pattern': $(cat "$tmp/usage.err")"
   [ "$(wc -l < "$tmp/usage.err")" = 1 ] || fail "$what: more than one line on stderr"
 }
+# --- --exr-compression: the option reaches the file (none stores every float: 32x24 pixels x 3
+# channels x 4 bytes at least; zip, the default, is smaller on a render with black pixels).
+"$bin" "$cbox" "${small[@]}" --exr-compression none --output "$tmp/none.exr" > /dev/null 2>&1 || fail "--exr-compression none exited $?"
+"$bin" "$cbox" "${small[@]}" --output "$tmp/zip.exr" > /dev/null 2>&1 || fail "default compression exited $?"
+none_size=$(wc -c < "$tmp/none.exr"); zip_size=$(wc -c < "$tmp/zip.exr")
+[ "$none_size" -ge $((32 * 24 * 12)) ] || fail "--exr-compression none wrote $none_size bytes for 32x24 floats"
+[ "$zip_size" -lt "$none_size" ] || fail "zip ($zip_size bytes) is not smaller than none ($none_size)"
+expect_usage "lossy EXR compression" "exr-compression" "$cbox" --exr-compression b44
+if [ -n "$merge" ]; then
+  for i in 1 2; do
+    "$bin" "$cbox" "${small[@]}" --pass $i/2 --exr-compression none --output "$tmp/pass$i.exr" > /dev/null 2>&1 || fail "--pass $i/2 exited $?"
+  done
+  "$merge" "$tmp/pass1.exr" "$tmp/pass2.exr" --exr-compression none --output "$tmp/merged.exr" > /dev/null 2>&1 ||
+    fail "merge --exr-compression none exited $?"
+  [ "$(wc -c < "$tmp/merged.exr")" -ge $((32 * 24 * 12)) ] || fail "merge --exr-compression none wrote a compressed file"
+  "$merge" "$tmp/pass1.exr" "$tmp/pass2.exr" --exr-compression b44 --output "$tmp/bad.exr" > /dev/null 2>&1 &&
+    fail "merge accepted a lossy compression"
+  [ -e "$tmp/bad.exr" ] && fail "merge wrote an image despite a bad option"
+fi
+
 expect_usage "unknown integrator" "known: .*path_mis" "$cbox" --integrator path_tracer
 expect_usage "simple needs properties" "--integrator simple" "$cbox" --integrator simple
 expect_usage "report extension" ".csv or .json" "$cbox" "${small[@]}" --report "$tmp/report.txt"

@@ -36,6 +36,11 @@ int main(int argc, char** argv) {
   app.add_option("parts", inputs, "partial EXRs written by render --crop / --pass")->required()->check(CLI::ExistingFile);
   app.add_option("--output", output, "merged EXR (a PNG preview goes beside it)")->required();
   app.add_flag("--allow-gaps", allowGaps, "accept pixels that no part covers (left black)");
+  wf::ExrCompression compression = wf::ExrCompression::kZip;
+  app.add_option_function<std::string>(
+         "--exr-compression", [&compression](const std::string& v) { wf::ParseExrCompression(v, &compression); },
+         "the merged EXR's lossless compression: zip (default), piz, zips, rle or none")
+      ->check(CLI::IsMember({"none", "rle", "zips", "zip", "piz"}));
   CLI11_PARSE(app, argc, argv);
   try {
     std::vector<wf::PartialImage> parts;
@@ -70,7 +75,8 @@ int main(int argc, char** argv) {
     const wf::Image merged = wf::MergePartialImages(parts, w, h, &gaps);
     if (gaps && !allowGaps) throw wf::Error(fmt::format("{} pixels are covered by no part (--allow-gaps to accept)", gaps));
     wf::WriteExr(output, merged, {{"wf.scene", scene}, {"wf.integrator", integrator}, {"wf.seed", seed},
-                                  {"wf.fullSize", fullSize}, {"wf.merged", std::to_string(parts.size()) + " parts"}});
+                                  {"wf.fullSize", fullSize}, {"wf.merged", std::to_string(parts.size()) + " parts"}},
+                 nullptr, compression);
     wf::WritePng(std::filesystem::path(output).replace_extension(".png").string(), merged);
     std::printf("merged %zu parts into %s (%dx%d)\n", parts.size(), output.c_str(), w, h);
   } catch (const wf::Error& e) {

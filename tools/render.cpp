@@ -54,6 +54,7 @@ struct Options {
   uint64_t seed = 0;
   size_t wavefront = wf::RenderSettings().wavefrontSize, stream = wf::RenderSettings().streamSize;
   std::string accelQuality = "high";
+  wf::ExrCompression exrCompression = wf::ExrCompression::kZip;
   bool robust = false, filmFloat = false;
   float fixedOffset = 0;
   std::string output, outputDir, resolution, pass, integrator, report;
@@ -294,7 +295,7 @@ void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgre
     if (gWriteThreads > 1) preview = std::async(std::launch::async, [&] { wf::WritePng(png, r.image); });
     std::exception_ptr failure;
     try {
-      wf::WriteExr(item.exr, r.image, header, partial ? &r.weights : nullptr);
+      wf::WriteExr(item.exr, r.image, header, partial ? &r.weights : nullptr, o.exrCompression);
     } catch (...) {
       failure = std::current_exception();
     }
@@ -351,6 +352,10 @@ void AddOptions(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_flag("--robust", o.robust, "Embree's robust traversal (watertight; slower)");
   app.add_flag("--film-float", o.filmFloat, "accumulate the film in float instead of double");
+  app.add_option_function<std::string>(
+         "--exr-compression", [&o](const std::string& v) { wf::ParseExrCompression(v, &o.exrCompression); },
+         "the EXR's lossless compression: zip (default, as Nori), piz, zips, rle or none (the fastest to write)")
+      ->check(CLI::IsMember({"none", "rle", "zips", "zip", "piz"}));
   app.add_option("--fixed-offset", o.fixedOffset,
                  "offset rays leaving surfaces by this fixed distance instead of the error bound (Nori: 1e-4)")
       ->check(CLI::PositiveNumber);
