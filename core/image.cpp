@@ -123,12 +123,20 @@ constexpr CompressionName kCompressions[] = {{ExrCompression::kNone, Imf::NO_COM
                                              {ExrCompression::kZip, Imf::ZIP_COMPRESSION, "zip"},
                                              {ExrCompression::kPiz, Imf::PIZ_COMPRESSION, "piz"}};
 
+const CompressionName& EntryOf(ExrCompression c) {
+  for (const CompressionName& k : kCompressions)
+    if (k.ours == c) return k;
+  throw Error(fmt::format("unknown EXR compression {}", int(c)));
+}
+
 }  // namespace
 
-const char* ExrCompressionName(ExrCompression c) {
-  for (const CompressionName& k : kCompressions)
-    if (k.ours == c) return k.name;
-  return "?";
+const char* ExrCompressionName(ExrCompression c) { return EntryOf(c).name; }
+
+std::vector<std::string> ExrCompressionNames() {
+  std::vector<std::string> names;
+  for (const CompressionName& k : kCompressions) names.emplace_back(k.name);
+  return names;
 }
 
 bool ParseExrCompression(const std::string& name, ExrCompression* out) {
@@ -162,9 +170,7 @@ void WriteExr(const std::string& path, const Image& image,
   WriteFileAtomically(path, [&](const std::string& tempPath) {
     try {
       Imf::Header header(image.Width(), image.Height());
-      header.compression() = Imf::ZIP_COMPRESSION;
-      for (const CompressionName& k : kCompressions)
-        if (k.ours == compression) header.compression() = k.exr;
+      header.compression() = EntryOf(compression).exr;
       // zlib level 1 (ZIP, ZIPS): noisy float renders barely compress better at 6, and writing
       // took ~6% of a 512x512 16-spp render's whole-process time.
       header.zipCompressionLevel() = 1;

@@ -75,6 +75,8 @@ enum class ExrCompression : uint8_t { kNone, kRle, kZips, kZip, kPiz };
 
 /// "none", "rle", "zips", "zip", "piz".
 const char* ExrCompressionName(ExrCompression c);
+/// Every compression's name, in the enum's order (the tools' option choices).
+std::vector<std::string> ExrCompressionNames();
 /// The compression of that name (as ExrCompressionName), or false.
 bool ParseExrCompression(const std::string& name, ExrCompression* out);
 

@@ -43,13 +43,11 @@ inline PathColumns ReadColumns(const PathMode& m) {
           m.emission != EmissionWeight::kAlways};
 }
 
-/// Whether a path vertex at `depth` may still scatter (sample lights, continue).
+/// Whether a path vertex at `depth` may still scatter (sample lights, continue). The kernels
+/// apply it on lanes, with continue-paths' rule for the next hit: kernels/path_mode-inl.h.
 inline bool BouncesLeft(const PathMode& mode, uint32_t depth) {
   return mode.maxDepth < 0 || int(depth) < mode.maxDepth;
 }
-
-/// (On lanes, with the rule for the next hit that continue-paths applies:
-/// kernels/path_mode-inl.h.)
 
 /// Russian roulette starts at this vertex depth (Nori: after 3 bounces).
 inline constexpr uint32_t kRouletteDepth = 3;

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   app.add_option_function<std::string>(
          "--exr-compression", [&compression](const std::string& v) { wf::ParseExrCompression(v, &compression); },
          "the merged EXR's lossless compression: zip (default), piz, zips, rle or none")
-      ->check(CLI::IsMember({"none", "rle", "zips", "zip", "piz"}));
+      ->check(CLI::IsMember(wf::ExrCompressionNames()));
   CLI11_PARSE(app, argc, argv);
   try {
     std::vector<wf::PartialImage> parts;

@@ -355,7 +355,7 @@ void AddOptions(CLI::App& app, Options& o) {
   app.add_option_function<std::string>(
          "--exr-compression", [&o](const std::string& v) { wf::ParseExrCompression(v, &o.exrCompression); },
          "the EXR's lossless compression: zip (default, as Nori), piz, zips, rle or none (the fastest to write)")
-      ->check(CLI::IsMember({"none", "rle", "zips", "zip", "piz"}));
+      ->check(CLI::IsMember(wf::ExrCompressionNames()));
   app.add_option("--fixed-offset", o.fixedOffset,
                  "offset rays leaving surfaces by this fixed distance instead of the error bound (Nori: 1e-4)")
       ->check(CLI::PositiveNumber);
