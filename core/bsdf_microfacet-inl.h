@@ -96,7 +96,6 @@ HWY_INLINE BsdfSampleLanes<D> SampleMicrofacet(D d, V wix, V wiy, V wiz, V u1, V
   const V ks = MicrofacetKs(d, kdR, kdG, kdB);
   const V u = ClampSample(d, u1);
   const auto specular = hn::Lt(u, ks);
-  const V oneMinusKs = hn::Sub(one, ks);
 
   // Each lane takes one lobe; a lobe no lane of the vector takes is not computed (a vector of
   // lanes that all chose the same lobe, the usual case where ks is near 0 or 1). The lanes'
@@ -109,6 +108,7 @@ HWY_INLINE BsdfSampleLanes<D> SampleMicrofacet(D d, V wix, V wiy, V wiz, V u1, V
     Reflect(d, wix, wiy, wiz, hx, hy, hz, rx, ry, rz);
   }
   if (anyDiffuse) {
+    const V oneMinusKs = hn::Sub(one, ks);
     const V uDiff = DivOrZero(d, hn::Gt(oneMinusKs, zero), hn::Sub(u, ks), oneMinusKs);
     SquareToCosineHemisphere(d, uDiff, u2, cx, cy, cz);
   }

@@ -74,9 +74,30 @@ Error ReadError(const std::string& path, const std::string& reason) {
 
 // ---- OpenEXR --------------------------------------------------------------------------------
 
-Image ReadExr(const std::string& path) {
+// body(file) on the EXR at `path`: the library's exceptions become one-line read errors that
+// name the file (our own errors pass through).
+template <class Body>
+auto WithExrFile(const std::string& path, const Body& body) {
   try {
     Imf::InputFile file(path.c_str());
+    return body(file);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ReadError(path, FirstLine(e.what()));
+  }
+}
+
+// WithExrFile for a path that must be an existing file ("file not found" otherwise, before
+// the library's own message).
+template <class Body>
+auto WithExistingExrFile(const std::string& path, const Body& body) {
+  if (!std::filesystem::is_regular_file(path)) throw ReadError(path, "file not found");
+  return WithExrFile(path, body);
+}
+
+Image ReadExr(const std::string& path) {
+  return WithExrFile(path, [&](Imf::InputFile& file) {
     const Imath::Box2i dw = file.header().dataWindow();
     const Imf::ChannelList& channels = file.header().channels();
     const bool rgb = channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B");
@@ -99,11 +120,7 @@ Image ReadExr(const std::string& path) {
       for (size_t i = 0; i < image.PixelCount(); ++i) p[3 * i + 1] = p[3 * i + 2] = p[3 * i];
     }
     return image;
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw ReadError(path, FirstLine(e.what()));
-  }
+  });
 }
 
 }  // namespace
@@ -149,13 +166,8 @@ bool ParseExrCompression(const std::string& name, ExrCompression* out) {
 }
 
 ExrCompression ReadExrCompression(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw ReadError(path, "file not found");
-  Imf::Compression c;
-  try {
-    c = Imf::InputFile(path.c_str()).header().compression();
-  } catch (const std::exception& e) {
-    throw ReadError(path, FirstLine(e.what()));
-  }
+  const Imf::Compression c =
+      WithExistingExrFile(path, [](Imf::InputFile& file) { return file.header().compression(); });
   for (const CompressionName& k : kCompressions)
     if (k.exr == c) return k.ours;
   throw ReadError(path, fmt::format("EXR compression {} is not one this renderer writes", int(c)));
@@ -204,9 +216,7 @@ void WriteExr(const std::string& path, const Image& image,
 }
 
 std::vector<float> ReadExrWeights(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw ReadError(path, "file not found");
-  try {
-    Imf::InputFile file(path.c_str());
+  return WithExistingExrFile(path, [&](Imf::InputFile& file) {
     if (!file.header().channels().findChannel("W")) throw ReadError(path, "EXR has no W (weight) channel");
     const Imath::Box2i dw = file.header().dataWindow();
     const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
@@ -219,17 +229,11 @@ std::vector<float> ReadExrWeights(const std::string& path) {
     file.setFrameBuffer(frameBuffer);
     file.readPixels(dw.min.y, dw.max.y);
     return weights;
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw ReadError(path, FirstLine(e.what()));
-  }
+  });
 }
 
 std::map<std::string, std::string> ReadExrAttributes(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw ReadError(path, "file not found");
-  try {
-    Imf::InputFile file(path.c_str());
+  return WithExistingExrFile(path, [](Imf::InputFile& file) {
     std::map<std::string, std::string> result;
     const Imf::Header& header = file.header();
     // Compare type names instead of dynamic_cast: RTTI across shared libraries is fragile.
@@ -237,9 +241,7 @@ std::map<std::string, std::string> ReadExrAttributes(const std::string& path) {
       if (std::strcmp(it.attribute().typeName(), Imf::StringAttribute::staticTypeName()) == 0)
         result[it.name()] = static_cast<const Imf::StringAttribute&>(it.attribute()).value();
     return result;
-  } catch (const std::exception& e) {
-    throw ReadError(path, FirstLine(e.what()));
-  }
+  });
 }
 
 // ---- PNG ------------------------------------------------------------------------------------

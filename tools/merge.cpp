@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/image_merge.h"
+#include "tools/exr_compression_option.h"
 
 namespace {
 
@@ -37,10 +38,7 @@ int main(int argc, char** argv) {
   app.add_option("--output", output, "merged EXR (a PNG preview goes beside it)")->required();
   app.add_flag("--allow-gaps", allowGaps, "accept pixels that no part covers (left black)");
   wf::ExrCompression compression = wf::ExrCompression::kZip;
-  app.add_option_function<std::string>(
-         "--exr-compression", [&compression](const std::string& v) { wf::ParseExrCompression(v, &compression); },
-         "the merged EXR's lossless compression: zip (default), piz, zips, rle or none")
-      ->check(CLI::IsMember(wf::ExrCompressionNames()));
+  wf::AddExrCompressionOption(app, &compression, "the merged EXR");
   CLI11_PARSE(app, argc, argv);
   try {
     std::vector<wf::PartialImage> parts;

@@ -28,6 +28,7 @@
 #include "scene/scene_loader.h"
 #include "tools/batch_inputs.h"
 #include "tools/batch_report.h"
+#include "tools/exr_compression_option.h"
 #include "tools/progress.h"
 
 namespace fs = std::filesystem;
@@ -352,10 +353,7 @@ void AddOptions(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_flag("--robust", o.robust, "Embree's robust traversal (watertight; slower)");
   app.add_flag("--film-float", o.filmFloat, "accumulate the film in float instead of double");
-  app.add_option_function<std::string>(
-         "--exr-compression", [&o](const std::string& v) { wf::ParseExrCompression(v, &o.exrCompression); },
-         "the EXR's lossless compression: zip (default, as Nori), piz, zips, rle or none (the fastest to write)")
-      ->check(CLI::IsMember(wf::ExrCompressionNames()));
+  wf::AddExrCompressionOption(app, &o.exrCompression, "the EXR");
   app.add_option("--fixed-offset", o.fixedOffset,
                  "offset rays leaving surfaces by this fixed distance instead of the error bound (Nori: 1e-4)")
       ->check(CLI::PositiveNumber);
