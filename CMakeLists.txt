@@ -28,9 +28,16 @@ add_compile_options(-ffp-contract=off)
 
 # BSDF types compiled into the kernels. A reduced set exists to measure what the other kernels
 # cost a scene that does not use them (tools/speed_lean.sh); scenes naming a left-out type fail
-# to load. Only left-out types get a definition (WF_WITH_BSDF_<TYPE>=0), so the full build's
-# flags do not change; scene/compiled_bsdfs.h defaults every type to 1.
-set(WF_ALL_BSDF_TYPES diffuse mirror dielectric microfacet roughdielectric)
+# to load. The names come from the registry (core/bsdf_types.h, WF_BSDF_LIST); only a reduced
+# build gets a definition (WF_BSDF_TYPES_COMPILED), so the full build's flags do not change.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/bsdf_types.h)
+file(READ ${CMAKE_SOURCE_DIR}/core/bsdf_types.h WF_BSDF_REGISTRY)
+string(REGEX MATCHALL "\n  X\\([A-Za-z]+, [a-z_]+," WF_BSDF_ROWS "${WF_BSDF_REGISTRY}")
+set(WF_ALL_BSDF_TYPES "")
+foreach(row IN LISTS WF_BSDF_ROWS)
+  string(REGEX REPLACE "^\n  X\\([A-Za-z]+, ([a-z_]+),$" "\\1" name "${row}")
+  list(APPEND WF_ALL_BSDF_TYPES ${name})
+endforeach()
 set(WF_BSDF_TYPES "${WF_ALL_BSDF_TYPES}" CACHE STRING "BSDF types compiled into the kernels (;-list)")
 if(NOT WF_BSDF_TYPES)
   message(FATAL_ERROR "WF_BSDF_TYPES is empty (give at least one of: ${WF_ALL_BSDF_TYPES})")
@@ -42,11 +49,13 @@ foreach(type IN LISTS WF_BSDF_TYPES)
 endforeach()
 foreach(type IN LISTS WF_ALL_BSDF_TYPES)
   if(NOT type IN_LIST WF_BSDF_TYPES)
-    string(TOUPPER ${type} TYPE)
-    add_compile_definitions(WF_WITH_BSDF_${TYPE}=0)
     set(WF_BSDF_REDUCED ON)
   endif()
 endforeach()
+if(WF_BSDF_REDUCED)
+  list(JOIN WF_BSDF_TYPES "," WF_BSDF_TYPES_COMPILED)
+  add_compile_definitions(WF_BSDF_TYPES_COMPILED="${WF_BSDF_TYPES_COMPILED}")
+endif()
 
 # Warnings for our own code only.
 add_library(project_warnings INTERFACE)

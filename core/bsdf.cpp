@@ -5,12 +5,7 @@
 
 #include <hwy/highway.h>
 
-#include "core/bsdf_dielectric-inl.h"
-#include "core/bsdf_diffuse-inl.h"
-#include "core/bsdf_microfacet-inl.h"
-#include "core/bsdf_mirror-inl.h"
-#include "core/bsdf_roughdielectric-inl.h"
-
+#include "core/bsdfs-inl.h"
 #include "core/one_lane.h"
 
 namespace wf {
@@ -31,28 +26,22 @@ BsdfSample ToSample(const wn::BsdfSampleLanes<D1>& s) {
   return r;
 }
 
+// A BsdfDesc's parameters on one lane.
+wn::BsdfParamLanes<D1> ParamsOf(const BsdfDesc& b) {
+  return {Lane(b.colour.r), Lane(b.colour.g), Lane(b.colour.b), Lane(b.alpha), Lane(b.intIOR), Lane(b.extIOR)};
+}
+
 // Eval and Pdf share one evaluation (the kernels also get both at once); each API function
 // keeps its half.
 wn::BsdfEvalLanes<D1> EvalLanes(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
   const D1 d;
-  const V1 ix = Lane(wi.x), iy = Lane(wi.y), iz = Lane(wi.z);
-  const V1 ox = Lane(wo.x), oy = Lane(wo.y), oz = Lane(wo.z);
-  switch (b.type) {
-    case BsdfType::kDiffuse:
-      return wn::EvalPdfDiffuse(d, ix, iy, iz, ox, oy, oz, Lane(b.albedo.r), Lane(b.albedo.g),
-                                Lane(b.albedo.b));
-    case BsdfType::kMirror:
-      return wn::EvalPdfMirror(d);
-    case BsdfType::kDielectric:
-      return wn::EvalPdfDielectric(d);
-    case BsdfType::kMicrofacet:
-      return wn::EvalPdfMicrofacet(d, ix, iy, iz, ox, oy, oz, Lane(b.alpha), Lane(b.intIOR),
-                                   Lane(b.extIOR), Lane(b.kd.r), Lane(b.kd.g), Lane(b.kd.b));
-    case BsdfType::kRoughDielectric:
-      return wn::EvalPdfRoughDielectric(d, ix, iy, iz, ox, oy, oz, Lane(b.alpha), Lane(b.intIOR),
-                                        Lane(b.extIOR));
-  }
-  return wn::EvalPdfMirror(d);
+  return wn::VisitBsdf(
+      b.type,
+      [&](auto tag) {
+        return wn::BsdfOf<decltype(tag)::value>::EvalPdf(d, Lane(wi.x), Lane(wi.y), Lane(wi.z), Lane(wo.x), Lane(wo.y),
+                                              Lane(wo.z), ParamsOf(b));
+      },
+      [] { return wn::BsdfEvalLanes<D1>{Lane(0), Lane(0), Lane(0), Lane(0)}; });
 }
 
 }  // namespace
@@ -61,25 +50,13 @@ wn::BsdfEvalLanes<D1> EvalLanes(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
 // costs nothing next to the maths. The kernels instantiate one loop per type instead.
 BsdfSample SampleBsdf(const BsdfDesc& b, Vec3 wi, Vec2 u) {
   const D1 d;
-  const V1 ix = Lane(wi.x), iy = Lane(wi.y), iz = Lane(wi.z);
-  const V1 u1 = Lane(u.x), u2 = Lane(u.y);
-  switch (b.type) {
-    case BsdfType::kDiffuse:
-      return ToSample(wn::SampleDiffuse(d, ix, iy, iz, u1, u2, Lane(b.albedo.r), Lane(b.albedo.g),
-                                        Lane(b.albedo.b)));
-    case BsdfType::kMirror:
-      return ToSample(wn::SampleMirror(d, ix, iy, iz));
-    case BsdfType::kDielectric:
-      return ToSample(wn::SampleDielectric(d, ix, iy, iz, u1, u2, Lane(b.intIOR), Lane(b.extIOR)));
-    case BsdfType::kMicrofacet:
-      return ToSample(wn::SampleMicrofacet(d, ix, iy, iz, u1, u2, Lane(b.alpha), Lane(b.intIOR),
-                                           Lane(b.extIOR), Lane(b.kd.r), Lane(b.kd.g),
-                                           Lane(b.kd.b)));
-    case BsdfType::kRoughDielectric:
-      return ToSample(wn::SampleRoughDielectric(d, ix, iy, iz, u1, u2, Lane(b.alpha),
-                                                Lane(b.intIOR), Lane(b.extIOR)));
-  }
-  return {};
+  return wn::VisitBsdf(
+      b.type,
+      [&](auto tag) {
+        return ToSample(wn::BsdfOf<decltype(tag)::value>::Sample(d, Lane(wi.x), Lane(wi.y), Lane(wi.z), Lane(u.x), Lane(u.y),
+                                                      ParamsOf(b)));
+      },
+      [] { return BsdfSample{}; });
 }
 
 Color3 EvalBsdf(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
@@ -89,10 +66,16 @@ Color3 EvalBsdf(const BsdfDesc& b, Vec3 wi, Vec3 wo) {
 
 float PdfBsdf(const BsdfDesc& b, Vec3 wi, Vec3 wo) { return Get(EvalLanes(b, wi, wo).pdf); }
 
-bool IsDelta(BsdfType type) { return IsDeltaBsdf(type); }
+std::span<const BsdfParam> BsdfParamsOf(BsdfType type) {
+  return wn::VisitBsdf(
+      type, [](auto tag) { return std::span<const BsdfParam>(wn::BsdfOf<decltype(tag)::value>::kParams); },
+      [] { return std::span<const BsdfParam>(); });
+}
 
-bool IsTransmissive(BsdfType type) {
-  return type == BsdfType::kDielectric || type == BsdfType::kRoughDielectric;
+bool BsdfReads(BsdfType type, BsdfSlot slot) {
+  for (const BsdfParam& p : BsdfParamsOf(type))
+    if (p.slot == slot) return true;
+  return false;
 }
 
 }  // namespace wf

@@ -19,11 +19,13 @@
 // - Samples are in [0, 1)^2 (values outside are clamped). Nothing returns NaN or Inf: invalid
 //   inputs (wi below a one-sided BSDF, zero vectors, ...) give weight 0 and pdf 0.
 //
-// Each function runs the Highway code of core/bsdf_*-inl.h on one lane (CappedTag<float, 1>),
+// Each function runs the Highway code of core/bsdf_*-inl.h (through core/bsdfs-inl.h) on one lane (CappedTag<float, 1>),
 // so the statistical tests check exactly the maths the wavefront kernels run.
 
+#include <span>
+
 #include "core/vec.h"
-#include "scene/scene_desc.h"
+#include "core/bsdf_types.h"
 
 namespace wf {
 
@@ -43,11 +45,10 @@ Color3 EvalBsdf(const BsdfDesc& bsdf, Vec3 wi, Vec3 wo);
 /// Solid-angle density of SampleBsdf producing wo; 0 for Dirac BSDFs.
 float PdfBsdf(const BsdfDesc& bsdf, Vec3 wi, Vec3 wo);
 
-/// True for the types whose every lobe is a Dirac (mirror, dielectric). An index-matched
-/// roughdielectric also samples a Dirac (BsdfSample::isDelta), but the type is not delta.
-bool IsDelta(BsdfType type);
-/// True for the types that transmit (wo on the other side of the surface): dielectric and
-/// roughdielectric. The others are one-sided and return 0 for wi below the surface.
-bool IsTransmissive(BsdfType type);
+/// The parameters a type reads, in its traits' order (core/bsdf_<name>-inl.h kParams): what the
+/// scene parser reads for it and what a description of it shows.
+std::span<const BsdfParam> BsdfParamsOf(BsdfType type);
+/// Whether the type reads the slot (one of BsdfParamsOf's entries fills it).
+bool BsdfReads(BsdfType type, BsdfSlot slot);
 
 }  // namespace wf

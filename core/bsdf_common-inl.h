@@ -17,8 +17,11 @@
 #define WF_CORE_BSDF_COMMON_INL_H_
 #endif
 
+#include <array>
+
 #include <hwy/highway.h>
 
+#include "core/bsdf_types.h"
 #include "core/warp-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -53,6 +56,23 @@ struct BsdfEvalLanes {
   hn::Vec<D> fR, fG, fB;
   hn::Vec<D> pdf;
 };
+
+/// The parameters of one vector of lanes, by slot (BsdfSlot); a type reads only the slots its
+/// traits list in kParams, and callers may leave the others at any value.
+template <class D>
+struct BsdfParamLanes {
+  hn::Vec<D> r, g, b;  ///< kColour
+  hn::Vec<D> alpha;    ///< kAlpha
+  hn::Vec<D> intIOR, extIOR;  ///< kIor
+};
+
+/// Whether a type's parameter list (a traits struct's kParams) reads `slot`.
+template <size_t N>
+constexpr bool ReadsSlot(const std::array<BsdfParam, N>& params, BsdfSlot slot) {
+  for (const BsdfParam& p : params)
+    if (p.slot == slot) return true;
+  return false;
+}
 
 /// Exact dielectric Fresnel term and the refraction quantities that come with it.
 template <class D>

@@ -56,6 +56,21 @@ HWY_INLINE BsdfSampleLanes<D> SampleDielectric(D d, V wix, V wiy, V wiz, V u1, V
   return s;
 }
 
+/// The registry's traits of the smooth "dielectric" (core/bsdf_types.h): intIOR and extIOR.
+/// Sample and EvalPdf take the common lane parameters (core/bsdf_common-inl.h).
+struct DielectricBsdf {
+  static constexpr std::array<BsdfParam, 1> kParams = {{{"", BsdfSlot::kIor}}};
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfSampleLanes<D> Sample(D d, V wix, V wiy, V wiz, V u1, V u2, const BsdfParamLanes<D>& p) {
+    return SampleDielectric(d, wix, wiy, wiz, u1, u2, p.intIOR, p.extIOR);
+  }
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfEvalLanes<D> EvalPdf(D d, V wix, V wiy, V wiz, V wox, V woy, V woz,
+                                             const BsdfParamLanes<D>& p) {
+    return EvalPdfDielectric(d);
+  }
+};
+
 }  // namespace HWY_NAMESPACE
 }  // namespace wf
 HWY_AFTER_NAMESPACE();

@@ -53,6 +53,21 @@ HWY_INLINE BsdfSampleLanes<D> SampleDiffuse(D d, V /*wix*/, V /*wiy*/, V wiz, V 
   return s;
 }
 
+/// The registry's traits of the Lambertian "diffuse" (core/bsdf_types.h): albedo in the colour slot.
+/// Sample and EvalPdf take the common lane parameters (core/bsdf_common-inl.h).
+struct DiffuseBsdf {
+  static constexpr std::array<BsdfParam, 1> kParams = {{{"albedo", BsdfSlot::kColour}}};
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfSampleLanes<D> Sample(D d, V wix, V wiy, V wiz, V u1, V u2, const BsdfParamLanes<D>& p) {
+    return SampleDiffuse(d, wix, wiy, wiz, u1, u2, p.r, p.g, p.b);
+  }
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfEvalLanes<D> EvalPdf(D d, V wix, V wiy, V wiz, V wox, V woy, V woz,
+                                             const BsdfParamLanes<D>& p) {
+    return EvalPdfDiffuse(d, wix, wiy, wiz, wox, woy, woz, p.r, p.g, p.b);
+  }
+};
+
 }  // namespace HWY_NAMESPACE
 }  // namespace wf
 HWY_AFTER_NAMESPACE();

@@ -142,6 +142,21 @@ HWY_INLINE BsdfSampleLanes<D> SampleMicrofacet(D d, V wix, V wiy, V wiz, V u1, V
   return s;
 }
 
+/// The registry's traits of the Beckmann "microfacet" (core/bsdf_types.h): alpha, intIOR and extIOR, kd in the colour slot.
+/// Sample and EvalPdf take the common lane parameters (core/bsdf_common-inl.h).
+struct MicrofacetBsdf {
+  static constexpr std::array<BsdfParam, 3> kParams = {{{"alpha", BsdfSlot::kAlpha}, {"", BsdfSlot::kIor}, {"kd", BsdfSlot::kColour}}};
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfSampleLanes<D> Sample(D d, V wix, V wiy, V wiz, V u1, V u2, const BsdfParamLanes<D>& p) {
+    return SampleMicrofacet(d, wix, wiy, wiz, u1, u2, p.alpha, p.intIOR, p.extIOR, p.r, p.g, p.b);
+  }
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfEvalLanes<D> EvalPdf(D d, V wix, V wiy, V wiz, V wox, V woy, V woz,
+                                             const BsdfParamLanes<D>& p) {
+    return EvalPdfMicrofacet(d, wix, wiy, wiz, wox, woy, woz, p.alpha, p.intIOR, p.extIOR, p.r, p.g, p.b);
+  }
+};
+
 }  // namespace HWY_NAMESPACE
 }  // namespace wf
 HWY_AFTER_NAMESPACE();

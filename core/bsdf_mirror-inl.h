@@ -43,6 +43,21 @@ HWY_INLINE BsdfSampleLanes<D> SampleMirror(D d, V wix, V wiy, V wiz) {
   return s;
 }
 
+/// The registry's traits of the ideal "mirror" (core/bsdf_types.h): no parameters.
+/// Sample and EvalPdf take the common lane parameters (core/bsdf_common-inl.h).
+struct MirrorBsdf {
+  static constexpr std::array<BsdfParam, 0> kParams = {};
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfSampleLanes<D> Sample(D d, V wix, V wiy, V wiz, V u1, V u2, const BsdfParamLanes<D>& p) {
+    return SampleMirror(d, wix, wiy, wiz);
+  }
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfEvalLanes<D> EvalPdf(D d, V wix, V wiy, V wiz, V wox, V woy, V woz,
+                                             const BsdfParamLanes<D>& p) {
+    return EvalPdfMirror(d);
+  }
+};
+
 }  // namespace HWY_NAMESPACE
 }  // namespace wf
 HWY_AFTER_NAMESPACE();

@@ -181,6 +181,21 @@ HWY_INLINE BsdfSampleLanes<D> SampleRoughDielectric(D d, V wix, V wiy, V wiz, V 
   return s;
 }
 
+/// The registry's traits of the rough "roughdielectric" (core/bsdf_types.h): alpha, intIOR and extIOR.
+/// Sample and EvalPdf take the common lane parameters (core/bsdf_common-inl.h).
+struct RoughDielectricBsdf {
+  static constexpr std::array<BsdfParam, 2> kParams = {{{"alpha", BsdfSlot::kAlpha}, {"", BsdfSlot::kIor}}};
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfSampleLanes<D> Sample(D d, V wix, V wiy, V wiz, V u1, V u2, const BsdfParamLanes<D>& p) {
+    return SampleRoughDielectric(d, wix, wiy, wiz, u1, u2, p.alpha, p.intIOR, p.extIOR);
+  }
+  template <class D, class V = hn::Vec<D>>
+  static HWY_INLINE BsdfEvalLanes<D> EvalPdf(D d, V wix, V wiy, V wiz, V wox, V woy, V woz,
+                                             const BsdfParamLanes<D>& p) {
+    return EvalPdfRoughDielectric(d, wix, wiy, wiz, wox, woy, woz, p.alpha, p.intIOR, p.extIOR);
+  }
+};
+
 }  // namespace HWY_NAMESPACE
 }  // namespace wf
 HWY_AFTER_NAMESPACE();

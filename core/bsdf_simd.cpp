@@ -7,11 +7,7 @@
 #include <hwy/foreach_target.h>  // must come before highway.h
 #include <hwy/highway.h>
 
-#include "core/bsdf_dielectric-inl.h"
-#include "core/bsdf_diffuse-inl.h"
-#include "core/bsdf_microfacet-inl.h"
-#include "core/bsdf_mirror-inl.h"
-#include "core/bsdf_roughdielectric-inl.h"
+#include "core/bsdfs-inl.h"
 #include "core/bsdf_simd.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -29,16 +25,10 @@ HWY_INLINE hn::Vec<D> LoadOr(D d, const float* p, size_t i, float fallback) {
 
 // The parameters of lanes i .. i + Lanes(d) - 1.
 template <class D>
-struct ParamLanes {
-  hn::Vec<D> r, g, b, alpha, intIOR, extIOR;
-  ParamLanes(D d, const BsdfParamColumns& p, size_t i)
-      : r(LoadOr(d, p.colorR, i, 0.5f)),
-        g(LoadOr(d, p.colorG, i, 0.5f)),
-        b(LoadOr(d, p.colorB, i, 0.5f)),
-        alpha(LoadOr(d, p.alpha, i, 0.1f)),
-        intIOR(LoadOr(d, p.intIOR, i, 1.5046f)),
-        extIOR(LoadOr(d, p.extIOR, i, 1.000277f)) {}
-};
+HWY_INLINE BsdfParamLanes<D> ParamsAt(D d, const BsdfParamColumns& p, size_t i) {
+  return {LoadOr(d, p.colorR, i, 0.5f),     LoadOr(d, p.colorG, i, 0.5f),   LoadOr(d, p.colorB, i, 0.5f),
+          LoadOr(d, p.alpha, i, 0.1f),      LoadOr(d, p.intIOR, i, 1.5046f), LoadOr(d, p.extIOR, i, 1.000277f)};
+}
 
 // One vector (or one lane) of type T starting at lane i.
 template <BsdfType T, class D>
@@ -46,22 +36,9 @@ HWY_INLINE void SampleChunk(D d, const BsdfParamColumns& params, const float* wi
                             const float* wiz, const float* u1, const float* u2,
                             const BsdfSampleColumns& out, size_t i) {
   using V = hn::Vec<D>;
-  const ParamLanes<D> p(d, params, i);
   const V ix = hn::LoadU(d, wix + i), iy = hn::LoadU(d, wiy + i), iz = hn::LoadU(d, wiz + i);
-  const V a = hn::LoadU(d, u1 + i), b = hn::LoadU(d, u2 + i);
-  BsdfSampleLanes<D> s;
-  if constexpr (T == BsdfType::kDiffuse) {
-    s = SampleDiffuse(d, ix, iy, iz, a, b, p.r, p.g, p.b);
-  } else if constexpr (T == BsdfType::kMirror) {
-    s = SampleMirror(d, ix, iy, iz);
-  } else if constexpr (T == BsdfType::kDielectric) {
-    s = SampleDielectric(d, ix, iy, iz, a, b, p.intIOR, p.extIOR);
-  } else if constexpr (T == BsdfType::kMicrofacet) {
-    s = SampleMicrofacet(d, ix, iy, iz, a, b, p.alpha, p.intIOR, p.extIOR, p.r, p.g, p.b);
-  } else {
-    static_assert(T == BsdfType::kRoughDielectric);
-    s = SampleRoughDielectric(d, ix, iy, iz, a, b, p.alpha, p.intIOR, p.extIOR);
-  }
+  const BsdfSampleLanes<D> s =
+      BsdfOf<T>::Sample(d, ix, iy, iz, hn::LoadU(d, u1 + i), hn::LoadU(d, u2 + i), ParamsAt(d, params, i));
   hn::StoreU(s.wox, d, out.wox + i);
   hn::StoreU(s.woy, d, out.woy + i);
   hn::StoreU(s.woz, d, out.woz + i);
@@ -82,23 +59,10 @@ template <BsdfType T, class D>
 HWY_INLINE void EvalChunk(D d, const BsdfParamColumns& params, const float* const* dirs, float* fR,
                           float* fG, float* fB, float* pdf, size_t i) {
   using V = hn::Vec<D>;
-  const ParamLanes<D> p(d, params, i);
   const V ix = hn::LoadU(d, dirs[0] + i), iy = hn::LoadU(d, dirs[1] + i);
   const V iz = hn::LoadU(d, dirs[2] + i), ox = hn::LoadU(d, dirs[3] + i);
   const V oy = hn::LoadU(d, dirs[4] + i), oz = hn::LoadU(d, dirs[5] + i);
-  BsdfEvalLanes<D> e;
-  if constexpr (T == BsdfType::kDiffuse) {
-    e = EvalPdfDiffuse(d, ix, iy, iz, ox, oy, oz, p.r, p.g, p.b);
-  } else if constexpr (T == BsdfType::kMirror) {
-    e = EvalPdfMirror(d);
-  } else if constexpr (T == BsdfType::kDielectric) {
-    e = EvalPdfDielectric(d);
-  } else if constexpr (T == BsdfType::kMicrofacet) {
-    e = EvalPdfMicrofacet(d, ix, iy, iz, ox, oy, oz, p.alpha, p.intIOR, p.extIOR, p.r, p.g, p.b);
-  } else {
-    static_assert(T == BsdfType::kRoughDielectric);
-    e = EvalPdfRoughDielectric(d, ix, iy, iz, ox, oy, oz, p.alpha, p.intIOR, p.extIOR);
-  }
+  const BsdfEvalLanes<D> e = BsdfOf<T>::EvalPdf(d, ix, iy, iz, ox, oy, oz, ParamsAt(d, params, i));
   hn::StoreU(e.fR, d, fR + i);
   hn::StoreU(e.fG, d, fG + i);
   hn::StoreU(e.fB, d, fB + i);
@@ -136,34 +100,14 @@ void EvalLoop(const BsdfParamColumns& params, const float* const* dirs, float* f
 void SampleBsdfBatchImpl(BsdfType type, const BsdfParamColumns& params, const float* wix,
                          const float* wiy, const float* wiz, const float* u1, const float* u2,
                          const BsdfSampleColumns& out, size_t n) {
-  switch (type) {
-    case BsdfType::kDiffuse:
-      return SampleLoop<BsdfType::kDiffuse>(params, wix, wiy, wiz, u1, u2, out, n);
-    case BsdfType::kMirror:
-      return SampleLoop<BsdfType::kMirror>(params, wix, wiy, wiz, u1, u2, out, n);
-    case BsdfType::kDielectric:
-      return SampleLoop<BsdfType::kDielectric>(params, wix, wiy, wiz, u1, u2, out, n);
-    case BsdfType::kMicrofacet:
-      return SampleLoop<BsdfType::kMicrofacet>(params, wix, wiy, wiz, u1, u2, out, n);
-    case BsdfType::kRoughDielectric:
-      return SampleLoop<BsdfType::kRoughDielectric>(params, wix, wiy, wiz, u1, u2, out, n);
-  }
+  VisitBsdf(
+      type, [&](auto tag) { SampleLoop<decltype(tag)::value>(params, wix, wiy, wiz, u1, u2, out, n); }, [] {});
 }
 
 void EvalBsdfBatchImpl(BsdfType type, const BsdfParamColumns& params, const float* const* dirs,
                        float* fR, float* fG, float* fB, float* pdf, size_t n) {
-  switch (type) {
-    case BsdfType::kDiffuse:
-      return EvalLoop<BsdfType::kDiffuse>(params, dirs, fR, fG, fB, pdf, n);
-    case BsdfType::kMirror:
-      return EvalLoop<BsdfType::kMirror>(params, dirs, fR, fG, fB, pdf, n);
-    case BsdfType::kDielectric:
-      return EvalLoop<BsdfType::kDielectric>(params, dirs, fR, fG, fB, pdf, n);
-    case BsdfType::kMicrofacet:
-      return EvalLoop<BsdfType::kMicrofacet>(params, dirs, fR, fG, fB, pdf, n);
-    case BsdfType::kRoughDielectric:
-      return EvalLoop<BsdfType::kRoughDielectric>(params, dirs, fR, fG, fB, pdf, n);
-  }
+  VisitBsdf(
+      type, [&](auto tag) { EvalLoop<decltype(tag)::value>(params, dirs, fR, fG, fB, pdf, n); }, [] {});
 }
 
 int64_t BsdfBatchTargetImpl() { return HWY_TARGET; }

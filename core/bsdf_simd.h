@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "scene/scene_desc.h"
+#include "core/bsdf_types.h"
 
 namespace wf {
 

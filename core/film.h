@@ -26,7 +26,7 @@
 #include "core/filter.h"
 #include "core/image.h"
 #include "core/vec.h"
-#include "scene/scene_desc.h"
+#include "core/filter_desc.h"
 
 namespace wf {
 

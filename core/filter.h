@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "scene/scene_desc.h"
+#include "core/filter_desc.h"
 
 namespace wf {
 

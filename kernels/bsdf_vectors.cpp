@@ -1,37 +1,20 @@
 // Per-target bodies of BsdfKeyLanes and BsdfVectors (Highway's skeleton pattern). The
 // formulas follow the scalar ones (core/frame.h, core/bsdf.cpp, kernels/ray_offset.h)
-// operation by operation. A type left out of the build (WF_BSDF_TYPES, see
-// scene/compiled_bsdfs.h) has neither its maths included nor its loop instantiated.
+// operation by operation. A type left out of the build (WF_BSDF_TYPES, core/bsdf_types.h)
+// has no loop instantiated.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernels/bsdf_vectors.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 
 #include <algorithm>
 
-#include "core/bsdf_common-inl.h"
-#include "scene/compiled_bsdfs.h"
-#if WF_BSDF_COMPILED(DIELECTRIC)
-#include "core/bsdf_dielectric-inl.h"
-#endif
-#if WF_BSDF_COMPILED(DIFFUSE)
-#include "core/bsdf_diffuse-inl.h"
-#endif
-#if WF_BSDF_COMPILED(MICROFACET)
-#include "core/bsdf_microfacet-inl.h"
-#endif
-#if WF_BSDF_COMPILED(MIRROR)
-#include "core/bsdf_mirror-inl.h"
-#endif
-#if WF_BSDF_COMPILED(ROUGHDIELECTRIC)
-#include "core/bsdf_roughdielectric-inl.h"
-#endif
+#include "core/bsdfs-inl.h"
 #include "hwy/highway.h"
 #include "kernels/bsdf_vectors.h"
 #include "kernels/entry_access-inl.h"
 #include "kernels/index_column-inl.h"
 #include "kernels/ray_offset-inl.h"
 #include "kernels/sample_dims-inl.h"
-#include "scene/scene_desc.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace wf {
@@ -57,54 +40,6 @@ HWY_INLINE V Dot3(V ax, V ay, V az, V bx, V by, V bz) {
   return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
 }
 
-// Each type's parameters (the ones it does not read are zero).
-template <class D>
-struct LaneParams {
-  hn::Vec<D> r, g, b, alpha, intIOR, extIOR;
-};
-
-template <BsdfType T, class D, class V = hn::Vec<D>>
-HWY_INLINE BsdfEvalLanes<D> EvalPdfOf(D d, V wix, V wiy, V wiz, V wox, V woy, V woz, const LaneParams<D>& p) {
-#if WF_BSDF_COMPILED(DIFFUSE)
-  if constexpr (T == BsdfType::kDiffuse) return EvalPdfDiffuse(d, wix, wiy, wiz, wox, woy, woz, p.r, p.g, p.b);
-#endif
-#if WF_BSDF_COMPILED(MIRROR)
-  if constexpr (T == BsdfType::kMirror) return EvalPdfMirror(d);
-#endif
-#if WF_BSDF_COMPILED(DIELECTRIC)
-  if constexpr (T == BsdfType::kDielectric) return EvalPdfDielectric(d);
-#endif
-#if WF_BSDF_COMPILED(MICROFACET)
-  if constexpr (T == BsdfType::kMicrofacet)
-    return EvalPdfMicrofacet(d, wix, wiy, wiz, wox, woy, woz, p.alpha, p.intIOR, p.extIOR, p.r, p.g, p.b);
-#endif
-#if WF_BSDF_COMPILED(ROUGHDIELECTRIC)
-  if constexpr (T == BsdfType::kRoughDielectric)
-    return EvalPdfRoughDielectric(d, wix, wiy, wiz, wox, woy, woz, p.alpha, p.intIOR, p.extIOR);
-#endif
-}
-
-template <BsdfType T, class D, class V = hn::Vec<D>>
-HWY_INLINE BsdfSampleLanes<D> SampleOf(D d, V wix, V wiy, V wiz, V u1, V u2, const LaneParams<D>& p) {
-#if WF_BSDF_COMPILED(DIFFUSE)
-  if constexpr (T == BsdfType::kDiffuse) return SampleDiffuse(d, wix, wiy, wiz, u1, u2, p.r, p.g, p.b);
-#endif
-#if WF_BSDF_COMPILED(MIRROR)
-  if constexpr (T == BsdfType::kMirror) return SampleMirror(d, wix, wiy, wiz);
-#endif
-#if WF_BSDF_COMPILED(DIELECTRIC)
-  if constexpr (T == BsdfType::kDielectric) return SampleDielectric(d, wix, wiy, wiz, u1, u2, p.intIOR, p.extIOR);
-#endif
-#if WF_BSDF_COMPILED(MICROFACET)
-  if constexpr (T == BsdfType::kMicrofacet)
-    return SampleMicrofacet(d, wix, wiy, wiz, u1, u2, p.alpha, p.intIOR, p.extIOR, p.r, p.g, p.b);
-#endif
-#if WF_BSDF_COMPILED(ROUGHDIELECTRIC)
-  if constexpr (T == BsdfType::kRoughDielectric)
-    return SampleRoughDielectric(d, wix, wiy, wiz, u1, u2, p.alpha, p.intIOR, p.extIOR);
-#endif
-}
-
 void BsdfKeyLanesImpl(const uint32_t* entries, size_t n, const RayQueue& q, BsdfRngKeys* keys) {
   const hn::ScalableTag<uint32_t> du;
   const hn::RebindToSigned<decltype(du)> di;
@@ -123,11 +58,12 @@ void BsdfKeyLanesImpl(const uint32_t* entries, size_t n, const RayQueue& q, Bsdf
 template <BsdfType T>
 void VectorsOfType(const uint32_t* entries, size_t n, const SceneTables& t, const PathMode& mode,
                    const BsdfRandom& u, RayQueue* q, ShadowQueue* sh) {
-  // The parameters each type reads (core/bsdf_*-inl.h): a diffuse surface needs its albedo only.
-  constexpr bool kColour = T == BsdfType::kDiffuse || T == BsdfType::kMicrofacet;
-  constexpr bool kRough = T == BsdfType::kMicrofacet || T == BsdfType::kRoughDielectric;
-  constexpr bool kIor = kRough || T == BsdfType::kDielectric;
-  constexpr bool kRefracts = T == BsdfType::kDielectric || T == BsdfType::kRoughDielectric;
+  // The parameters the type reads (its traits' kParams): a diffuse surface needs its albedo only.
+  using Bsdf = BsdfOf<T>;
+  constexpr bool kColour = ReadsSlot(Bsdf::kParams, BsdfSlot::kColour);
+  constexpr bool kRough = ReadsSlot(Bsdf::kParams, BsdfSlot::kAlpha);
+  constexpr bool kIor = ReadsSlot(Bsdf::kParams, BsdfSlot::kIor);
+  constexpr bool kRefracts = IsTransmissiveBsdf(T);
   // Delta BSDFs are never evaluated towards a light sample (the kernel gets no shadow queue).
   const bool evalLight = sh != nullptr && !IsDeltaBsdf(T);
   const PathColumns columns = ReadColumns(mode);
@@ -155,7 +91,7 @@ void VectorsOfType(const uint32_t* entries, size_t n, const SceneTables& t, cons
     // by lane (kernels/index_column-inl.h). Lanes of a dense block that are not live
     // (kernels/classify_hits.h) may lie past the queue's entries: their mesh is the first live
     // lane's, so every index read below is in range (their results are never stored).
-    LaneParams<D> p{zero, zero, zero, zero, zero, zero};
+    BsdfParamLanes<D> p{zero, zero, zero, zero, zero, zero};
     if constexpr (kColour || kRough || kIor) {
       auto live = [&](auto v) {
         if (a.allLive) return v;
@@ -192,7 +128,7 @@ void VectorsOfType(const uint32_t* entries, size_t n, const SceneTables& t, cons
       const V lx = Fetch(d, a, sh->dirX.data()), ly = Fetch(d, a, sh->dirY.data()), lz = Fetch(d, a, sh->dirZ.data());
       const V wlx = Dot3(lx, ly, lz, s[0], s[1], s[2]), wly = Dot3(lx, ly, lz, tt[0], tt[1], tt[2]),
               wlz = Dot3(lx, ly, lz, nx, ny, nz);
-      const BsdfEvalLanes<D> e = EvalPdfOf<T>(d, wix, wiy, wiz, wlx, wly, wlz, p);
+      const BsdfEvalLanes<D> e = Bsdf::EvalPdf(d, wix, wiy, wiz, wlx, wly, wlz, p);
       const auto active = hn::Le(Fetch(d, a, sh->tnear.data()), Fetch(d, a, sh->tfar.data()));
       const V pdfLight = Fetch(d, a, sh->lightPdf.data());
       V w = one;
@@ -216,7 +152,7 @@ void VectorsOfType(const uint32_t* entries, size_t n, const SceneTables& t, cons
         Put(d, a, hn::IfThenElseZero(hn::Not(bad), pdfLight), sh->lightPdf.data());
       }
     }
-    const BsdfSampleLanes<D> smp = SampleOf<T>(d, wix, wiy, wiz, hn::Load(d, u.u1 + j), hn::Load(d, u.u2 + j), p);
+    const BsdfSampleLanes<D> smp = Bsdf::Sample(d, wix, wiy, wiz, hn::Load(d, u.u1 + j), hn::Load(d, u.u2 + j), p);
     // The continuation, or the end of the path.
     const auto delta = smp.isDelta;
     auto go = mode.continueNonDelta ? hn::Eq(zero, zero) : hn::Ne(zero, zero);
@@ -267,24 +203,9 @@ void VectorsOfType(const uint32_t* entries, size_t n, const SceneTables& t, cons
 
 void BsdfVectorsImpl(BsdfType type, const uint32_t* entries, size_t n, const SceneTables& t, const PathMode& mode,
                      const BsdfRandom& u, RayQueue* q, ShadowQueue* sh) {
-  switch (type) {
-#if WF_BSDF_COMPILED(DIFFUSE)
-    case BsdfType::kDiffuse: return VectorsOfType<BsdfType::kDiffuse>(entries, n, t, mode, u, q, sh);
-#endif
-#if WF_BSDF_COMPILED(MIRROR)
-    case BsdfType::kMirror: return VectorsOfType<BsdfType::kMirror>(entries, n, t, mode, u, q, sh);
-#endif
-#if WF_BSDF_COMPILED(DIELECTRIC)
-    case BsdfType::kDielectric: return VectorsOfType<BsdfType::kDielectric>(entries, n, t, mode, u, q, sh);
-#endif
-#if WF_BSDF_COMPILED(MICROFACET)
-    case BsdfType::kMicrofacet: return VectorsOfType<BsdfType::kMicrofacet>(entries, n, t, mode, u, q, sh);
-#endif
-#if WF_BSDF_COMPILED(ROUGHDIELECTRIC)
-    case BsdfType::kRoughDielectric: return VectorsOfType<BsdfType::kRoughDielectric>(entries, n, t, mode, u, q, sh);
-#endif
-    default: break;  // a type left out of the build: MakePlan gives it no stage
-  }
+  // A type left out of the build has no loop (MakePlan gives it no stage).
+  VisitBsdf<true>(
+      type, [&](auto tag) { VectorsOfType<decltype(tag)::value>(entries, n, t, mode, u, q, sh); }, [] {});
 }
 
 }  // namespace HWY_NAMESPACE

@@ -111,7 +111,7 @@ Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
     p.maxBounces = 1;
   } else if (PathModeFor(integrator, p.mode)) {
     p.mode.emittersToHit = features.hasAreaEmitters;
-    p.mode.refraction = features.Has(BsdfType::kDielectric) || features.Has(BsdfType::kRoughDielectric);
+    p.mode.refraction = features.HasTransmissiveBsdf();
     AddPathStages(p, features);
     return p;
   } else {

@@ -122,8 +122,7 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
     t.meshEmitter.push_back(v.emitter >= 0 ? uint32_t(v.emitter) : SceneTables::kNoEmitter);
   }
   for (const BsdfDesc& b : t.bsdfs) {
-    const Color3 c = b.type == BsdfType::kMicrofacet ? b.kd : b.albedo;
-    for (int k = 0; k < 3; ++k) t.bsdfColour[k].push_back(c[k]);
+    for (int k = 0; k < 3; ++k) t.bsdfColour[k].push_back(b.colour[k]);
     t.bsdfAlpha.push_back(b.alpha);
     t.bsdfIntIOR.push_back(b.intIOR);
     t.bsdfExtIOR.push_back(b.extIOR);

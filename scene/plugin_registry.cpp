@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/bsdf.h"
 #include "core/error.h"
 #include "scene/compiled_bsdfs.h"
 #include "scene/xml_values.h"
@@ -68,33 +69,19 @@ Color3 Emission(PropertyList& p, const char* name) {
 
 // ---- The tables. Defaults are those of the Desc structs, i.e. Nori's.
 
-void ReadIor(PropertyList& p, BsdfDesc& d) {
-  d.intIOR = Positive(p, "intIOR", d.intIOR);
-  d.extIOR = Positive(p, "extIOR", d.extIOR);
+// A BSDF reads the parameters its traits list (core/bsdf.h BsdfParamsOf), each by its slot's rule.
+void ReadBsdf(PropertyList& p, BsdfDesc& d) {
+  for (const BsdfParam& param : BsdfParamsOf(d.type)) {
+    switch (param.slot) {
+      case BsdfSlot::kColour: d.colour = UnitColor(p, param.name, d.colour); break;
+      case BsdfSlot::kAlpha: d.alpha = Positive(p, param.name, d.alpha); break;
+      case BsdfSlot::kIor:
+        d.intIOR = Positive(p, "intIOR", d.intIOR);
+        d.extIOR = Positive(p, "extIOR", d.extIOR);
+        break;
+    }
+  }
 }
-
-const Plugin<BsdfDesc> kBsdfs[] = {
-    {"diffuse", [](PropertyList& p, BsdfDesc& d) {
-       d.type = BsdfType::kDiffuse;
-       d.albedo = UnitColor(p, "albedo", d.albedo);
-     }},
-    {"mirror", [](PropertyList&, BsdfDesc& d) { d.type = BsdfType::kMirror; }},
-    {"dielectric", [](PropertyList& p, BsdfDesc& d) {
-       d.type = BsdfType::kDielectric;
-       ReadIor(p, d);
-     }},
-    {"microfacet", [](PropertyList& p, BsdfDesc& d) {
-       d.type = BsdfType::kMicrofacet;
-       d.alpha = Positive(p, "alpha", d.alpha);
-       ReadIor(p, d);
-       d.kd = UnitColor(p, "kd", d.kd);
-     }},
-    {"roughdielectric", [](PropertyList& p, BsdfDesc& d) {
-       d.type = BsdfType::kRoughDielectric;
-       d.alpha = Positive(p, "alpha", d.alpha);
-       ReadIor(p, d);
-     }},
-};
 
 const Plugin<EmitterDesc> kEmitters[] = {
     {"area", [](PropertyList& p, EmitterDesc& d) {
@@ -207,6 +194,13 @@ std::vector<std::string> Names(const Plugin<Desc> (&table)[N]) {
   return names;
 }
 
+[[noreturn]] void FailUnknownType(const XmlObject& obj, const std::vector<std::string>& names) {
+  std::string known;
+  for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
+  throw Error(obj.where.ToString() + ": unknown " + ObjectTagName(obj.tag) + " type '" + obj.type +
+              "' (known: " + known + ")");
+}
+
 /// Finds the object's type in `table`, reads it, and rejects properties nobody read.
 template <typename Desc, size_t N>
 Desc Build(XmlObject& obj, const Plugin<Desc> (&table)[N]) {
@@ -217,10 +211,7 @@ Desc Build(XmlObject& obj, const Plugin<Desc> (&table)[N]) {
     obj.props.CheckAllUsed();
     return d;
   }
-  std::string known;
-  for (const std::string& name : Names(table)) known += (known.empty() ? "" : ", ") + name;
-  throw Error(obj.where.ToString() + ": unknown " + ObjectTagName(obj.tag) + " type '" + obj.type +
-              "' (known: " + known + ")");
+  FailUnknownType(obj, Names(table));
 }
 
 }  // namespace
@@ -228,7 +219,11 @@ Desc Build(XmlObject& obj, const Plugin<Desc> (&table)[N]) {
 std::vector<std::string> PluginNames(ObjectTag tag) {
   switch (tag) {
     case ObjectTag::kMesh: return Names(kMeshes);
-    case ObjectTag::kBsdf: return Names(kBsdfs);
+    case ObjectTag::kBsdf: {
+      std::vector<std::string> names;
+      for (int t = 0; t < kBsdfTypeCount; ++t) names.push_back(BsdfTypeName(BsdfType(t)));
+      return names;
+    }
     case ObjectTag::kEmitter: return Names(kEmitters);
     case ObjectTag::kCamera: return Names(kCameras);
     case ObjectTag::kIntegrator: return Names(kIntegrators);
@@ -241,7 +236,12 @@ std::vector<std::string> PluginNames(ObjectTag tag) {
 }
 
 BsdfDesc MakeBsdf(XmlObject& obj) {
-  BsdfDesc d = Build(obj, kBsdfs);
+  const std::optional<BsdfType> type = BsdfTypeFromName(obj.type);
+  if (!type) FailUnknownType(obj, PluginNames(ObjectTag::kBsdf));
+  BsdfDesc d;
+  d.type = *type;
+  ReadBsdf(obj.props, d);
+  obj.props.CheckAllUsed();
   CheckBsdfCompiled(d.type, CompiledBsdfTypes(), obj.where);  // a reduced build (WF_BSDF_TYPES)
   d.where = obj.where;
   return d;

@@ -7,38 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "core/bsdf_types.h"
 #include "core/discrete_pdf.h"
+#include "core/filter_desc.h"
+#include "core/source_location.h"
 #include "core/transform.h"
 #include "core/vec.h"
 
 namespace wf {
-
-/// Where an object was declared, for error messages ("file:line:col").
-struct SourceLocation {
-  std::string file;
-  int line = 0;
-  int column = 0;
-  std::string ToString() const;  ///< "file:line:col"
-};
-
-/// BSDF kinds. The order is the order of the per-type kernels in a stage plan.
-enum class BsdfType : uint8_t { kDiffuse, kMirror, kDielectric, kMicrofacet, kRoughDielectric };
-inline constexpr int kBsdfTypeCount = 5;
-/// Nori's plugin name of a BSDF type ("diffuse", "mirror", ...).
-const char* BsdfTypeName(BsdfType t);
-/// Whether every lobe of the type is a Dirac delta (no light sampling at its vertices).
-constexpr bool IsDeltaBsdf(BsdfType t) { return t == BsdfType::kMirror || t == BsdfType::kDielectric; }
-
-/// Parameters of every BSDF type; a type reads only its own fields. Defaults are Nori's.
-struct BsdfDesc {
-  BsdfType type = BsdfType::kDiffuse;
-  Color3 albedo{0.5f};          ///< diffuse
-  Color3 kd{0.5f};              ///< microfacet diffuse part; ks = 1 - max(kd)
-  float alpha = 0.1f;           ///< microfacet, roughdielectric: Beckmann roughness
-  float intIOR = 1.5046f;       ///< dielectric, microfacet, roughdielectric
-  float extIOR = 1.000277f;
-  SourceLocation where;
-};
 
 enum class EmitterType : uint8_t { kArea, kPoint };
 
@@ -66,17 +42,6 @@ struct MeshDesc {
   float surfaceArea = 0;          ///< sum of the triangle areas
   SourceLocation where;
   size_t TriangleCount() const { return indices.size() / 3; }
-};
-
-enum class FilterType : uint8_t { kGaussian, kMitchell, kTent, kBox };
-
-/// Reconstruction filter (Nori's defaults: gaussian radius 2 stddev 0.5; mitchell radius 2,
-/// B = C = 1/3; tent radius 1; box radius 0.5).
-struct FilterDesc {
-  FilterType type = FilterType::kGaussian;
-  float radius = 2.0f;
-  float stddev = 0.5f;
-  float B = 1.0f / 3.0f, C = 1.0f / 3.0f;
 };
 
 /// Perspective camera with an optional thin lens (apertureRadius > 0). `fov` is horizontal, in

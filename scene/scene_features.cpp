@@ -12,7 +12,6 @@ SceneFeatures ComputeSceneFeatures(const SceneDesc& scene) {
     if (m.bsdf >= 0) f.hasBsdf[size_t(scene.bsdfs[size_t(m.bsdf)].type)] = true;
   }
   f.meshCount = scene.meshes.size();
-  f.hasDeltaBsdf = f.Has(BsdfType::kMirror) || f.Has(BsdfType::kDielectric);
   for (const EmitterDesc& e : scene.emitters) {
     if (e.type == EmitterType::kArea) f.hasAreaEmitters = true;
     if (e.type == EmitterType::kPoint) f.hasPointEmitters = true;

@@ -15,13 +15,18 @@ struct SceneFeatures {
   std::array<bool, kBsdfTypeCount> hasBsdf{};  ///< indexed by BsdfType
   bool hasAreaEmitters = false;
   bool hasPointEmitters = false;
-  bool hasDeltaBsdf = false;     ///< mirror or dielectric (no light sampling at those hits)
   bool hasThinLens = false;
   size_t emitterCount = 0;
   size_t meshCount = 0;
   size_t triangleCount = 0;
 
   bool Has(BsdfType t) const { return hasBsdf[size_t(t)]; }
+  /// Whether a type present refracts (the paths' eta can change).
+  bool HasTransmissiveBsdf() const {
+    for (int t = 0; t < kBsdfTypeCount; ++t)
+      if (hasBsdf[size_t(t)] && IsTransmissiveBsdf(BsdfType(t))) return true;
+    return false;
+  }
   bool HasEmitters() const { return hasAreaEmitters || hasPointEmitters; }
   /// One line, e.g. "bsdfs: diffuse mirror; emitters: 1 area; triangles: 1234".
   std::string ToString() const;

@@ -14,7 +14,7 @@ namespace wf::test {
 inline BsdfDesc Diffuse(Color3 albedo) {
   BsdfDesc b;
   b.type = BsdfType::kDiffuse;
-  b.albedo = albedo;
+  b.colour = albedo;
   return b;
 }
 inline BsdfDesc Mirror() {
@@ -35,7 +35,7 @@ inline BsdfDesc Microfacet(float alpha, float intIOR, float extIOR, Color3 kd) {
   b.alpha = alpha;
   b.intIOR = intIOR;
   b.extIOR = extIOR;
-  b.kd = kd;
+  b.colour = kd;
   return b;
 }
 inline BsdfDesc RoughDielectric(float alpha, float intIOR, float extIOR) {
@@ -53,7 +53,7 @@ inline std::string CaseName(const BsdfDesc& b) {
   std::string s = BsdfTypeName(b.type);
   switch (b.type) {
     case BsdfType::kDiffuse:
-      s += "_alb" + num(MaxComponent(b.albedo));
+      s += "_alb" + num(MaxComponent(b.colour));
       break;
     case BsdfType::kMirror:
       break;
@@ -62,7 +62,7 @@ inline std::string CaseName(const BsdfDesc& b) {
       break;
     case BsdfType::kMicrofacet:
       s += "_a" + num(b.alpha) + "_i" + num(b.intIOR) + "_e" + num(b.extIOR) + "_kd" +
-           num(MaxComponent(b.kd));
+           num(MaxComponent(b.colour));
       break;
     case BsdfType::kRoughDielectric:
       s += "_a" + num(b.alpha) + "_i" + num(b.intIOR) + "_e" + num(b.extIOR);

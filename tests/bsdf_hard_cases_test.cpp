@@ -103,7 +103,7 @@ TEST(BsdfHardCases, SamplesFiniteAndConsistentWithEvalPdf) {
                                  std::to_string(wi.y) + ", " + std::to_string(wi.z) + ") u=(" +
                                  std::to_string(u1) + ", " + std::to_string(u2) + ")";
           ExpectSane(s, at);
-          if (IsDelta(b.type)) {
+          if (IsDeltaBsdf(b.type)) {
             EXPECT_TRUE(s.isDelta) << at;
           }
           if (s.isDelta) continue;
@@ -145,12 +145,12 @@ TEST(BsdfHardCases, EvalPdfFiniteNonNegative) {
                                  std::to_string(o.x) + ", " + std::to_string(o.z) + ")";
           ASSERT_TRUE(IsFinite(f) && std::isfinite(pdf)) << at;
           EXPECT_TRUE(f.r >= 0 && f.g >= 0 && f.b >= 0 && pdf >= 0) << at;
-          if (IsDelta(b.type)) {
+          if (IsDeltaBsdf(b.type)) {
             EXPECT_TRUE(IsBlack(f) && pdf == 0) << at;
           }
           // One-sided BSDFs are 0 below the surface; transmissive ones have no density across
           // an index-matched interface other than the Dirac.
-          if (!IsTransmissive(b.type) && (wi.z <= 0 || o.z <= 0)) {
+          if (!IsTransmissiveBsdf(b.type) && (wi.z <= 0 || o.z <= 0)) {
             EXPECT_TRUE(IsBlack(f)) << at;
           }
         }
@@ -161,14 +161,14 @@ TEST(BsdfHardCases, EvalPdfFiniteNonNegative) {
 TEST(BsdfHardCases, Reciprocity) {
   SequenceRng rng(21);
   for (const BsdfDesc& b : HardBsdfs()) {
-    if (IsDelta(b.type)) continue;
+    if (IsDeltaBsdf(b.type)) continue;
     for (int i = 0; i < 2000; ++i) {
       const auto dir = [&](bool anySide) {
         const float z = anySide ? 2 * rng.Next() - 1 : rng.Next();
         const float s = std::sqrt(std::max(0.0f, 1 - z * z)), phi = 2 * kPi * rng.Next();
         return Vec3(s * std::cos(phi), s * std::sin(phi), z);
       };
-      const bool both = IsTransmissive(b.type);
+      const bool both = IsTransmissiveBsdf(b.type);
       const Vec3 wi = dir(both), wo = dir(both);
       const Color3 f1 = EvalBsdf(b, wi, wo), f2 = EvalBsdf(b, wo, wi);
       float scale = 1;  // f2 / f1 expected

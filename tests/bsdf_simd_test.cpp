@@ -55,7 +55,7 @@ Columns MakeColumns(const std::vector<BsdfDesc>& m, size_t n) {
   Columns c;
   for (size_t i = 0; i < n; ++i) {
     const BsdfDesc& b = m[i % m.size()];
-    const Color3 col = b.type == BsdfType::kDiffuse ? b.albedo : b.kd;
+    const Color3 col = b.colour;
     c.r.push_back(col.r);
     c.g.push_back(col.g);
     c.b.push_back(col.b);

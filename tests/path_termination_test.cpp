@@ -59,8 +59,8 @@ TEST(PathTermination, PathsWhoseThroughputBecomesZeroEnd) {
   const Color3 colours[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   ASSERT_EQ(same.bsdfs.size(), 3u);
   for (size_t i = 0; i < same.bsdfs.size(); ++i) {
-    same.bsdfs[i].albedo = colours[0];
-    mixed.bsdfs[i].albedo = colours[i];
+    same.bsdfs[i].colour = colours[0];
+    mixed.bsdfs[i].colour = colours[i];
   }
   const RenderResult a = Render(same, 2), b = Render(mixed, 2);
   EXPECT_EQ(a.samples, b.samples);

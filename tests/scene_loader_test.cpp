@@ -172,8 +172,8 @@ TEST(SharedScenes, CornellBoxValues) {
   EXPECT_NEAR(s.meshes[5].surfaceArea, 0.47f * 0.38f, 1e-5f);
   ASSERT_EQ(s.bsdfs.size(), 6u);
   EXPECT_EQ(s.bsdfs[size_t(s.meshes[0].bsdf)].type, BsdfType::kDiffuse);
-  EXPECT_FLOAT_EQ(s.bsdfs[size_t(s.meshes[0].bsdf)].albedo.g, 0.71f);
-  EXPECT_FLOAT_EQ(s.bsdfs[size_t(s.meshes[2].bsdf)].albedo.r, 0.63f);
+  EXPECT_FLOAT_EQ(s.bsdfs[size_t(s.meshes[0].bsdf)].colour.g, 0.71f);
+  EXPECT_FLOAT_EQ(s.bsdfs[size_t(s.meshes[2].bsdf)].colour.r, 0.63f);
   EXPECT_EQ(s.bsdfs[size_t(s.meshes[3].bsdf)].type, BsdfType::kMirror);
   EXPECT_EQ(s.bsdfs[size_t(s.meshes[4].bsdf)].type, BsdfType::kDielectric);
   EXPECT_FLOAT_EQ(s.bsdfs[size_t(s.meshes[4].bsdf)].intIOR, 1.5046f);
@@ -201,7 +201,7 @@ TEST(SharedScenes, TtestMicrofacet) {
   EXPECT_EQ(t.bsdfs[0].type, BsdfType::kMicrofacet);
   EXPECT_FLOAT_EQ(t.bsdfs[0].alpha, 0.1f);
   EXPECT_FLOAT_EQ(t.bsdfs[0].intIOR, 1.5f);
-  EXPECT_EQ(t.bsdfs[0].kd, Color3(0.1f, 0.2f, 0.15f));
+  EXPECT_EQ(t.bsdfs[0].colour, Color3(0.1f, 0.2f, 0.15f));
   EXPECT_TRUE(t.scenes.empty());
   EXPECT_EQ(t.sampleCount, -1);
   EXPECT_FLOAT_EQ(t.significanceLevel, 0.01f);

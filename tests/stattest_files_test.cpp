@@ -134,7 +134,7 @@ TEST(StatTestRunner, SceneCasesSkipWithoutIntegratorAndUseTheHook) {
   StatRunOptions o;
   o.estimateSceneCase = [](const SceneDesc& s, uint64_t n) -> std::optional<RunningStats> {
     RunningStats st;
-    const double v = 1 / (1 - double(s.bsdfs.at(size_t(s.meshes.at(0).bsdf)).albedo.r));
+    const double v = 1 / (1 - double(s.bsdfs.at(size_t(s.meshes.at(0).bsdf)).colour.r));
     for (uint64_t i = 0; i < n; ++i) st.Add(v);
     return st;
   };

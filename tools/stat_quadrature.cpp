@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bsdf.h"
 #include "core/bsdf_simd.h"
 
 namespace wf {
@@ -87,8 +88,7 @@ std::vector<double> AzimuthFeatures(Vec3 wi, const BsdfFeatures& f, double u) {
 struct ParamColumns {
   std::vector<float> r, g, b, alpha, intIOR, extIOR;
   ParamColumns(const BsdfDesc& d, size_t n) {
-    const Color3 c = d.type == BsdfType::kDiffuse ? d.albedo : d.kd;
-    r.assign(n, c.r), g.assign(n, c.g), b.assign(n, c.b);
+    r.assign(n, d.colour.r), g.assign(n, d.colour.g), b.assign(n, d.colour.b);
     alpha.assign(n, d.alpha), intIOR.assign(n, d.intIOR), extIOR.assign(n, d.extIOR);
   }
   BsdfParamColumns View() const {
@@ -115,12 +115,13 @@ BsdfFeatures FindBsdfFeatures(const BsdfDesc& b, Vec3 wi) {
   BsdfFeatures f;
   f.peakPhi = std::atan2(double(wi.y), double(wi.x)) + M_PI;
   f.cosPeaks.push_back(0);
-  if (b.type == BsdfType::kDiffuse) return f;
+  // Without an IOR there is no specular lobe and no Fresnel kink: only the horizon.
+  if (!BsdfReads(b.type, BsdfSlot::kIor)) return f;
   const bool outside = wi.z > 0;
   const double etaI = outside ? b.extIOR : b.intIOR, etaT = outside ? b.intIOR : b.extIOR;
   const double cosI = wi.z, eta = etaI / etaT;
   f.cosPeaks.push_back(cosI);  // mirror direction
-  if (b.type == BsdfType::kRoughDielectric) {
+  if (IsTransmissiveBsdf(b.type)) {
     const double cos2T = 1 - eta * eta * (1 - cosI * cosI);
     if (cos2T > 0) f.cosPeaks.push_back((outside ? -1 : 1) * std::sqrt(cos2T));  // refracted
     f.kinkDots.push_back(-std::min(etaI, etaT) / std::max(etaI, etaT));

@@ -33,10 +33,9 @@ double FresnelExact(double cosI, double extIOR, double intIOR, double& etaI, dou
   return 0.5 * (rs * rs + rp * rp);
 }
 
-}  // namespace
-
-double ExpectedLuminanceWeight(const BsdfDesc& b, Vec3 wi) {
-  wi = Normalize(wi);
+// The expected luminance weight of a delta BSDF in closed form (quadrature cannot see a Dirac
+// lobe): the test reference a new delta BSDF adds here.
+double ExpectedDeltaWeight(const BsdfDesc& b, Vec3 wi) {
   double etaI = 1, etaT = 1;
   switch (b.type) {
     case BsdfType::kMirror:
@@ -45,20 +44,26 @@ double ExpectedLuminanceWeight(const BsdfDesc& b, Vec3 wi) {
       const double F = FresnelExact(wi.z, b.extIOR, b.intIOR, etaI, etaT);
       return F + (1 - F) * (etaI / etaT) * (etaI / etaT);
     }
-    case BsdfType::kRoughDielectric:
-      if (std::fabs(b.intIOR - b.extIOR) <= 1e-5 * std::max(b.intIOR, b.extIOR)) return 1;  // Dirac
-      break;
-    case BsdfType::kDiffuse:
-    case BsdfType::kMicrofacet:
-      if (wi.z <= 0) return 0;  // one-sided
-      break;
+    default:
+      throw Error(fmt::format("no closed-form ttest reference for the delta bsdf '{}'", BsdfTypeName(b.type)));
   }
+}
+
+}  // namespace
+
+double ExpectedLuminanceWeight(const BsdfDesc& b, Vec3 wi) {
+  wi = Normalize(wi);
+  if (IsDeltaBsdf(b.type)) return ExpectedDeltaWeight(b, wi);
+  // An index-matched rough dielectric is a pass-through Dirac (core/bsdf_common-inl.h).
+  if (b.type == BsdfType::kRoughDielectric && std::fabs(b.intIOR - b.extIOR) <= 1e-5 * std::max(b.intIOR, b.extIOR))
+    return 1;
+  if (!IsTransmissiveBsdf(b.type) && wi.z <= 0) return 0;  // one-sided
   // Both hemispheres (the one-sided BSDFs are 0 below), each integrated on its own so that the
   // horizon, where the integrand kinks, is a panel end.
   const BsdfFeatures features = FindBsdfFeatures(b, wi);
   const DirectionBatch g = LuminanceTimesCos(b, wi);
   double sum = IntegrateDirections(g, wi, features, 0, 1, 0, 2 * M_PI);
-  if (IsTransmissive(b.type)) sum += IntegrateDirections(g, wi, features, -1, 0, 0, 2 * M_PI);
+  if (IsTransmissiveBsdf(b.type)) sum += IntegrateDirections(g, wi, features, -1, 0, 0, 2 * M_PI);
   return sum;
 }
 

@@ -68,12 +68,12 @@ void RunChi2Test(const TestDesc& t, const StatRunOptions& o, StatFileResult& r) 
     const std::string what =
         fmt::format("chi2test bsdf {} (line {}: {})", k + 1, b.where.line, DescribeBsdf(b));
     // Dirac types, and instances that degenerate to one (an index-matched roughdielectric).
-    if (IsDelta(b.type) || SampleBsdf(b, Vec3(0, 0, 1), {0.5f, 0.5f}).isDelta) {
+    if (IsDeltaBsdf(b.type) || SampleBsdf(b, Vec3(0, 0, 1), {0.5f, 0.5f}).isDelta) {
       Record(r, CaseStatus::kSkip, what, "Dirac BSDF: no density to test", o);
       continue;
     }
     for (int l = 0; l < t.testCount; ++l) {
-      const Vec3 wi = RandomIncident(directions, IsTransmissive(b.type));
+      const Vec3 wi = RandomIncident(directions, IsTransmissiveBsdf(b.type));
       opt.seed = o.seed * 1000003u + k * 101 + uint64_t(l);
       const Chi2Result c = Chi2TestBsdf(b, wi, opt);
       // The summary starts with its own verdict word; drop it, Record writes one.
@@ -190,20 +190,14 @@ std::string StatFileResult::Summary() const {
 
 std::string DescribeBsdf(const BsdfDesc& b) {
   std::string s = BsdfTypeName(b.type);
-  const auto color = [](Color3 c) { return fmt::format("({:g}, {:g}, {:g})", c.r, c.g, c.b); };
-  switch (b.type) {
-    case BsdfType::kDiffuse:
-      return s + " albedo=" + color(b.albedo);
-    case BsdfType::kMirror:
-      return s;
-    case BsdfType::kDielectric:
-      return s + fmt::format(" intIOR={:g} extIOR={:g}", b.intIOR, b.extIOR);
-    case BsdfType::kMicrofacet:
-      return s +
-             fmt::format(" alpha={:g} intIOR={:g} extIOR={:g} kd=", b.alpha, b.intIOR, b.extIOR) +
-             color(b.kd);
-    case BsdfType::kRoughDielectric:
-      return s + fmt::format(" alpha={:g} intIOR={:g} extIOR={:g}", b.alpha, b.intIOR, b.extIOR);
+  for (const BsdfParam& param : BsdfParamsOf(b.type)) {
+    switch (param.slot) {
+      case BsdfSlot::kColour:
+        s += fmt::format(" {}=({:g}, {:g}, {:g})", param.name, b.colour.r, b.colour.g, b.colour.b);
+        break;
+      case BsdfSlot::kAlpha: s += fmt::format(" {}={:g}", param.name, b.alpha); break;
+      case BsdfSlot::kIor: s += fmt::format(" intIOR={:g} extIOR={:g}", b.intIOR, b.extIOR); break;
+    }
   }
   return s;
 }

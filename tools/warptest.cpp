@@ -3,7 +3,7 @@
 //   warptest beckmann --param 0.1 --png beckmann.png
 //
 // Prints the verdict line; exit status 0 on PASS, 1 on FAIL, 2 on bad arguments. New warps
-// (and BSDF samplers) are one row of kWarps below.
+// are one row of kWarps below; every BSDF of the registry with a density has a row of its own.
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -40,6 +40,7 @@ struct WarpEntry {
   double defaultCosThetaMin;  // sphere: histogram zoom (-1: Nori's full grid)
   bool (*sample)(SequenceRng& rng, float param, Vec3& out);  // false rejects the sample
   float (*pdf)(const Vec3& v, float param);
+  int bsdfType = -1;  // a BSDF row: its BsdfType; -1 for a plain warp
 };
 
 Vec2 Next2(SequenceRng& rng) {
@@ -101,29 +102,18 @@ BsdfSetup& Bsdf() {
   static BsdfSetup setup;
   return setup;
 }
-template <BsdfType T>
+// The BSDF rows read the type and material from Bsdf(), set in Run before the test.
 bool BsdfSampleRow(SequenceRng& g, float alpha, Vec3& v) {
   BsdfDesc d = Bsdf().desc;
-  d.type = T;
   d.alpha = alpha;
   const BsdfSample s = SampleBsdf(d, Bsdf().wi, Next2(g));
   v = s.wo;
   return !IsBlack(s.weight);  // Nori rejects zero-weight samples
 }
-template <BsdfType T>
 float BsdfPdfRow(const Vec3& v, float alpha) {
   BsdfDesc d = Bsdf().desc;
-  d.type = T;
   d.alpha = alpha;
   return PdfBsdf(d, Bsdf().wi, v);
-}
-
-// The BsdfType of a BSDF row, or -1 for a plain warp.
-int BsdfRowType(const std::string& name) {
-  if (name == "diffuse") return int(BsdfType::kDiffuse);
-  if (name == "microfacet") return int(BsdfType::kMicrofacet);
-  if (name == "roughdielectric") return int(BsdfType::kRoughDielectric);
-  return -1;
 }
 
 constexpr PlaneBounds kUnit{0, 0, 1, 1}, kSigned{-1, -1, 1, 1};
@@ -149,23 +139,32 @@ const WarpEntry kWarps[] = {
    SphereSample<SquareToCosineHemisphere>, SpherePdf<SquareToCosineHemispherePdf>},
   {"beckmann",          Domain::kSphere, {},      true,  0.1f,   "ALPHA", -1,
    BeckmannSample, BeckmannPdf},
-  {"diffuse",           Domain::kSphere, {},      false, 0,      "",      -1,
-   BsdfSampleRow<BsdfType::kDiffuse>, BsdfPdfRow<BsdfType::kDiffuse>},
-  {"microfacet",        Domain::kSphere, {},      true,  0.1f,   "ALPHA", -1,
-   BsdfSampleRow<BsdfType::kMicrofacet>, BsdfPdfRow<BsdfType::kMicrofacet>},
-  {"roughdielectric",   Domain::kSphere, {},      true,  0.1f,   "ALPHA", -1,
-   BsdfSampleRow<BsdfType::kRoughDielectric>, BsdfPdfRow<BsdfType::kRoughDielectric>},
 };
 // clang-format on
 
+// The warps above, then one row per BSDF type of the registry that has a density (the delta
+// types have none to test); --param is the roughness where the type reads one.
+const std::vector<WarpEntry>& Warps() {
+  static const std::vector<WarpEntry> warps = [] {
+    std::vector<WarpEntry> all(std::begin(kWarps), std::end(kWarps));
+    for (int t = 0; t < kBsdfTypeCount; ++t) {
+      if (IsDeltaBsdf(BsdfType(t))) continue;
+      const bool rough = BsdfReads(BsdfType(t), BsdfSlot::kAlpha);
+      all.push_back({BsdfTypeName(BsdfType(t)), Domain::kSphere, {}, rough, rough ? 0.1f : 0.0f,
+                     rough ? "ALPHA" : "", -1, BsdfSampleRow, BsdfPdfRow, t});
+    }
+    return all;
+  }();
+  return warps;
+}
 const WarpEntry* FindWarp(const std::string& name) {
-  for (const WarpEntry& w : kWarps)
+  for (const WarpEntry& w : Warps())
     if (name == w.name) return &w;
   return nullptr;
 }
 std::string WarpNames() {
   std::string s;
-  for (const WarpEntry& w : kWarps) s += (s.empty() ? "" : ", ") + std::string(w.name);
+  for (const WarpEntry& w : Warps()) s += (s.empty() ? "" : ", ") + std::string(w.name);
   return s;
 }
 
@@ -260,6 +259,13 @@ int Run(int argc, char** argv) {
     std::fprintf(stderr, "warptest: --param must be a finite non-negative number\n");
     return 2;
   }
+  // The BSDF rows' type, material and incident direction (the --cos-min pilot samples them too).
+  if (warp->bsdfType >= 0) Bsdf().desc.type = BsdfType(warp->bsdfType);
+  Bsdf().desc.colour = Color3(kd);
+  Bsdf().desc.intIOR = intIOR;
+  Bsdf().desc.extIOR = extIOR;
+  const float t = thetaI * kPi / 180.0f;
+  Bsdf().wi = {std::sin(t), 0.0f, std::cos(t)};
   double cosThetaMin = warp->defaultCosThetaMin;
   if (cosMinText == "auto") {
     cosThetaMin = AutoCosThetaMin(*warp, param, seed);
@@ -274,13 +280,6 @@ int Run(int argc, char** argv) {
       return 2;
     }
   }
-
-  // The BSDF rows' material and incident direction.
-  Bsdf().desc.albedo = Bsdf().desc.kd = Color3(kd);
-  Bsdf().desc.intIOR = intIOR;
-  Bsdf().desc.extIOR = extIOR;
-  const float t = thetaI * kPi / 180.0f;
-  Bsdf().wi = {std::sin(t), 0.0f, std::cos(t)};
 
   // The test itself.
   Chi2Options o;
@@ -300,11 +299,10 @@ int Run(int argc, char** argv) {
           return ok;
         },
         [&](const Vec2& p) { return pdf(Vec3(p.x, p.y, 0)); }, warp->bounds, o);
-  } else if (const int type = BsdfRowType(warp->name); type >= 0 && cosThetaMin == -1) {
+  } else if (warp->bsdfType >= 0 && cosThetaMin == -1) {
     // BSDF rows on Nori's grid: stattest's own binning and graded quadrature, which also gets
     // narrow lobes at cell borders right (nested adaptive Simpson can miss them).
     BsdfDesc d = Bsdf().desc;
-    d.type = BsdfType(type);
     d.alpha = param;
     r = Chi2TestBsdf(d, Bsdf().wi, o);
   } else {
