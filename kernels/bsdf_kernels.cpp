@@ -8,7 +8,6 @@ namespace wf {
 
 void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, uint64_t seed, const uint32_t* entries,
                    size_t n, RayQueue* q, ShadowQueue* shadows) {
-  ShadowQueue* light = shadows != nullptr && !IsDeltaBsdf(type) ? shadows : nullptr;
   ParallelChunks(n, kBsdfChunk, [&](size_t begin, size_t end) {
     // Lanes [m, padded) repeat the last entry so whole vectors stay valid. The copies sit in
     // the same vector as the entry itself, so its read-modify-writes all start from its
@@ -25,7 +24,7 @@ void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, ui
     // u3 only decides Whitted's continuation at delta vertices.
     float* const u3 = mode.deltaContinueProbability < 1.0f ? u.u3 : nullptr;
     Uniform4Batch(seed, keys.pixel, keys.sample, keys.group, padded, u.u1, u.u2, u3, nullptr);
-    BsdfVectors(type, lanes, m, t, mode, u, q, light);
+    BsdfVectors(type, lanes, m, t, mode, u, q, shadows);
   });
 }
 

@@ -21,8 +21,9 @@
 
 namespace wf {
 
-/// Runs the `type` kernel over q's entries listed in entries[0, n). `shadows` is null when the
-/// plan has no next-event estimation. Random numbers: BsdfGroup(depth) (u1, u2 for the BSDF,
+/// Runs the `type` kernel over q's entries listed in entries[0, n). `shadows` holds the light
+/// samples to finish, or is null when the plan's step does not finish any
+/// (PlanStep::finishesLightSamples). Random numbers: BsdfGroup(depth) (u1, u2 for the BSDF,
 /// the third for whitted's continuation at delta vertices).
 void RunBsdfKernel(BsdfType type, const SceneTables& tables, const PathMode& mode, uint64_t seed,
                    const uint32_t* entries, size_t n, RayQueue* q, ShadowQueue* shadows);

@@ -75,7 +75,7 @@ void AddPathStages(Plan& p, const SceneFeatures& f) {
   for (int t = 0; t < kBsdfTypeCount; ++t) {
     const BsdfType type = BsdfType(t);
     if (f.hasBsdf[size_t(t)] && !compiled[size_t(t)]) throw Error(BsdfNotCompiledMessage(type, compiled));
-    if (f.hasBsdf[size_t(t)]) p.bounce.push_back({Stage::kBsdf, Coherence::kIncoherent, type});
+    if (f.hasBsdf[size_t(t)]) p.bounce.push_back({Stage::kBsdf, Coherence::kIncoherent, type, lights && !IsDeltaBsdf(type)});
     else if (!compiled[size_t(t)])
       p.skipped.push_back(fmt::format("bsdf {}: not compiled into this build", BsdfTypeName(type)));
     else p.skipped.push_back(fmt::format("bsdf {}: not in the scene", BsdfTypeName(type)));

@@ -32,11 +32,15 @@ enum class Stage : uint8_t {
 };
 const char* StageName(Stage s);
 
-/// One stage: for tracing stages, how coherent the rays are; for kBsdf, which type.
+/// One stage: for tracing stages, how coherent the rays are; for kBsdf, which type and
+/// whether it finishes light samples.
 struct PlanStep {
   Stage stage;
   Coherence coherence = Coherence::kIncoherent;  ///< camera rays / first bounce
   BsdfType bsdf = BsdfType::kDiffuse;
+  /// kBsdf: the kernel evaluates the BSDF towards the light samples in the shadow queue (next
+  /// event estimation with emitters, and a type that is not delta).
+  bool finishesLightSamples = false;
 };
 /// The step's name as `render --plan` prints it: the stage's, plus the type for a BSDF kernel
 /// ("bsdf diffuse").

@@ -73,7 +73,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
     case Stage::kBsdf: {
       const size_t t = size_t(step.bsdf);
       RunBsdfKernel(step.bsdf, *in.tables, plan.mode, in.seed, w.byBsdf.entries[t].data(), w.byBsdf.size[t], &w.rays,
-                    plan.mode.nextEvent && in.features->HasEmitters() ? &w.shadows : nullptr);
+                    step.finishesLightSamples ? &w.shadows : nullptr);
       break;
     }
     case Stage::kContinuePaths:
