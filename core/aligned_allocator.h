@@ -4,10 +4,10 @@
 //    std::vector's large blocks come from mmap with a 16-byte header: every 64-byte vector of
 //    such a buffer straddled two lines.)
 //  - From 1 MB up, rounded up to whole 2 MB transparent huge pages where the kernel offers them
-//    (madvise): a first touch of a 4 KB page costs 12-16 us on this VM, 1.2 us per 4 KB within
-//    a huge page, and a render touches ~25 MB of fresh buffers (~75 ms of a 2.5 s render on
-//    4 KB pages). The wavefront's 1 MB sample columns are the reason for 1 MB, not 2: they
-//    then take twice their size in memory, the price of ~1800 faults fewer.
+//    (madvise): a render touches tens of MB of fresh buffers, and a first touch costs far
+//    less per 4 KB within a huge page than a fault per 4 KB page (docs/performance.md). The
+//    wavefront's 1 MB sample columns are the reason for 1 MB, not 2: they then take twice
+//    their size in memory, the price of ~1800 faults fewer.
 
 #include <sys/mman.h>
 

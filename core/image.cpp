@@ -183,8 +183,8 @@ void WriteExr(const std::string& path, const Image& image,
     try {
       Imf::Header header(image.Width(), image.Height());
       header.compression() = EntryOf(compression).exr;
-      // zlib level 1 (ZIP, ZIPS): noisy float renders barely compress better at 6, and writing
-      // took ~6% of a 512x512 16-spp render's whole-process time.
+      // zlib level 1 (ZIP, ZIPS): noisy float renders barely compress better at the default 6,
+      // which writes slower (docs/performance.md).
       header.zipCompressionLevel() = 1;
       for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
       if (weights) header.channels().insert("W", Imf::Channel(Imf::FLOAT));

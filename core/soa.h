@@ -26,11 +26,10 @@ inline constexpr size_t RoundUpToLanes(size_t n) {
 /// One 64-byte aligned column of trivially copyable T. Contents are uninitialised after Resize.
 ///
 /// Columns of 1 MB and more (the wavefront's per-sample columns) sit on 2 MB huge pages
-/// (core/aligned_allocator.h), so element i of every such column would fall in the same cache
-/// set: the camera stage writes five of them side by side with the queue's columns, and ran
-/// 2.5x slower in every other stream of 8192 paths (whose slots start at multiples of 64 KB).
-/// Each big column therefore starts a different number of 4 KB + 64 bytes into its block
-/// (16 colours in turn); the default wavefront's 1 MB columns still take one 2 MB page each.
+/// (core/aligned_allocator.h). Aligned alike, element i of every such column would fall in the
+/// same cache set, and the camera stage writes five of them side by side; so each big column
+/// starts a different number of 4 KB + 64 bytes into its block (16 colours in turn). The
+/// default wavefront's 1 MB columns still take one 2 MB page each.
 template <class T>
 class Column {
  public:

@@ -6,7 +6,7 @@
 //  - entries within two vectors of the first (AVX-512): the two vectors loaded and permuted
 //    into place (vpermt2ps), and written back with expand + masked stores, never touching the
 //    other entries in the window;
-//  - otherwise a gather, and scalar stores (AVX-512's scatter is slow on this machine).
+//  - otherwise a gather, and scalar stores (AVX-512's scatter is the slow part on Zen 5).
 // Padding lanes repeat the last entry with its values, so duplicate positions are harmless.
 // A run may also carry lanes that are not live (kEntryNotLive set: the dense blocks of
 // classify-hits, where most of a vector's hits have the type): they are loaded and computed

@@ -31,8 +31,7 @@ class IndexColumn {
     if (!inRegister_) return;
 #if HWY_TARGET <= HWY_AVX2
     // A masked load (it does not touch the lanes past the column): copying the column into a
-    // stack array and loading that back stalled on the store forwarding, 3% of a BSDF kernel
-    // that builds seven of these per chunk.
+    // stack array and loading that back stalls on the store forwarding.
     values_ = hn::MaskedLoad(hn::FirstN(D(), column.size()), D(), column.data());
 #else
     HWY_ALIGN T v[hn::MaxLanes(D())] = {};

@@ -81,9 +81,8 @@ void AddPathStages(Plan& p, const SceneFeatures& f) {
     else p.skipped.push_back(fmt::format("bsdf {}: not in the scene", BsdfTypeName(type)));
   }
   // Shadow rays from the camera's hits start at neighbouring points (pixel order) and end on
-  // one light: Embree's coherent mode traces them about twice as fast (40 against 80 M rays/s
-  // on cbox, 52 against 140 on veach); from later bounces they are scattered (the scheduler
-  // makes every bounce after the first incoherent, where the coherent mode would cost 35-50%).
+  // one light, which Embree's coherent mode traces faster; later bounces scatter them, so the
+  // scheduler traces every bounce after the first incoherent (docs/performance.md).
   if (lights) p.bounce.push_back({Stage::kTraceShadowRays, Coherence::kCoherent});
   p.bounce.push_back({Stage::kContinuePaths});
   if (m.maxDepth >= 0 && !m.emittersToHit)

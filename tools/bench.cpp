@@ -364,7 +364,7 @@ int main(int argc, char** argv) {
   // Freed blocks stay in the heap instead of going back to the kernel (glibc returns blocks
   // above 128 KB with munmap): a frame then reuses the previous frame's queue and slot
   // buffers as a frame loop would, and pays for its work, not for ~2000 first-touch page
-  // faults (several ms per 1-spp frame on this VM).
+  // faults (several ms per 1-spp frame).
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   // Per-core figures: the bench itself never runs Embree on more than one thread.

@@ -47,8 +47,8 @@ struct StageCapture {
 /// scene's) and captures every trace's rays. With streamSize 0 the frame runs as one stream
 /// and the stage inputs at `bounce` (1: the first incoherent bounce) are captured too; else it
 /// runs in streams of that size, as a render does, so the traces are the render's own calls
-/// (a bare replay of one wavefront-wide batch per bounce ran 4% slower on veach: its rays no
-/// longer fit the cache), and no stage inputs are kept.
+/// (one wavefront-wide batch per bounce would no longer fit the cache), and no stage inputs
+/// are kept.
 std::unique_ptr<StageCapture> CaptureStages(const std::string& path, const std::string& integrator, int width,
                                             int height, int bounce, size_t streamSize = 0);
 

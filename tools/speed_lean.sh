@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Issue 6: "a diffuse-only scene runs as fast as a build without the other BSDF kernels (within
-# 3%)". Builds a diffuse-only renderer (-DWF_BSDF_TYPES=diffuse: the other types' kernels are
+# Checks that a diffuse-only scene runs as fast as a build without the other BSDF kernels (within
+# 3%). Builds a diffuse-only renderer (-DWF_BSDF_TYPES=diffuse: the other types' kernels are
 # not compiled, see scene/compiled_bsdfs.h) and measures it against the full build on the
 # diffuse-only scenes, full and lean runs interleaved so a change in the machine's load falls on
 # both alike:

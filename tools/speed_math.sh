@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The "exact versus approximate exp/log/sin/cos" row of the accuracy-versus-time table (issue 6):
+# The "exact versus approximate exp/log/sin/cos" rows of the accuracy-versus-time tables
+# (docs/performance.md):
 # render --math exact|highway|approx on cbox, veach and table at KNOB_SPP spp, 2 threads, timed
 # (median of REPEATS) and compared with a reference, then bench's math/* microbenchmarks.
 # The renders are interleaved (mode innermost, then scene, then repeat) so a change in the

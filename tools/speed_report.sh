@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Issue 6's figures, measured side by side in one run (ratios within one run are what counts on
-# a shared machine):
+# The figures of docs/performance.md, measured side by side in one run (ratios within one run
+# are what counts on a shared machine):
 #   tutorial   Embree's own pathtracer on its Cornell box vs our render of data/bench/embree_cornell.xml
 #              (whole process, 512x512, 16 spp, 8 bounces, no roulette), 1 and 2 threads
 #   overhead   bench: whole 1-spp frames vs their bare Embree calls (cbox, veach, table), also paired
@@ -117,8 +117,8 @@ knobs() {
                "film-float:--film-float" "offset-1e-4:--fixed-offset 1e-4"
                "offset-1e-2:--fixed-offset 1e-2" "stream-1024:--stream 1024" "stream-65536:--stream 65536" "packets:--packets")
   knob_scene_table
-  # Rounds in rotated orders: whichever knob runs first (or in a slow minute) is not always the
-  # same one (a single pass in list order put the defaults first, 4-25% above the rows after).
+  # Rounds in rotated orders: whichever knob runs first (cold) or in a slow minute is not always
+  # the same one.
   local -A times rels
   local n=${#knobs[@]} r q
   for ((r = 0; r < rounds; ++r)); do
