@@ -4,8 +4,8 @@
 //    std::vector's large blocks come from mmap with a 16-byte header: every 64-byte vector of
 //    such a buffer straddled two lines.)
 //  - From 1 MB up, rounded up to whole 2 MB transparent huge pages where the kernel offers them
-//    (madvise): a render touches tens of MB of fresh buffers, and a first touch costs far
-//    less per 4 KB within a huge page than a fault per 4 KB page (docs/performance.md). The
+//    (madvise): a render touches tens of MB of fresh buffers, and first touches cost much
+//    less within huge pages than a fault per 4 KB page (docs/performance.md). The
 //    wavefront's 1 MB sample columns are the reason for 1 MB, not 2: they then take twice
 //    their size in memory, the price of ~1800 faults fewer.
 

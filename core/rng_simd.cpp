@@ -100,7 +100,7 @@ void Uniform4BatchImpl(uint64_t seed, const uint32_t* pixel, const uint32_t* sam
       }
     }
   };
-  blocks(std::integral_constant<int, 4>());  // four key vectors hide a round's latency; eight spill
+  blocks(std::integral_constant<int, 4>());  // four key vectors hide a round's latency; eight would spill
   blocks(std::integral_constant<int, 2>());
   blocks(std::integral_constant<int, 1>());
 #endif
