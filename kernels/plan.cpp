@@ -16,6 +16,8 @@ const char* StageName(Stage s) {
     case Stage::kShadeNormals: return "shade-normals";
     case Stage::kSampleAmbientOcclusion: return "sample-ambient-occlusion";
     case Stage::kSampleSimpleLight: return "sample-simple-light";
+    case Stage::kSampleAverageVisibility: return "sample-average-visibility";
+    case Stage::kSamplePointLight: return "sample-point-light";
     case Stage::kEmitterHits: return "emitter-hits";
     case Stage::kClassifyHits: return "classify-hits";
     case Stage::kSampleLights: return "sample-lights";
@@ -108,6 +110,24 @@ Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
     // All shadow rays converge on one point: coherent.
     p.bounce = {trace, resolve, {Stage::kSampleSimpleLight}, {Stage::kTraceShadowRays, Coherence::kCoherent}};
     p.maxBounces = 1;
+  } else if (integrator.type == "av") {
+    // Every ray leaves a different point in a different direction: incoherent.
+    p.bounce = {trace, resolve, {Stage::kSampleAverageVisibility}, {Stage::kTraceShadowRays, Coherence::kIncoherent}};
+    p.maxBounces = 1;
+  } else if (integrator.type == "direct") {
+    // One light at a time, each with its own shadow rays (converging on it: coherent).
+    p.bounce = {trace, resolve};
+    for (uint32_t e : features.pointEmitters) {
+      PlanStep light{Stage::kSamplePointLight};
+      light.light = e;
+      p.bounce.push_back(light);
+      p.bounce.push_back({Stage::kTraceShadowRays, Coherence::kCoherent});
+    }
+    p.maxBounces = 1;
+    if (features.pointEmitters.empty()) p.skipped.push_back("sample-point-light, trace-shadow-rays: no point emitters");
+    if (features.hasAreaEmitters)
+      p.skipped.push_back("emitter stages: the 'direct' integrator ignores area emitters");
+    return p;
   } else if (PathModeFor(integrator, p.mode)) {
     p.mode.emittersToHit = features.hasAreaEmitters;
     p.mode.refraction = features.HasTransmissiveBsdf();
@@ -124,6 +144,7 @@ Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
 std::string StepName(const PlanStep& step) {
   std::string name = StageName(step.stage);
   if (step.stage == Stage::kBsdf) name += std::string(" ") + BsdfTypeName(step.bsdf);
+  if (step.stage == Stage::kSamplePointLight) name += fmt::format(" {}", step.light);
   return name;
 }
 

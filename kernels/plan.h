@@ -22,6 +22,8 @@ enum class Stage : uint8_t {
   kShadeNormals,            ///< normals integrator
   kSampleAmbientOcclusion,  ///< ao integrator: cosine-weighted visibility ray
   kSampleSimpleLight,       ///< simple integrator: its point light
+  kSampleAverageVisibility, ///< av integrator: a uniform hemisphere ray of bounded length
+  kSamplePointLight,        ///< direct integrator: one point emitter's light (PlanStep::light)
   kEmitterHits,             ///< emission seen by the rays, MIS-weighted
   kClassifyHits,            ///< hit entries into per-BSDF-type lists
   kSampleLights,            ///< next-event estimation: a point on a light per non-delta hit
@@ -41,9 +43,10 @@ struct PlanStep {
   /// kBsdf: the kernel evaluates the BSDF towards the light samples in the shadow queue (next
   /// event estimation with emitters, and a type that is not delta).
   bool finishesLightSamples = false;
+  uint32_t light = 0;  ///< kSamplePointLight: the emitter (index into the scene's emitters)
 };
 /// The step's name as `render --plan` prints it: the stage's, plus the type for a BSDF kernel
-/// ("bsdf diffuse").
+/// ("bsdf diffuse"), or the emitter for a point light's ("sample-point-light 2").
 std::string StepName(const PlanStep& step);
 
 /// A whole integrator. Per wavefront: `camera` once, then `bounce` while paths are alive

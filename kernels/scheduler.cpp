@@ -10,11 +10,13 @@
 #include "core/film.h"
 #include "core/parallel.h"
 #include "kernels/ambient_occlusion.h"
+#include "kernels/average_visibility.h"
 #include "kernels/bsdf_kernels.h"
 #include "kernels/camera_rays.h"
 #include "kernels/compact_hits.h"
 #include "kernels/continue_paths.h"
 #include "kernels/emitter_hits.h"
+#include "kernels/point_lights.h"
 #include "kernels/sample_lights.h"
 #include "kernels/resolve_hits.h"
 #include "kernels/shade_normals.h"
@@ -57,6 +59,12 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       break;
     case Stage::kSampleSimpleLight:
       SampleSimplePointLight(w.rays, in.integrator->position, in.integrator->energy, &w.shadows);
+      break;
+    case Stage::kSampleAverageVisibility:
+      SampleAverageVisibility(w.rays, in.integrator->length, in.seed, &w.shadows, &slots);
+      break;
+    case Stage::kSamplePointLight:
+      SamplePointLight(*in.tables, w.rays, step.light, &w.shadows);
       break;
     case Stage::kTraceShadowRays:
       counters.shadowRays += TraceShadowRays(*in.tracer, coherence, &w.shadows, &slots);

@@ -9,6 +9,10 @@ CameraModel MakeCameraModel(const CameraDesc& desc, int width, int height) {
   const auto& m = desc.toWorld.matrix();
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 4; ++k) c.toWorld[r][k] = float(m[r][k]);
+  // Without Nori's x flip the camera-space x of every ray changes sign: negating the matrix's
+  // x column does that exactly (a thin lens's sample is mirrored too: the same disk).
+  if (!desc.flipX)
+    for (int r = 0; r < 3; ++r) c.toWorld[r][0] = -c.toWorld[r][0];
   c.width = width > 0 ? width : desc.width;
   c.height = height > 0 ? height : desc.height;
   c.aspect = float(c.width) / float(c.height);

@@ -5,7 +5,8 @@
 // Nori's mapping (from its cameraToSample matrix): film position (sx, sy) in [0,1]^2, x right
 // and y down, gives the camera-space direction ((1 - 2 sx) t, (1 - 2 sy) t / aspect, 1) with
 // t = tan(fov / 2), fov horizontal; camera +x is "left" in Nori's lookat frame, so the image is
-// not mirrored. Rays start at the camera origin (or on the lens) with tnear = nearClip / d.z and
+// not mirrored. The ETH edition (CameraDesc::flipX false) maps sx to (2 sx - 1) t instead: its
+// images of the same file are mirrored left-right. Rays start at the camera origin (or on the lens) with tnear = nearClip / d.z and
 // tfar = farClip / d.z for the unit camera-space direction d, as in Nori.
 
 #include "scene/scene_desc.h"

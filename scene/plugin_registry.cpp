@@ -134,6 +134,13 @@ const Plugin<IntegratorDesc> kIntegrators[] = {
        d.energy = Emission(p, "energy");
      }},
     {"whitted", NoProperties},
+    // The ETH Zurich edition's: average visibility within `length` (required, as there), and
+    // the direct light of every point emitter.
+    {"av", [](PropertyList& p, IntegratorDesc& d) {
+       if (!p.Has("length")) p.Fail("length", "is required (float length: how far a blocker counts)");
+       d.length = Positive(p, "length", 0.0f);
+     }},
+    {"direct", NoProperties},
     {"direct_ems", NoProperties},
     {"direct_mats", NoProperties},
     {"direct_mis", NoProperties},

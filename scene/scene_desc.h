@@ -18,6 +18,9 @@ namespace wf {
 
 enum class EmitterType : uint8_t { kArea, kPoint };
 
+/// The edition of Nori a scene file is read as (scene/dialect.h): the original, or ETH Zurich's.
+enum class Dialect : uint8_t { kNori, kEth };
+
 /// An emitter: an area light attached to one mesh (emits on the side its interpolated normal
 /// faces), or a point light (power in watts, radiant intensity power / 4pi).
 struct EmitterDesc {
@@ -53,6 +56,8 @@ struct CameraDesc {
   float nearClip = 1e-4f, farClip = 1e4f;
   float apertureRadius = 0.0f;
   float focalDistance = 10.0f;
+  /// Nori's film-to-camera map flips x; the ETH edition's does not (scene/dialect.h).
+  bool flipX = true;
   FilterDesc filter;
   SourceLocation where;
 };
@@ -66,6 +71,7 @@ struct IntegratorDesc {
   std::string type;          ///< "normals", "ao", "simple", "whitted", "path_mis", ...
   Vec3 position;             ///< simple: point light position
   Color3 energy;             ///< simple: point light energy
+  float length = 0;          ///< av: the distance within which a blocker counts
   int maxDepth = -1;         ///< path tracers: bounce cap (-1: unlimited, russian roulette only)
   bool russianRoulette = true;  ///< path tracers: roulette from depth 3 (false needs maxDepth)
   SourceLocation where;
@@ -74,6 +80,7 @@ struct IntegratorDesc {
 /// A whole scene as written in one <scene> element.
 struct SceneDesc {
   std::string file;  ///< the XML file it came from
+  Dialect dialect = Dialect::kNori;  ///< set by ApplyDialect (scene/dialect.h)
   IntegratorDesc integrator;
   CameraDesc camera;
   SamplerDesc sampler;

@@ -12,9 +12,11 @@ SceneFeatures ComputeSceneFeatures(const SceneDesc& scene) {
     if (m.bsdf >= 0) f.hasBsdf[size_t(scene.bsdfs[size_t(m.bsdf)].type)] = true;
   }
   f.meshCount = scene.meshes.size();
-  for (const EmitterDesc& e : scene.emitters) {
+  for (size_t i = 0; i < scene.emitters.size(); ++i) {
+    const EmitterDesc& e = scene.emitters[i];
     if (e.type == EmitterType::kArea) f.hasAreaEmitters = true;
     if (e.type == EmitterType::kPoint) f.hasPointEmitters = true;
+    if (e.type == EmitterType::kPoint) f.pointEmitters.push_back(uint32_t(i));
   }
   f.emitterCount = scene.emitters.size();
   f.hasThinLens = scene.camera.apertureRadius > 0;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "scene/scene_desc.h"
 
@@ -17,6 +18,7 @@ struct SceneFeatures {
   bool hasPointEmitters = false;
   bool hasThinLens = false;
   size_t emitterCount = 0;
+  std::vector<uint32_t> pointEmitters;  ///< indices of the point emitters in SceneDesc::emitters
   size_t meshCount = 0;
   size_t triangleCount = 0;
 

@@ -65,4 +65,5 @@ add_test(NAME speed_lean_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed
          ${CMAKE_SOURCE_DIR}/tools/speed_lean.sh)
 set_tests_properties(speed_lean_cli_test PROPERTIES LABELS fast TIMEOUT 20)
 wf_add_test(NAME path_termination_test SOURCES path_termination_test.cpp LIBS kernels LABEL fast)
+wf_add_test(NAME eth_dialect_test SOURCES eth_dialect_test.cpp LIBS kernels LABEL stat)
 wf_add_test(NAME light_choice_test SOURCES light_choice_test.cpp LIBS kernels LABEL fast)

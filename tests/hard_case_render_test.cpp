@@ -99,7 +99,7 @@ TEST(HardCaseRender, EveryIntegratorStaysFiniteOnEveryHardScene) {
        <mesh type="obj"><string name="filename" value="TMP/wall_light.obj"/>
          <emitter type="area"><color name="radiance" value="10, 10, 10"/></emitter></mesh>)",
   };
-  for (const char* integrator : {"whitted", "direct_mis", "path_mats", "path_ems", "path_mis"})
+  for (const char* integrator : {"whitted", "direct", "direct_mis", "path_mats", "path_ems", "path_mis"})
     for (size_t k = 0; k < std::size(scenes); ++k)
       for (const char* camera : {kCameraInside, kCameraLookingDown}) {
         SCOPED_TRACE(std::string(integrator) + " scene " + std::to_string(k));

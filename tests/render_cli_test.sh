@@ -71,9 +71,9 @@ grep -q "batch.txt:5: scene .*missing.xml' does not exist" "$tmp/list.err" || fa
 grep -q "2 of 4 scenes failed" "$tmp/list.err" || fail "no failure count on stderr"
 for f in cbox.exr a.exr a.png; do [ -s "$tmp/out2/$f" ] || fail "list batch did not write $f despite the bad scene"; done
 [ -s "$tmp/list.csv" ] || fail "no CSV report"
-[ "$(head -1 "$tmp/list.csv" | cut -d, -f1-3)" = "scene,integrator,spp" ] || fail "CSV header: $(head -1 "$tmp/list.csv")"
+[ "$(head -1 "$tmp/list.csv" | cut -d, -f1-3)" = "scene,integrator,dialect" ] || fail "CSV header: $(head -1 "$tmp/list.csv")"
 [ "$(wc -l < "$tmp/list.csv")" = 5 ] || fail "CSV: expected header + 4 rows"
-awk -F, 'NR > 1 { print $2 ":" $14 }' "$tmp/list.csv" | tr '\n' ' ' > "$tmp/list.status"
+awk -F, 'NR > 1 { print $2 ":" $15 }' "$tmp/list.csv" | tr '\n' ' ' > "$tmp/list.status"
 [ "$(cat "$tmp/list.status")" = "normals:ok :failed :failed normals:ok " ] || fail "CSV integrator:status: $(cat "$tmp/list.status")"
 if [ $have_python = 1 ]; then
   python3 -c "import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); assert len(r)==4 and r[0]['samples']=='1536', r" \
@@ -144,6 +144,16 @@ if [ -n "$merge" ]; then
     fail "merge accepted a lossy compression"
   [ -e "$tmp/bad.exr" ] && fail "merge wrote an image despite a bad option"
 fi
+
+# --- --dialect eth: the ETH edition's camera (a mirrored image), named in the line, the report and the EXR.
+"$bin" "$cbox" "${small[@]}" --dialect eth --output "$tmp/eth.exr" --report "$tmp/eth.csv" > "$tmp/eth.out" 2>&1 ||
+  fail "--dialect eth exited $?: $(cat "$tmp/eth.out")"
+grep -q "path_mis (eth)" "$tmp/eth.out" || fail "the scene line does not name the dialect: $(cat "$tmp/eth.out")"
+[ "$(awk -F, 'NR == 2 { print $3 }' "$tmp/eth.csv")" = eth ] || fail "CSV dialect: $(cat "$tmp/eth.csv")"
+grep -aq "wf.dialect" "$tmp/eth.exr" || fail "the EXR header lacks wf.dialect"
+cmp -s "$tmp/eth.png" "$tmp/zip.png" && fail "--dialect eth gave the original's image"
+expect_usage "unknown dialect" "dialect" "$cbox" --dialect ethz
+expect_usage "av needs its length" "--integrator av" "$cbox" --integrator av
 
 expect_usage "unknown integrator" "known: .*path_mis" "$cbox" --integrator path_tracer
 expect_usage "simple needs properties" "--integrator simple" "$cbox" --integrator simple

@@ -301,8 +301,11 @@ std::string Chi2(const std::string& bsdfs) { return "<test type=\"chi2test\">\n"
 TEST(Errors, UnknownPlugin) {
   const std::string xml = Chi2("  <bsdf type=\"plastic\"/>\n");
   ExpectErrorAt(xml, "<bsdf", {"unknown bsdf type 'plastic'", "diffuse", "roughdielectric"});
-  const std::string integrator = "<scene>\n  <integrator type=\"av\"/>\n</scene>";
-  ExpectErrorAt(integrator, "<integrator", {"unknown integrator type 'av'"});
+  const std::string integrator = "<scene>\n  <integrator type=\"bdpt\"/>\n</scene>";
+  ExpectErrorAt(integrator, "<integrator", {"unknown integrator type 'bdpt'", "av", "direct"});
+  // The ETH edition's av takes a required length.
+  const std::string av = "<scene>\n  <integrator type=\"av\"/>\n</scene>";
+  ExpectErrorAt(av, "<integrator", {"'length'", "required"});
 }
 
 TEST(Errors, UnknownProperty) {

@@ -12,6 +12,8 @@ namespace wf::test {
 
 inline std::string NoriDir() { return NORI_SHARED_DIR; }
 inline std::string DataDir() { return PROJECT_DATA_DIR; }
+/// The ETH Zurich edition's scenes, beside Nori's (../shared/nori-eth).
+inline std::string EthDir() { return NoriDir() + "/../nori-eth"; }
 inline bool HaveNori() { return std::filesystem::is_directory(NoriDir() + "/scenes"); }
 
 }  // namespace wf::test

@@ -136,7 +136,7 @@ IntegratorDesc MakeIntegratorOverride(const std::string& name) {
   try {
     return MakeIntegrator(obj);
   } catch (const Error& e) {
-    // Only `simple` needs properties (its light); a scene file has to give them.
+    // Only `simple` (its light) and `av` (its length) need properties; a scene file has to give them.
     std::string why = e.what();
     const std::string where = obj.where.ToString() + ": ";
     if (why.compare(0, where.size(), where) == 0) why.erase(0, where.size());

@@ -170,10 +170,11 @@ std::string FormatBatchTable(const std::vector<BatchRow>& rows, double wallSecon
 
 std::string BatchReportCsv(const std::vector<BatchRow>& rows) {
   std::string out =
-      "scene,integrator,spp,width,height,render_seconds,build_seconds,samples,planned_samples,samples_per_second,"
+      "scene,integrator,dialect,spp,width,height,render_seconds,build_seconds,samples,planned_samples,samples_per_second,"
       "rays_per_second,rays,rejected_samples,status,output,note\n";
   for (const BatchRow& r : rows)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", CsvField(r.scene), CsvField(r.integrator),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", CsvField(r.scene), CsvField(r.integrator),
+                       CsvField(r.dialect),
                        r.spp, r.width, r.height, r.renderSeconds, r.buildSeconds, r.samples, r.plannedSamples,
                        r.SamplesPerSecond(), r.RaysPerSecond(), r.rays, r.rejectedSamples,
                        BatchStatusName(r.status), CsvField(r.output), CsvField(r.note));
@@ -185,11 +186,11 @@ std::string BatchReportJson(const std::vector<BatchRow>& rows, double wallSecond
   for (size_t i = 0; i < rows.size(); ++i) {
     const BatchRow& r = rows[i];
     out += fmt::format(
-        "{}\n    {{\"scene\": {}, \"integrator\": {}, \"spp\": {}, \"width\": {}, \"height\": {}, "
+        "{}\n    {{\"scene\": {}, \"integrator\": {}, \"dialect\": {}, \"spp\": {}, \"width\": {}, \"height\": {}, "
         "\"renderSeconds\": {}, \"buildSeconds\": {}, \"samples\": {}, \"plannedSamples\": {}, "
         "\"samplesPerSecond\": {}, \"raysPerSecond\": {}, \"rays\": {}, \"rejectedSamples\": {}, "
         "\"status\": {}, \"output\": {}, \"note\": {}}}",
-        i ? "," : "", JsonString(r.scene), JsonString(r.integrator), r.spp, r.width, r.height,
+        i ? "," : "", JsonString(r.scene), JsonString(r.integrator), JsonString(r.dialect), r.spp, r.width, r.height,
         JsonNumber(r.renderSeconds), JsonNumber(r.buildSeconds), r.samples, r.plannedSamples,
         JsonNumber(r.SamplesPerSecond()), JsonNumber(r.RaysPerSecond()), r.rays, r.rejectedSamples,
         JsonString(BatchStatusName(r.status)), JsonString(r.output), JsonString(r.note));

@@ -20,6 +20,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@
 #include "core/parallel.h"
 #include "kernels/camera_rays.h"
 #include "kernels/renderer.h"
+#include "scene/dialect.h"
 #include "scene/scene_loader.h"
 #include "tools/bench_stages.h"
 #include "kernels/resolve_hits.h"
@@ -114,7 +116,7 @@ StageCapture& Capture(const std::string& path, const std::string& integrator) {
   auto& slot = cache[{path, integrator}];
   if (!slot) {
     int w, h;
-    FrameSize(LoadScene(path), w, h);
+    FrameSize(LoadBenchScene(path), w, h);
     slot = CaptureStages(path, integrator, w, h, 1, integrator.empty() ? 0 : RenderSettings().streamSize);
   }
   return *slot;
@@ -149,7 +151,7 @@ void BenchStage(benchmark::State& state, std::string path, size_t index) {
 
 // The scene under `integrator` and the settings of a 1-spp frame of FrameSize.
 struct FrameSetup {
-  FrameSetup(const std::string& path, const std::string& integrator) : scene(LoadScene(path)) {
+  FrameSetup(const std::string& path, const std::string& integrator) : scene(LoadBenchScene(path)) {
     scene.integrator.type = integrator;
     settings.spp = 1;
     FrameSize(scene, settings.width, settings.height);
@@ -349,8 +351,21 @@ int main(int argc, char** argv) {
   std::vector<std::string> scenes;
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]).rfind("--", 0) == 0) rest.push_back(argv[i]);
-    else scenes.push_back(argv[i]);
+    const std::string arg = argv[i];
+    if (arg == "--dialect" || arg.rfind("--dialect=", 0) == 0) {
+      // Ours, not Google Benchmark's: the edition of Nori the scenes are read as.
+      const std::string v = arg == "--dialect" ? (i + 1 < argc ? argv[++i] : "") : arg.substr(10);
+      const std::optional<wf::Dialect> d = wf::DialectFromName(v);
+      if (!d) {
+        std::fprintf(stderr, "bench: --dialect: expected %s, got '%s'\n", wf::DialectChoices().c_str(), v.c_str());
+        return 2;
+      }
+      wf::SetBenchDialect(*d);
+    } else if (arg.rfind("--", 0) == 0) {
+      rest.push_back(argv[i]);
+    } else {
+      scenes.push_back(argv[i]);
+    }
   }
   if (scenes.empty()) {
     const std::string root = std::filesystem::path(argv[0]).parent_path().string();

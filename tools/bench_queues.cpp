@@ -12,6 +12,7 @@
 #include "kernels/resolve_hits.h"
 #include "kernels/trace_rays.h"
 #include "scene/camera.h"
+#include "scene/dialect.h"
 #include "scene/scene_loader.h"
 
 namespace wf {
@@ -33,6 +34,18 @@ void CopyRayColumns(const Q& q, Q* dst) {
 }
 }  // namespace
 
+namespace {
+Dialect gBenchDialect = Dialect::kNori;
+}  // namespace
+
+void SetBenchDialect(Dialect d) { gBenchDialect = d; }
+
+SceneDesc LoadBenchScene(const std::string& path) {
+  SceneDesc s = LoadScene(path);
+  ApplyDialect(s, gBenchDialect);
+  return s;
+}
+
 void CopyRays(const RayQueue& q, RayQueue* dst) { CopyRayColumns(q, dst); }
 void CopyRays(const ShadowQueue& q, ShadowQueue* dst) { CopyRayColumns(q, dst); }
 
@@ -40,7 +53,7 @@ std::unique_ptr<BenchScene> CaptureBenchScene(const std::string& path, int width
                                               const AccelOptions& accel) {
   auto b = std::make_unique<BenchScene>();
   b->name = path;
-  b->desc = LoadScene(path);
+  b->desc = LoadBenchScene(path);
   b->tables = MakeSceneTables(b->desc);
   b->tracer = std::make_unique<RayTracer>(b->desc, accel);
   const CameraModel cam = MakeCameraModel(b->desc.camera, width, height);

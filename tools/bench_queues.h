@@ -30,6 +30,12 @@ struct BenchScene {
 std::unique_ptr<BenchScene> CaptureBenchScene(const std::string& path, int width, int height,
                                               const AccelOptions& accel);
 
+/// The dialect the bench reads scenes with (`bench --dialect nori|eth`), set in main before any
+/// benchmark runs.
+void SetBenchDialect(Dialect d);
+/// LoadScene with that dialect applied (scene/dialect.h).
+SceneDesc LoadBenchScene(const std::string& path);
+
 /// Copies q's rays (and only the rays) to `dst`, restoring a queue before each timed run.
 void CopyRays(const RayQueue& q, RayQueue* dst);
 void CopyRays(const ShadowQueue& q, ShadowQueue* dst);

@@ -1,6 +1,8 @@
 #include "tools/bench_stages.h"
 
+#include "scene/dialect.h"
 #include "scene/scene_loader.h"
+#include "tools/bench_queues.h"
 
 namespace wf {
 
@@ -29,7 +31,7 @@ std::string StageLabel(const PlanStep& step) {
 std::unique_ptr<StageCapture> CaptureStages(const std::string& path, const std::string& integrator, int width,
                                             int height, int bounce, size_t streamSize) {
   auto c = std::make_unique<StageCapture>();
-  c->scene = LoadScene(path);
+  c->scene = LoadBenchScene(path);
   if (!integrator.empty()) c->scene.integrator.type = integrator;
   RenderSettings settings;
   settings.spp = 1;

@@ -21,6 +21,7 @@
 #include "core/image.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
+#include "tools/dialect_option.h"
 #include "tools/bitmap_font.h"
 #include "tools/convergence_run.h"
 #include "tools/svg_plot.h"
@@ -35,6 +36,7 @@ struct Options {
   int threads = 0;
   std::string clock = "wall";
   bool clamp = false, linearTime = false, quiet = false;
+  wf::Dialect dialect = wf::Dialect::kNori;
 };
 
 // "60", "60s", "1.5m", "2min" -> seconds; throws wf::Error on anything else.
@@ -233,7 +235,8 @@ int Run(const Options& o) {
   if (!std::filesystem::is_regular_file(o.reference))
     throw wf::Error(fmt::format("--reference: '{}' does not exist", o.reference));
   const wf::Image reference = wf::ReadImage(o.reference);
-  const wf::SceneDesc scene = wf::LoadScene(o.scene);
+  wf::SceneDesc scene = wf::LoadScene(o.scene);
+  wf::ApplyDialect(scene, o.dialect);
   wf::ImageMetrics::Values floorValues;
   const wf::ImageMetrics::Values* floor = nullptr;
   if (!o.halves.empty()) floorValues = HalvesFloor(o, reference), floor = &floorValues;
@@ -287,6 +290,7 @@ int main(int argc, char** argv) {
   app.add_option("--output-dir", o.outputDir, "where the CSV, SVG and PNG go (created if missing)")->capture_default_str();
   app.add_option("--name", o.name, "output file name stem (default: convergence-<scene stem>)");
   app.add_option("--seed", o.seed, "random seed");
+  wf::AddDialectOption(app, &o.dialect);
   app.add_option("--metric", o.metric, "error plotted and summarised: relmse, rmse or mape")
       ->check(CLI::IsMember({"relmse", "rmse", "mape"}))->capture_default_str();
   app.add_option("--clock", o.clock, "time by wall clock, or by the process's CPU time (steady on a shared machine)")

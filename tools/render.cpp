@@ -28,6 +28,7 @@
 #include "scene/scene_loader.h"
 #include "tools/batch_inputs.h"
 #include "tools/batch_report.h"
+#include "tools/dialect_option.h"
 #include "tools/exr_compression_option.h"
 #include "tools/progress.h"
 
@@ -60,6 +61,7 @@ struct Options {
   float fixedOffset = 0;
   std::string output, outputDir, resolution, pass, integrator, report;
   std::vector<int> crop;
+  wf::Dialect dialect = wf::Dialect::kNori;
   double timeLimit = 0;
   bool planOnly = false, quiet = false, packets = false, stageTimes = false;
   // Derived from the above in main, once the command line is parsed.
@@ -185,6 +187,7 @@ void LoadItem(BatchItem& item, const Options& o) {
       return;
     }
     item.scene = std::move(*file.scene);
+    wf::ApplyDialect(*item.scene, o.dialect);
     if (o.integratorDesc) item.scene->integrator = *o.integratorDesc;
     for (const std::string& w : item.scene->warnings) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
   } catch (const wf::Error& e) {
@@ -213,6 +216,7 @@ std::vector<BatchItem> PrepareBatch(const Options& o) {
     if (!item.scene) continue;
     item.settings = SceneSettings(*item.scene, o, base);
     item.row.integrator = item.scene->integrator.type;
+    item.row.dialect = wf::DialectName(o.dialect);
     item.row.plannedSamples = PlannedSamples(*item.scene, item.settings);
     keptBytes += MeshBytes(*item.scene);
     if (keptBytes > kKeepLoadedBytes) item.scene.reset();  // loaded again just before it renders
@@ -283,6 +287,7 @@ void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgre
     const std::map<std::string, std::string> header = {
         {"wf.scene", fs::absolute(item.entry.scene).string()},
         {"wf.integrator", scene.integrator.type},
+        {"wf.dialect", wf::DialectName(scene.dialect)},
         {"wf.seed", std::to_string(o.seed)},
         {"wf.fullSize", fmt::format("{} {}", r.width, r.height)},
         {"wf.crop", fmt::format("{} {} {} {}", r.cropX0, r.cropY0, r.cropX0 + r.image.Width(), r.cropY0 + r.image.Height())},
@@ -315,7 +320,8 @@ void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgre
   // One line per scene on stdout (scripts such as tools/path_tracer_report.sh read it).
   std::printf("%s: %dx%d, %d spp, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s, "
               "queues %.1f MB%s -> %s\n",
-              item.entry.scene.c_str(), r.width, r.height, r.spp, scene.integrator.type.c_str(), r.renderSeconds,
+              item.entry.scene.c_str(), r.width, r.height, r.spp,
+              (scene.integrator.type + (scene.dialect == wf::Dialect::kNori ? "" : " (eth)")).c_str(), r.renderSeconds,
               r.buildSeconds, row.SamplesPerSecond() * 1e-6, row.RaysPerSecond() * 1e-6, r.queueBytes / 1048576.0,
               r.rejectedSamples ? (", " + row.note).c_str() : "", item.exr.c_str());
   if (!r.stageSeconds.empty()) {
@@ -345,6 +351,7 @@ void AddOptions(CLI::App& app, Options& o) {
                  "scenes found in a directory keep their path below it");
   app.add_option("--resolution", o.resolution, "override the camera's WxH, keeping its field of view");
   app.add_option("--integrator", o.integrator, "render with this integrator (its default properties) instead of the scene's");
+  wf::AddDialectOption(app, &o.dialect);
   app.add_option("--wavefront", o.wavefront, "samples per wavefront: traced, then splatted together")
       ->check(CLI::PositiveNumber);
   app.add_option("--stream", o.stream, "paths one thread carries through all bounces at a time (bounds memory)")

@@ -12,6 +12,7 @@
 #include "core/chi2_test.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "scene/dialect.h"
 #include "scene/scene_loader.h"
 #include "tools/stat_quadrature.h"
 
@@ -218,6 +219,7 @@ StatFileResult RunStatTestFile(const std::string& path, const StatRunOptions& op
   if (!file.test)
     throw Error(path +
                 ": not a statistical test file (the root element is <scene>, expected <test>)");
+  ApplyDialect(*file.test, options.dialect);
   return RunStatTest(*file.test, options);
 }
 

@@ -44,6 +44,7 @@ struct StatRunOptions {
   SceneCaseEstimator estimateSceneCase;
   std::ostream* log = nullptr;  ///< one line per case as it finishes (nullptr: quiet)
   uint64_t seed = 1;            ///< base seed; every case derives its own from it
+  Dialect dialect = Dialect::kNori;  ///< the conventions the files' scenes are read with
 };
 
 enum class CaseStatus { kPass, kFail, kSkip };

@@ -22,6 +22,7 @@
 #include "core/error.h"
 #include "kernels/sample_statistics.h"
 #include "scene/scene_loader.h"
+#include "tools/dialect_option.h"
 #include "tools/stat_runner.h"
 
 namespace {
@@ -49,12 +50,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   bool computeReferences = false;
   uint64_t seed = 1;
+  wf::Dialect dialect = wf::Dialect::kNori;
   app.add_option("files", files, "test files (Nori XML, root <test>)")
       ->required()
       ->check(CLI::ExistingFile);
   app.add_flag("--compute-references", computeReferences,
                "print the exact references of BSDF-mode ttests by quadrature instead of testing");
   app.add_option("--seed", seed, "base seed of the random numbers (fixed by default)");
+  wf::AddDialectOption(app, &dialect);
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
     wf::StatRunOptions options;
     options.log = &std::cout;
     options.seed = seed;
+    options.dialect = dialect;
     // Scene-mode cases: the wavefront renderer's raw per-sample radiance, as Nori's ttest.
     options.estimateSceneCase = [seed](const wf::SceneDesc& scene, uint64_t samples) {
       return std::optional<wf::RunningStats>(wf::SceneLuminanceStats(scene, samples, seed));
