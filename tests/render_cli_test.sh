@@ -143,6 +143,11 @@ if [ -n "$merge" ]; then
   "$merge" "$tmp/pass1.exr" "$tmp/pass2.exr" --exr-compression b44 --output "$tmp/bad.exr" > /dev/null 2>&1 &&
     fail "merge accepted a lossy compression"
   [ -e "$tmp/bad.exr" ] && fail "merge wrote an image despite a bad option"
+  # Passes of one scene in two dialects are parts of different renders.
+  "$bin" "$cbox" "${small[@]}" --pass 2/2 --dialect eth --output "$tmp/pass2eth.exr" > /dev/null 2>&1 || fail "--dialect eth pass exited $?"
+  "$merge" "$tmp/pass1.exr" "$tmp/pass2eth.exr" --output "$tmp/mixed.exr" > /dev/null 2> "$tmp/mixed.err" &&
+    fail "merge accepted parts of two dialects"
+  grep -q "dialect" "$tmp/mixed.err" || fail "merge's error does not name the dialect: $(cat "$tmp/mixed.err")"
 fi
 
 # --- --dialect eth: the ETH edition's camera (a mirrored image), named in the line, the report and the EXR.

@@ -43,15 +43,17 @@ int main(int argc, char** argv) {
   try {
     std::vector<wf::PartialImage> parts;
     std::vector<Range> ranges;
-    std::string scene, seed, fullSize, integrator;
+    std::string scene, seed, fullSize, integrator, dialect;
     for (const std::string& file : inputs) {
       const auto h = wf::ReadExrAttributes(file);
       const std::string s = Attribute(h, file, "wf.scene"), sd = Attribute(h, file, "wf.seed");
       const std::string fs = Attribute(h, file, "wf.fullSize"), in = Attribute(h, file, "wf.integrator");
+      // Parts written before the attribute existed were all the original dialect.
+      const std::string di = h.count("wf.dialect") ? h.at("wf.dialect") : "nori";
       if (parts.empty()) {
-        scene = s, seed = sd, fullSize = fs, integrator = in;
-      } else if (s != scene || sd != seed || fs != fullSize || in != integrator) {
-        throw wf::Error(fmt::format("{}: a part of another render (scene, seed, size or integrator differ from {})", file,
+        scene = s, seed = sd, fullSize = fs, integrator = in, dialect = di;
+      } else if (s != scene || sd != seed || fs != fullSize || in != integrator || di != dialect) {
+        throw wf::Error(fmt::format("{}: a part of another render (scene, seed, size, integrator or dialect differ from {})", file,
                                     inputs.front()));
       }
       Range r{};
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
     const wf::Image merged = wf::MergePartialImages(parts, w, h, &gaps);
     if (gaps && !allowGaps) throw wf::Error(fmt::format("{} pixels are covered by no part (--allow-gaps to accept)", gaps));
     wf::WriteExr(output, merged, {{"wf.scene", scene}, {"wf.integrator", integrator}, {"wf.seed", seed},
-                                  {"wf.fullSize", fullSize}, {"wf.merged", std::to_string(parts.size()) + " parts"}},
+                                  {"wf.dialect", dialect}, {"wf.fullSize", fullSize}, {"wf.merged", std::to_string(parts.size()) + " parts"}},
                  nullptr, compression);
     wf::WritePng(std::filesystem::path(output).replace_extension(".png").string(), merged);
     std::printf("merged %zu parts into %s (%dx%d)\n", parts.size(), output.c_str(), w, h);
