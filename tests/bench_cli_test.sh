@@ -19,4 +19,9 @@ grep -Eq '^path_mis/cbox +[0-9.]+ +[0-9.]+ +[0-9.]+x +[0-9.]+x$' "$out" || { cat
 # A scene that does not exist is an error, not a crash.
 if "$bench" /nonexistent.xml --benchmark_filter=none >"$out" 2>&1; then echo "bench accepted a missing scene"; exit 1; fi
 grep -q "nonexistent.xml" "$out" || { cat "$out"; echo "error does not name the file"; exit 1; }
+# --dialect is ours, checked before Google Benchmark sees the other flags: exit 2, one line.
+rc=0
+"$bench" --dialect=ethz --benchmark_filter=none >"$out" 2>&1 || rc=$?
+[ $rc = 2 ] || { cat "$out"; echo "bench accepted --dialect=ethz"; exit 1; }
+grep -q "expected nori|eth" "$out" || { cat "$out"; echo "the --dialect error does not list the choices"; exit 1; }
 echo "bench_cli_test: ok"

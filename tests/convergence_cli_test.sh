@@ -62,6 +62,7 @@ expect_bad "unknown integrator" "path_foo" "$scene" --reference "$ref" --resolut
 expect_bad "bad budget" "--budget" "$scene" --reference "$ref" --resolution 64x64 --budget soon
 expect_bad "bad clock" "--clock" "$scene" --reference "$ref" --resolution 64x64 --clock sundial
 expect_bad "missing scene" "scene" "$tmp/none.xml" --reference "$ref"
+expect_bad "unknown dialect" "--dialect" "$scene" --reference "$ref" --resolution 64x64 --dialect ethz
 expect_bad "unknown option" "--frobnicate" "$scene" --reference "$ref" --frobnicate
 [ ! -e "$tmp/bad/convergence-cbox.csv" ] || fail "a failed run wrote a CSV"
 echo "convergence_cli_test: ok"
