@@ -19,10 +19,16 @@ struct PartialImage {
   std::string name;            ///< for error messages (file name)
 };
 
-/// Combines the parts into a fullWidth x fullHeight image. Throws wf::Error for a part outside
-/// the image or with the wrong number of weights; `uncovered` (optional) receives the number
-/// of pixels no part contributed to.
-Image MergePartialImages(const std::vector<PartialImage>& parts, int fullWidth, int fullHeight,
-                         size_t* uncovered = nullptr);
+/// A merge's result: the pixels and their weight sums (so that it can be merged again).
+struct MergedImage {
+  Image image;
+  std::vector<float> weights;  ///< per pixel of `image`, row-major
+  size_t uncovered = 0;        ///< pixels no part added weight to (left black, weight 0)
+};
+
+/// Combines the parts into the window [x0, x0 + width) x [y0, y0 + height) of the full image
+/// (the whole image for merge; one crop for a resumed render). Throws wf::Error for a part
+/// outside the window or with the wrong number of weights.
+MergedImage MergePartialImages(const std::vector<PartialImage>& parts, int x0, int y0, int width, int height);
 
 }  // namespace wf

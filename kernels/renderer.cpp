@@ -44,7 +44,11 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   RayTracer& tracer = *ctx.tracer;
 
   const uint64_t total = in.work.SampleCount();
-  const size_t capacity = size_t(std::max<uint64_t>(1, std::min<uint64_t>(settings.wavefrontSize, total)));
+  if (settings.firstSample >= total)
+    throw Error(fmt::format("resuming at sample {} of a render of {} samples leaves nothing to render",
+                            settings.firstSample, total));
+  const uint64_t start = settings.firstSample;
+  const size_t capacity = size_t(std::max<uint64_t>(1, std::min<uint64_t>(settings.wavefrontSize, total - start)));
   const size_t streamSize = std::max<size_t>(1, std::min(settings.streamSize, capacity));
   StreamQueuePool pool(streamSize);
   SampleSlots slots;
@@ -54,24 +58,26 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   Film film(r.width, r.height, crop, scene.camera.filter, settings.filmPrecision);
   TraceCounters counters;
   const auto t1 = std::chrono::steady_clock::now();
-  uint64_t done = 0;
-  for (uint64_t first = 0; first < total; first += capacity) {
+  uint64_t done = start;
+  for (uint64_t first = start; first < total; first += capacity) {
     // At least one wavefront always runs, so a stopped render never leaves an empty image.
-    if (first > 0 && settings.shouldStop && settings.shouldStop()) {
+    if (first > start && settings.shouldStop && settings.shouldStop()) {
       r.stoppedEarly = true;
       break;
     }
     const size_t count = size_t(std::min<uint64_t>(capacity, total - first));
     RunWavefront(plan, in, first, count, &pool, &slots, &film, &counters);
     done = first + count;
-    if (settings.progress) settings.progress(done, total);
+    if (settings.afterWavefront) settings.afterWavefront(film, done - start);
+    if (settings.progress) settings.progress(done - start, total - start);
   }
   r.renderSeconds = SecondsSince(t1);
   r.queueBytes = pool.Sets() * streamSize * WavefrontQueues::BytesPerPath() + capacity * SampleSlots::BytesPerEntry();
   r.image = film.Develop();
   r.weights = film.WeightSum();
-  r.samples = done;
-  r.plannedSamples = total;
+  r.samples = done - start;
+  r.plannedSamples = total - start;
+  r.firstSample = start;
   r.closestRays = counters.closestRays;
   r.shadowRays = counters.shadowRays;
   r.rejectedSamples = film.RejectedSamples();

@@ -24,6 +24,9 @@ struct RenderSettings {
   int cropX0 = 0, cropY0 = 0, cropX1 = 0, cropY1 = 0;
   /// Sample indices [sampleBegin, sampleEnd) of every pixel (sampleEnd 0: [0, spp)).
   uint32_t sampleBegin = 0, sampleEnd = 0;
+  /// Samples of the canonical order (kernels/work_range.h) to leave out at its start, because
+  /// an earlier, stopped run rendered them (render --resume): this render takes the rest.
+  uint64_t firstSample = 0;
   uint64_t seed = 0;
   /// Samples per wavefront: each is traced to the end, then splatted in canonical order; its
   /// per-sample results cost SampleSlots::BytesPerEntry() each.
@@ -44,6 +47,9 @@ struct RenderSettings {
   /// limit). The image then holds the samples done: whole passes over the image first, so the
   /// last pass may cover only part of it (still an unbiased image, noisier there).
   std::function<bool()> shouldStop;
+  /// Called after each wavefront, once splatted, with the film and the samples of the canonical
+  /// order it holds (firstSample not counted): render writes its checkpoints from here.
+  std::function<void(const Film& film, uint64_t samplesDone)> afterWavefront;
   /// Called after each wavefront, before splatting, with its samples in canonical order
   /// (statistical tests read the raw per-sample radiance here).
   std::function<void(const SampleSlots& samples)> onSamples;
@@ -56,8 +62,9 @@ struct RenderResult {
   int cropX0 = 0, cropY0 = 0;  ///< where `image` sits in the full width x height image
   uint32_t sampleBegin = 0, sampleEnd = 0;
   int width = 0, height = 0, spp = 0;
-  uint64_t samples = 0, closestRays = 0, shadowRays = 0, rejectedSamples = 0;
+  uint64_t samples = 0, closestRays = 0, shadowRays = 0, rejectedSamples = 0;  ///< of this run
   uint64_t plannedSamples = 0;  ///< samples asked for; more than `samples` when stopped early
+  uint64_t firstSample = 0;     ///< RenderSettings::firstSample: samples left to an earlier run
   bool stoppedEarly = false;
   double buildSeconds = 0, renderSeconds = 0;
   size_t queueBytes = 0;  ///< memory of the stream queues in flight and the wavefront's results
@@ -66,6 +73,24 @@ struct RenderResult {
   /// plan order (StageTimes::Seconds).
   std::vector<std::pair<std::string, double>> stageSeconds;
 };
+
+/// What a render of a scene covers, worked out from the settings before anything is built.
+struct RenderExtent {
+  int width = 0, height = 0;  ///< the full image
+  int spp = 0;                ///< RenderSettings::spp, or the scene's
+  CropWindow crop;            ///< the pixels developed
+  uint32_t sampleBegin = 0, sampleEnd = 0;
+  /// The pixels whose samples are rendered: the crop and those within the filter radius
+  /// around it (their footprints reach into the crop), clipped to the image.
+  CropWindow sampled;
+  /// Samples in the canonical order: sampled pixels x (sampleEnd - sampleBegin).
+  uint64_t SampleCount() const {
+    return uint64_t(sampled.Width()) * uint64_t(sampled.Height()) * uint64_t(sampleEnd - sampleBegin);
+  }
+};
+/// The extent of a render of `scene` with `settings`. Throws wf::Error for a crop that is not a
+/// non-empty window of the image, or an empty sample range.
+RenderExtent ComputeRenderExtent(const SceneDesc& scene, const RenderSettings& settings);
 
 /// Renders `scene` (throws wf::Error for an integrator or feature not supported).
 RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings);

@@ -37,9 +37,10 @@ struct MergedPasses {
       weights = pass.weights;
       return;
     }
-    image = MergePartialImages({{image, weights, 0, 0, "merged passes"}, {pass.image, pass.weights, 0, 0, "pass"}},
-                               image.Width(), image.Height());
-    for (size_t i = 0; i < weights.size(); ++i) weights[i] += pass.weights[i];
+    MergedImage m = MergePartialImages({{image, weights, 0, 0, "merged passes"}, {pass.image, pass.weights, 0, 0, "pass"}},
+                                       0, 0, image.Width(), image.Height());
+    image = std::move(m.image);
+    weights = std::move(m.weights);
   }
 };
 

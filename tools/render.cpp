@@ -9,11 +9,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -25,26 +23,28 @@
 #include "core/image.h"
 #include "core/simd_math.h"
 #include "kernels/renderer.h"
+#include "scene/scene_hash.h"
 #include "scene/scene_loader.h"
 #include "tools/batch_inputs.h"
 #include "tools/batch_report.h"
 #include "tools/dialect_option.h"
 #include "tools/exr_compression_option.h"
 #include "tools/progress.h"
+#include "tools/render_output.h"
+#include "tools/render_resume.h"
+#include "tools/render_signals.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// Set by SIGINT: the render stops after the wavefront in flight and writes what it has.
-volatile std::sig_atomic_t gInterrupted = 0;
 // Threads the outputs are written with (EXR compression, the PNG beside it): --threads, or
 // all cores.
 int gWriteThreads = 1;
-void OnInterrupt(int) { gInterrupted = 1; }
 
-// Exit statuses: a script can tell a failed scene from a wrong command line.
-constexpr int kExitSceneFailed = 1, kExitUsage = 2, kExitInterrupted = 130;
+// Exit statuses: a script can tell a failed scene from a wrong command line; a stop signal
+// (tools/render_signals.h) gives 128 + its number.
+constexpr int kExitSceneFailed = 1, kExitUsage = 2, kExitSignalBase = 128;
 
 // Loaded scenes are kept from the checking pass to their render while their meshes fit in this
 // much memory together; beyond it each is loaded again just before it renders.
@@ -62,7 +62,8 @@ struct Options {
   std::string output, outputDir, resolution, pass, integrator, report;
   std::vector<int> crop;
   wf::Dialect dialect = wf::Dialect::kNori;
-  double timeLimit = 0;
+  double timeLimit = 0, checkpoint = 0;
+  bool resume = false;
   bool planOnly = false, quiet = false, packets = false, stageTimes = false;
   // Derived from the above in main, once the command line is parsed.
   int passIndex = 0, passCount = 0;                   ///< --pass i/n (0: not given)
@@ -74,6 +75,8 @@ struct BatchItem {
   wf::BatchEntry entry;
   std::optional<wf::SceneDesc> scene;  ///< loaded (kept within kKeepLoadedBytes)
   wf::RenderSettings settings;         ///< with this scene's sample range
+  wf::PartialHeader header;            ///< what its EXR's header will say (identity, record)
+  wf::ResumePoint resume;              ///< --resume: what its output holds already
   std::string exr;
   wf::BatchRow row;
 };
@@ -92,6 +95,36 @@ void ParsePass(const std::string& s, int& index, int& count) {
   if (std::sscanf(s.c_str(), "%d%c%d%c", &index, &slash, &count, &tail) != 3 || slash != '/' || count < 1 ||
       index < 1 || index > count)
     throw wf::Error(fmt::format("--pass: expected i/n with 1 <= i <= n, got '{}'", s));
+}
+
+// --crop x0 y0 x1 y1 on its own: a non-empty window at non-negative coordinates.
+void CheckCropOption(const std::vector<int>& c) {
+  if (c.empty()) return;
+  const std::string crop = fmt::format("--crop {} {} {} {}", c[0], c[1], c[2], c[3]);
+  if (c[0] < 0 || c[1] < 0) throw wf::Error(fmt::format("{}: x0 and y0 must be >= 0", crop));
+  if (c[0] >= c[2] || c[1] >= c[3])
+    throw wf::Error(fmt::format("{}: the window is empty (it needs x0 < x1 and y0 < y1)", crop));
+}
+
+// The limits a scene sets on --pass and --crop: n passes need n samples per pixel at least (each
+// pass takes one sample index or more), and the crop must lie in the image.
+void CheckPassAndCrop(const wf::SceneDesc& scene, const Options& o, const wf::RenderSettings& s, const std::string& name) {
+  const int spp = s.spp > 0 ? s.spp : scene.sampler.sampleCount;
+  if (o.passCount > spp)
+    throw wf::Error(fmt::format("{}: --pass {}: {} passes of a {}-spp render would leave passes without samples; "
+                                "n must be at most {} (the samples per pixel)",
+                                name, o.pass, o.passCount, spp, spp));
+  if (o.crop.empty()) return;
+  wf::RenderSettings whole = s;
+  whole.cropX0 = whole.cropY0 = whole.cropX1 = whole.cropY1 = 0;
+  const wf::RenderExtent e = wf::ComputeRenderExtent(scene, whole);
+  const std::string crop = fmt::format("--crop {} {} {} {}", s.cropX0, s.cropY0, s.cropX1, s.cropY1);
+  if (s.cropX1 > e.width)
+    throw wf::Error(fmt::format("{}: {}: x1 = {} is beyond the image's width: x1 must be at most {}", name, crop,
+                                s.cropX1, e.width));
+  if (s.cropY1 > e.height)
+    throw wf::Error(fmt::format("{}: {}: y1 = {} is beyond the image's height: y1 must be at most {}", name, crop,
+                                s.cropY1, e.height));
 }
 
 // Fails before a long render when its images could not be written afterwards.
@@ -215,6 +248,9 @@ std::vector<BatchItem> PrepareBatch(const Options& o) {
     LoadItem(item, o);
     if (!item.scene) continue;
     item.settings = SceneSettings(*item.scene, o, base);
+    CheckPassAndCrop(*item.scene, o, item.settings, entry.scene);
+    const wf::RenderExtent extent = wf::ComputeRenderExtent(*item.scene, item.settings);
+    item.header = wf::MakeRenderHeader(*item.scene, item.settings, extent, wf::SceneContentHash(*item.scene));
     item.row.integrator = item.scene->integrator.type;
     item.row.dialect = wf::DialectName(o.dialect);
     item.row.plannedSamples = PlannedSamples(*item.scene, item.settings);
@@ -232,13 +268,15 @@ std::vector<BatchItem> PrepareBatch(const Options& o) {
     if (!fresh)
       throw wf::Error(fmt::format("scenes '{}' and '{}' would both write '{}'", at->second->entry.scene,
                                   item.entry.scene, item.exr));
+    if (o.resume) item.resume = wf::ReadResumePoint(item.exr, item.header);  // a mismatch is a usage error
   }
   return items;
 }
 
-// The summary row of a finished render.
+// The summary row of a finished render. Its spp is the samples per pixel this render takes
+// (a pass's share), its samples those of this run (a resumed render's own).
 void FillRow(wf::BatchRow& row, const wf::RenderResult& r, const std::string& exr) {
-  row.spp = r.spp;
+  row.spp = int(r.sampleEnd - r.sampleBegin);
   row.width = r.width;
   row.height = r.height;
   row.renderSeconds = r.renderSeconds;
@@ -249,29 +287,95 @@ void FillRow(wf::BatchRow& row, const wf::RenderResult& r, const std::string& ex
   row.rejectedSamples = r.rejectedSamples;
   row.output = exr;
   if (r.rejectedSamples) row.note = fmt::format("{} non-finite/negative samples dropped", r.rejectedSamples);
-  if (r.stoppedEarly) row.status = gInterrupted ? wf::BatchStatus::kInterrupted : wf::BatchStatus::kStoppedEarly;
+  if (r.stoppedEarly)
+    row.status = wf::StopSignal() ? wf::BatchStatus::kInterrupted : wf::BatchStatus::kStoppedEarly;
+}
+
+// The samples a render took, as its line states them: "64 spp", "16 spp (pass 2/4: samples
+// [16, 32) of 64)", then how a resumed or stopped render stands against its plan.
+std::string SamplesPhrase(const wf::RenderResult& r, const Options& o, uint64_t held) {
+  std::string s = o.passCount > 0 ? fmt::format("{} spp (pass {}: samples [{}, {}) of {})", r.sampleEnd - r.sampleBegin,
+                                                o.pass, r.sampleBegin, r.sampleEnd, r.spp)
+                                  : fmt::format("{} spp", r.spp);
+  const uint64_t planned = r.firstSample + r.plannedSamples;
+  if (r.firstSample > 0) s += fmt::format(", resumed at {} of {} samples", r.firstSample, planned);
+  if (r.stoppedEarly) s += fmt::format(", stopped at {} of {} samples", held, planned);
+  return s;
+}
+
+// --resume on an output that holds every sample already: says so, renders nothing.
+bool AlreadyComplete(BatchItem& item) {
+  if (!item.resume.Complete()) return false;
+  std::printf("%s: %s holds all %llu samples of this render already (--resume): nothing to render\n",
+              item.entry.scene.c_str(), item.exr.c_str(), (unsigned long long)item.resume.planned);
+  std::fflush(stdout);
+  item.row.output = item.exr;
+  item.row.note = "already complete (--resume)";
+  return true;
+}
+
+// The writer of an item's images: checkpoints, and the earlier run's pixels when resuming.
+std::unique_ptr<wf::RenderOutput> MakeOutput(const BatchItem& item, const Options& o) {
+  const bool weights = !o.crop.empty() || !o.pass.empty() || o.checkpoint > 0 || o.resume;
+  auto out = std::make_unique<wf::RenderOutput>(item.exr, item.header, o.exrCompression, weights, gWriteThreads);
+  out->SetCheckpointInterval(o.checkpoint);
+  if (item.resume.found) {
+    out->SetPrevious(wf::ReadResumePixels(item.exr, item.header), item.resume.done);
+    std::fprintf(stderr, "render: %s: resuming %s: %llu of %llu samples done, rendering the other %llu\n",
+                 item.entry.scene.c_str(), item.exr.c_str(), (unsigned long long)item.resume.done,
+                 (unsigned long long)item.resume.planned, (unsigned long long)(item.resume.planned - item.resume.done));
+  }
+  return out;
+}
+
+// One line per scene on stdout (scripts such as tools/path_tracer_report.sh read it), then
+// with --stage-times the stages' share of the render.
+void PrintSceneLine(const BatchItem& item, const wf::SceneDesc& scene, const wf::RenderResult& r, const Options& o,
+                    uint64_t held) {
+  const wf::BatchRow& row = item.row;
+  const std::string integrator = scene.integrator.type + (scene.dialect == wf::Dialect::kNori ? "" : " (eth)");
+  std::printf("%s: %dx%d, %s, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s, "
+              "queues %.1f MB%s -> %s\n",
+              item.entry.scene.c_str(), r.width, r.height, SamplesPhrase(r, o, held).c_str(), integrator.c_str(),
+              r.renderSeconds, r.buildSeconds, row.SamplesPerSecond() * 1e-6, row.RaysPerSecond() * 1e-6,
+              r.queueBytes / 1048576.0, r.rejectedSamples ? (", " + row.note).c_str() : "", item.exr.c_str());
+  if (!r.stageSeconds.empty()) {
+    // Wall time summed over the threads, plan order.
+    double total = 0;
+    for (const auto& [name, seconds] : r.stageSeconds) total += seconds;
+    std::string line = fmt::format("{}: stage times (ms, summed over threads):", item.entry.scene);
+    for (const auto& [name, seconds] : r.stageSeconds)
+      line += fmt::format(" {} {:.2f} ({:.1f}%),", name, seconds * 1e3, total > 0 ? 100.0 * seconds / total : 0.0);
+    line.back() = '\n';
+    std::fputs(line.c_str(), stdout);
+  }
+  std::fflush(stdout);
 }
 
 // Renders one prepared scene and writes its images; fills its summary row.
 void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgress& progress) {
-  wf::BatchRow& row = item.row;
+  if (AlreadyComplete(item)) return;
   if (!item.scene) LoadItem(item, o);  // not kept from the checking pass
   if (!item.scene) return;
   const wf::SceneDesc scene = std::move(*item.scene);
   item.scene.reset();
+  std::unique_ptr<wf::RenderOutput> output;
   try {
     if (!o.outputDir.empty()) fs::create_directories(fs::path(item.exr).parent_path());
     CheckWritableDirectory(item.exr);
+    output = MakeOutput(item, o);
   } catch (const std::exception& e) {
     return Fail(item, fmt::format("{}: {}", item.entry.scene, e.what()));
   }
   wf::RenderSettings settings = item.settings;
+  settings.firstSample = item.resume.done;
   progress.BeginScene(index, fs::path(item.entry.scene).filename().string());
   const auto start = std::chrono::steady_clock::now();
   settings.shouldStop = [&] {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return gInterrupted != 0 || (o.timeLimit > 0 && elapsed >= o.timeLimit);
+    return wf::StopSignal() != 0 || (o.timeLimit > 0 && elapsed >= o.timeLimit);
   };
+  settings.afterWavefront = [&](const wf::Film& film, uint64_t done) { output->AfterWavefront(film, done); };
   if (!o.quiet) settings.progress = [&](uint64_t d, uint64_t t) { progress.Update(d, t); };
   wf::RenderResult r;
   try {
@@ -283,58 +387,21 @@ void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgre
   }
   progress.EndScene(r.samples);
   try {
-    // What merge needs to put the parts together, and to refuse parts of different renders.
-    const std::map<std::string, std::string> header = {
-        {"wf.scene", fs::absolute(item.entry.scene).string()},
-        {"wf.integrator", scene.integrator.type},
-        {"wf.dialect", wf::DialectName(scene.dialect)},
-        {"wf.seed", std::to_string(o.seed)},
-        {"wf.fullSize", fmt::format("{} {}", r.width, r.height)},
-        {"wf.crop", fmt::format("{} {} {} {}", r.cropX0, r.cropY0, r.cropX0 + r.image.Width(), r.cropY0 + r.image.Height())},
-        {"wf.samples", fmt::format("{} {}", r.sampleBegin, r.sampleEnd)},
-        {"wf.samplesDone", std::to_string(r.samples)}};  // fewer than planned when stopped early
-    const bool partial = !o.crop.empty() || !o.pass.empty();
-    // The preview beside the EXR, on its own thread when there are several (both are atomic,
-    // and both are finished, or the error reported, before the scene counts as done).
-    const std::string png = fs::path(item.exr).replace_extension(".png").string();
-    std::future<void> preview;
-    if (gWriteThreads > 1) preview = std::async(std::launch::async, [&] { wf::WritePng(png, r.image); });
-    std::exception_ptr failure;
-    try {
-      wf::WriteExr(item.exr, r.image, header, partial ? &r.weights : nullptr, o.exrCompression);
-    } catch (...) {
-      failure = std::current_exception();
-    }
-    if (preview.valid()) preview.get();  // rethrows the preview's error
-    else wf::WritePng(png, r.image);
-    if (failure) std::rethrow_exception(failure);
+    output->WriteFinal(r);
   } catch (const std::exception& e) {
     return Fail(item, fmt::format("{}: {}", item.entry.scene, e.what()));
   }
-  FillRow(row, r, item.exr);
+  FillRow(item.row, r, item.exr);
+  const uint64_t held = output->SamplesHeld(), planned = r.firstSample + r.plannedSamples;
   if (r.stoppedEarly) {
-    std::fprintf(stderr, "render: %s: stopped early (%s) after %llu of %llu samples; the image holds those\n",
-                 item.entry.scene.c_str(), gInterrupted ? "interrupted" : "time limit", (unsigned long long)r.samples,
-                 (unsigned long long)r.plannedSamples);
+    const int sig = wf::StopSignal();
+    std::fprintf(stderr,
+                 "render: %s: stopped early (%s) after %llu of %llu samples; the image holds those "
+                 "(--resume renders the rest)\n",
+                 item.entry.scene.c_str(), sig ? wf::StopSignalName(sig) : "time limit", (unsigned long long)held,
+                 (unsigned long long)planned);
   }
-  // One line per scene on stdout (scripts such as tools/path_tracer_report.sh read it).
-  std::printf("%s: %dx%d, %d spp, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s, "
-              "queues %.1f MB%s -> %s\n",
-              item.entry.scene.c_str(), r.width, r.height, r.spp,
-              (scene.integrator.type + (scene.dialect == wf::Dialect::kNori ? "" : " (eth)")).c_str(), r.renderSeconds,
-              r.buildSeconds, row.SamplesPerSecond() * 1e-6, row.RaysPerSecond() * 1e-6, r.queueBytes / 1048576.0,
-              r.rejectedSamples ? (", " + row.note).c_str() : "", item.exr.c_str());
-  if (!r.stageSeconds.empty()) {
-    // Then the stages' share of the render: wall time summed over the threads, plan order.
-    double total = 0;
-    for (const auto& [name, seconds] : r.stageSeconds) total += seconds;
-    std::string line = fmt::format("{}: stage times (ms, summed over threads):", item.entry.scene);
-    for (const auto& [name, seconds] : r.stageSeconds)
-      line += fmt::format(" {} {:.2f} ({:.1f}%),", name, seconds * 1e3, total > 0 ? 100.0 * seconds / total : 0.0);
-    line.back() = '\n';
-    std::fputs(line.c_str(), stdout);
-  }
-  std::fflush(stdout);
+  PrintSceneLine(item, scene, r, o, held);
 }
 
 void AddOptions(CLI::App& app, Options& o) {
@@ -376,6 +443,13 @@ void AddOptions(CLI::App& app, Options& o) {
   app.add_option("--pass", o.pass, "render the i-th of n equal sample ranges, 1-based: i/n (for merge)");
   app.add_option("--time-limit", o.timeLimit, "seconds per scene: stop cleanly when reached, keeping the samples done")
       ->check(CLI::PositiveNumber);
+  app.add_option("--checkpoint", o.checkpoint,
+                 "rewrite the EXR every S seconds during the render (atomically, a partial with its weights "
+                 "and sample record), so a kill loses at most S seconds; --resume continues it")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--resume", o.resume,
+               "continue the partial EXR an earlier run of this same render left (stopped, killed, "
+               "checkpointed): render only the samples it lacks; no EXR yet: render from scratch");
   app.add_option("--report", o.report, "write the batch summary to FILE.csv or FILE.json (format by extension)");
   app.add_flag("--plan", o.planOnly, "print the stages each scene would run, and exit");
   app.add_flag("--packets", o.packets, "trace with rtcIntersect16 packets instead of the stream API");
@@ -407,8 +481,8 @@ int RunBatch(std::vector<BatchItem>& items, const Options& o, std::chrono::stead
   size_t index = 0;
   for (BatchItem& item : items) {
     if (item.row.status != wf::BatchStatus::kOk) continue;
-    if (gInterrupted) {
-      item.row.status = wf::BatchStatus::kNotRun;  // Ctrl-C ends the batch after the scene in flight
+    if (wf::StopSignal()) {
+      item.row.status = wf::BatchStatus::kNotRun;  // a stop signal ends the batch after the scene in flight
       continue;
     }
     RenderItem(item, index++, o, progress);
@@ -432,8 +506,9 @@ int RunBatch(std::vector<BatchItem>& items, const Options& o, std::chrono::stead
   if (failed && items.size() > 1)
     std::fprintf(stderr, "render: %d of %zu scenes failed (exit status 1); the others were rendered\n",
                  wf::CountBatch(rows, wall).failed, items.size());
-  // Interrupted: the images written are good but incomplete; say so to scripts (128 + SIGINT).
-  if (gInterrupted) return kExitInterrupted;
+  // Stopped by a signal: the images written are good but incomplete; say so to scripts as a
+  // shell would (128 + the signal: 130 SIGINT, 138 SIGUSR1, 143 SIGTERM).
+  if (wf::StopSignal()) return kExitSignalBase + wf::StopSignal();
   return failed ? kExitSceneFailed : 0;
 }
 
@@ -443,7 +518,7 @@ int main(int argc, char** argv) {
   const auto wallStart = std::chrono::steady_clock::now();
   CLI::App app{"Render Nori XML scenes with the wavefront path tracer; writes FILE.exr and a FILE.png preview.\n"
                "Exit status: 0 all rendered, 1 a scene failed (the others still render), 2 bad usage, "
-               "130 interrupted."};
+               "128 + N stopped by signal N (130 SIGINT, 138 SIGUSR1, 143 SIGTERM)."};
   Options o;
   AddOptions(app, o);
   try {
@@ -453,7 +528,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "render: %s (see --help)\n", e.what());
     return kExitUsage;
   }
-  std::signal(SIGINT, OnInterrupt);
+  wf::InstallStopSignals();
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(o.threads));
@@ -468,6 +543,7 @@ int main(int argc, char** argv) {
     }
     if (!o.output.empty() && !o.outputDir.empty()) throw wf::Error("--output and --output-dir exclude each other");
     if (!o.pass.empty()) ParsePass(o.pass, o.passIndex, o.passCount);
+    CheckCropOption(o.crop);
     if (!o.integrator.empty()) o.integratorDesc = wf::MakeIntegratorOverride(o.integrator);
     items = PrepareBatch(o);
   } catch (const std::exception& e) {

@@ -1,0 +1,15 @@
+#include "scene/scene_hash.h"
+
+#include "core/content_hash.h"
+
+namespace wf {
+
+std::string SceneContentHash(const SceneDesc& scene) {
+  ContentHash hash;
+  hash.AddFile(scene.file);
+  // The meshes in the order the scene names them: the XML fixes which file is which mesh.
+  for (const MeshDesc& mesh : scene.meshes) hash.AddFile(mesh.filename);
+  return hash.Hex();
+}
+
+}  // namespace wf
