@@ -30,9 +30,11 @@ std::string FormatSampleRecord(const std::vector<SampleBlock>& blocks) {
 
 std::optional<std::vector<SampleBlock>> ParseSampleRecord(const std::string& text) {
   std::vector<SampleBlock> blocks;
-  std::stringstream all(text);
-  std::string item;
-  while (std::getline(all, item, ';')) {
+  for (size_t begin = 0; begin <= text.size();) {
+    // Items between "; " separators; an empty one (a trailing ';') is damage.
+    const size_t end = std::min(text.find(';', begin), text.size());
+    const std::string item = text.substr(begin, end - begin);
+    begin = end + 1;
     // Signed and wide first: a stream reads "-1" into an unsigned as a huge number.
     std::istringstream in(item);
     long long v[8];

@@ -42,6 +42,8 @@ add_test(NAME imgdiff_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff_
 set_tests_properties(imgdiff_cli_test PROPERTIES LABELS image TIMEOUT 60)
 wf_add_test(NAME stattest_files_test SOURCES stattest_files_test.cpp LIBS stat_runner LABEL stat)
 wf_add_test(NAME merge_test SOURCES merge_test.cpp LIBS kernels LABEL image)
+wf_add_test(NAME sample_record_test SOURCES sample_record_test.cpp LIBS core LABEL fast)
+wf_add_test(NAME partial_header_test SOURCES partial_header_test.cpp LIBS scene LABEL fast)
 wf_add_test(NAME ray_offset_test SOURCES ray_offset_test.cpp LIBS kernels LABEL fast)
 wf_add_test(NAME resolve_hits_test SOURCES resolve_hits_test.cpp LIBS kernels LABEL fast)
 wf_add_test(NAME svg_plot_test SOURCES svg_plot_test.cpp LIBS svg_plot LABEL fast)
@@ -52,6 +54,12 @@ wf_add_test(NAME batch_report_test SOURCES batch_report_test.cpp LIBS render_bat
 add_test(NAME render_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh
          $<TARGET_FILE:render> ${PROJECT_DATA_DIR} $<TARGET_FILE:merge>)
 set_tests_properties(render_cli_test PROPERTIES LABELS image TIMEOUT 60)
+add_test(NAME render_resume_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_resume_cli_test.sh
+         $<TARGET_FILE:render> $<TARGET_FILE:merge> $<TARGET_FILE:imgdiff> ${PROJECT_DATA_DIR})
+set_tests_properties(render_resume_cli_test PROPERTIES LABELS image TIMEOUT 120)
+add_test(NAME merge_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/merge_cli_test.sh
+         $<TARGET_FILE:render> $<TARGET_FILE:merge> $<TARGET_FILE:imgdiff> ${PROJECT_DATA_DIR})
+set_tests_properties(merge_cli_test PROPERTIES LABELS image TIMEOUT 120)
 add_test(NAME bench_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh
          $<TARGET_FILE:bench> ${PROJECT_DATA_DIR})
 set_tests_properties(bench_cli_test PROPERTIES LABELS image TIMEOUT 120)
