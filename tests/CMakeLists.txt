@@ -60,6 +60,14 @@ set_tests_properties(render_resume_cli_test PROPERTIES LABELS image TIMEOUT 120)
 add_test(NAME merge_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/merge_cli_test.sh
          $<TARGET_FILE:render> $<TARGET_FILE:merge> $<TARGET_FILE:imgdiff> ${PROJECT_DATA_DIR})
 set_tests_properties(merge_cli_test PROPERTIES LABELS image TIMEOUT 120)
+# Render farms (label farm): a one-node Slurm cluster started by the test (root, slurm-wlm and
+# munge: skipped otherwise), and the README's GNU parallel recipe (skipped without parallel).
+add_test(NAME farm_slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_slurm_test.sh
+         $<TARGET_FILE_DIR:render> ${PROJECT_DATA_DIR} ${PROJECT_SOURCE_DIR}/tools/slurm-render)
+set_tests_properties(farm_slurm_test PROPERTIES LABELS farm TIMEOUT 900 SKIP_RETURN_CODE 77)
+add_test(NAME farm_parallel_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_parallel_test.sh
+         $<TARGET_FILE_DIR:render> ${PROJECT_DATA_DIR})
+set_tests_properties(farm_parallel_test PROPERTIES LABELS farm TIMEOUT 120 SKIP_RETURN_CODE 77)
 add_test(NAME bench_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh
          $<TARGET_FILE:bench> ${PROJECT_DATA_DIR})
 set_tests_properties(bench_cli_test PROPERTIES LABELS image TIMEOUT 120)
