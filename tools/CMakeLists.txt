@@ -5,7 +5,7 @@ target_link_libraries(tool_support PUBLIC core PRIVATE fmt::fmt project_warnings
 add_library(render_batch STATIC batch_inputs.cpp batch_report.cpp)
 target_link_libraries(render_batch PUBLIC scene core PRIVATE fmt::fmt project_warnings)
 
-add_executable(render render.cpp render_signals.cpp render_output.cpp render_resume.cpp)
+add_executable(render render.cpp render_signals.cpp render_limits.cpp render_output.cpp render_resume.cpp)
 target_link_libraries(render PRIVATE kernels render_batch tool_support CLI11::CLI11 TBB::tbb fmt::fmt project_warnings)
 
 add_executable(bench bench.cpp bench_queues.cpp bench_stages.cpp bench_math.cpp bench_rng.cpp)

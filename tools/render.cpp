@@ -30,6 +30,7 @@
 #include "tools/dialect_option.h"
 #include "tools/exr_compression_option.h"
 #include "tools/progress.h"
+#include "tools/render_limits.h"
 #include "tools/render_output.h"
 #include "tools/render_resume.h"
 #include "tools/render_signals.h"
@@ -97,36 +98,6 @@ void ParsePass(const std::string& s, int& index, int& count) {
     throw wf::Error(fmt::format("--pass: expected i/n with 1 <= i <= n, got '{}'", s));
 }
 
-// --crop x0 y0 x1 y1 on its own: a non-empty window at non-negative coordinates.
-void CheckCropOption(const std::vector<int>& c) {
-  if (c.empty()) return;
-  const std::string crop = fmt::format("--crop {} {} {} {}", c[0], c[1], c[2], c[3]);
-  if (c[0] < 0 || c[1] < 0) throw wf::Error(fmt::format("{}: x0 and y0 must be >= 0", crop));
-  if (c[0] >= c[2] || c[1] >= c[3])
-    throw wf::Error(fmt::format("{}: the window is empty (it needs x0 < x1 and y0 < y1)", crop));
-}
-
-// The limits a scene sets on --pass and --crop: n passes need n samples per pixel at least (each
-// pass takes one sample index or more), and the crop must lie in the image.
-void CheckPassAndCrop(const wf::SceneDesc& scene, const Options& o, const wf::RenderSettings& s, const std::string& name) {
-  const int spp = s.spp > 0 ? s.spp : scene.sampler.sampleCount;
-  if (o.passCount > spp)
-    throw wf::Error(fmt::format("{}: --pass {}: {} passes of a {}-spp render would leave passes without samples; "
-                                "n must be at most {} (the samples per pixel)",
-                                name, o.pass, o.passCount, spp, spp));
-  if (o.crop.empty()) return;
-  wf::RenderSettings whole = s;
-  whole.cropX0 = whole.cropY0 = whole.cropX1 = whole.cropY1 = 0;
-  const wf::RenderExtent e = wf::ComputeRenderExtent(scene, whole);
-  const std::string crop = fmt::format("--crop {} {} {} {}", s.cropX0, s.cropY0, s.cropX1, s.cropY1);
-  if (s.cropX1 > e.width)
-    throw wf::Error(fmt::format("{}: {}: x1 = {} is beyond the image's width: x1 must be at most {}", name, crop,
-                                s.cropX1, e.width));
-  if (s.cropY1 > e.height)
-    throw wf::Error(fmt::format("{}: {}: y1 = {} is beyond the image's height: y1 must be at most {}", name, crop,
-                                s.cropY1, e.height));
-}
-
 // Fails before a long render when its images could not be written afterwards.
 void CheckWritableDirectory(const std::string& file) {
   fs::path dir = fs::path(file).parent_path();
@@ -178,16 +149,6 @@ wf::RenderSettings SceneSettings(const wf::SceneDesc& scene, const Options& o, w
     s.sampleEnd = uint32_t(spp * uint64_t(o.passIndex) / uint64_t(o.passCount));
   }
   return s;
-}
-
-// Samples a render of `scene` with `s` will take (crop margins aside), for the batch display.
-uint64_t PlannedSamples(const wf::SceneDesc& scene, const wf::RenderSettings& s) {
-  const uint64_t w = uint64_t(s.width > 0 ? s.width : scene.camera.width);
-  const uint64_t h = uint64_t(s.height > 0 ? s.height : scene.camera.height);
-  const uint64_t pixels = s.cropX1 > s.cropX0 ? uint64_t(s.cropX1 - s.cropX0) * uint64_t(s.cropY1 - s.cropY0) : w * h;
-  const uint64_t spp = uint64_t(s.spp > 0 ? s.spp : scene.sampler.sampleCount);
-  const uint64_t range = s.sampleEnd > s.sampleBegin ? uint64_t(s.sampleEnd - s.sampleBegin) : spp;
-  return pixels * range;
 }
 
 size_t MeshBytes(const wf::SceneDesc& scene) {
@@ -248,12 +209,12 @@ std::vector<BatchItem> PrepareBatch(const Options& o) {
     LoadItem(item, o);
     if (!item.scene) continue;
     item.settings = SceneSettings(*item.scene, o, base);
-    CheckPassAndCrop(*item.scene, o, item.settings, entry.scene);
+    wf::CheckPassAndCrop(*item.scene, item.settings, o.pass, o.passCount, entry.scene);
     const wf::RenderExtent extent = wf::ComputeRenderExtent(*item.scene, item.settings);
     item.header = wf::MakeRenderHeader(*item.scene, item.settings, extent, wf::SceneContentHash(*item.scene));
     item.row.integrator = item.scene->integrator.type;
     item.row.dialect = wf::DialectName(o.dialect);
-    item.row.plannedSamples = PlannedSamples(*item.scene, item.settings);
+    item.row.plannedSamples = extent.SampleCount();
     keptBytes += MeshBytes(*item.scene);
     if (keptBytes > kKeepLoadedBytes) item.scene.reset();  // loaded again just before it renders
   }
@@ -268,7 +229,9 @@ std::vector<BatchItem> PrepareBatch(const Options& o) {
     if (!fresh)
       throw wf::Error(fmt::format("scenes '{}' and '{}' would both write '{}'", at->second->entry.scene,
                                   item.entry.scene, item.exr));
-    if (o.resume) item.resume = wf::ReadResumePoint(item.exr, item.header);  // a mismatch is a usage error
+    if (!o.resume) continue;
+    item.resume = wf::ReadResumePoint(item.exr, item.header);  // a mismatch is a usage error
+    item.row.plannedSamples -= std::min(item.row.plannedSamples, item.resume.done);  // the display's share
   }
   return items;
 }
@@ -309,6 +272,9 @@ bool AlreadyComplete(BatchItem& item) {
   std::printf("%s: %s holds all %llu samples of this render already (--resume): nothing to render\n",
               item.entry.scene.c_str(), item.exr.c_str(), (unsigned long long)item.resume.planned);
   std::fflush(stdout);
+  const wf::SampleBlock& b = item.header.record.front();
+  item.row.spp = int(b.s1 - b.s0);
+  std::sscanf(item.header.identity.fullSize.c_str(), "%d %d", &item.row.width, &item.row.height);
   item.row.output = item.exr;
   item.row.note = "already complete (--resume)";
   return true;
@@ -543,7 +509,7 @@ int main(int argc, char** argv) {
     }
     if (!o.output.empty() && !o.outputDir.empty()) throw wf::Error("--output and --output-dir exclude each other");
     if (!o.pass.empty()) ParsePass(o.pass, o.passIndex, o.passCount);
-    CheckCropOption(o.crop);
+    wf::CheckCropOption(o.crop);
     if (!o.integrator.empty()) o.integratorDesc = wf::MakeIntegratorOverride(o.integrator);
     items = PrepareBatch(o);
   } catch (const std::exception& e) {
