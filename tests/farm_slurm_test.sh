@@ -3,7 +3,7 @@
 # as root, with a slurm.conf generated in a temporary folder (proctrack/linuxproc, task/none, its
 # own ports, state and logs). Checks that
 #   1. 4 parts and their merge equal the single-machine render to float rounding;
-#   2. parts whose run is cut by --time-limit-per-part (stopped mid-render, requeued, resumed
+#   2. parts whose runs are cut by --time-limit-per-part (stopped mid-render, requeued, resumed
 #      from their image) still merge to the single-machine render.
 # Stops the daemons it started by their pids. Skips (exit 77) when not root or when Slurm or
 # munge is not installed (.ci/run installs them).
@@ -129,10 +129,11 @@ same "$tmp/out/four.exr" "$tmp/ref1.exr" "4 Slurm parts"
 echo "farm_slurm_test: 4 parts merged, equal to the single render (${SECONDS} s)"
 
 # --- 2. Parts cut by the time limit per part: each run gets 20 s and stops 5 s before.
-# Calibrate the samples so that a part takes ~25 s on one CPU: two runs or more.
-rate=$("$bin/render" "$scene" --spp 8 --threads 1 -q --output "$tmp/calib.exr" | sed -nE 's/.*, ([0-9.]+) M samples\/s.*/\1/p')
+# Calibrate the samples so that a part takes ~35 s on one CPU: three runs, and at least two
+# even if the machine turns 2x faster than it was while calibrating.
+rate=$("$bin/render" "$scene" --spp 128 --threads 1 -q --output "$tmp/calib.exr" | sed -nE 's/.*, ([0-9.]+) M samples\/s.*/\1/p')
 [ -n "$rate" ] || fail "no calibration rate"
-spp=$(awk -v r="$rate" 'BEGIN { s = int(2 * 25 * r * 1e6 / (64 * 48)); print (s < 64 ? 64 : s) }')
+spp=$(awk -v r="$rate" 'BEGIN { s = int(2 * 35 * r * 1e6 / (64 * 48)); print (s < 64 ? 64 : s) }')
 "$bin/render" "$scene" --spp "$spp" --threads "$cpus" -q --output "$tmp/ref2.exr" > /dev/null || fail "reference render 2 exited $?"
 "$slurm_render" "$scene" --parts 2 --spp "$spp" --time-limit-per-part 20 --checkpoint 3 --output "$tmp/out/cut.exr" \
   --bin "$bin" --wait > "$tmp/cut.out" 2>&1 || fail "slurm-render with a time limit exited $?: $(cat "$tmp/cut.out")"
