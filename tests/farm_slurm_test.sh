@@ -4,7 +4,8 @@
 # own ports, state and logs). Checks that
 #   1. 4 parts and their merge equal the single-machine render to float rounding;
 #   2. parts whose runs are cut by --time-limit-per-part (stopped mid-render, requeued, resumed
-#      from their image) still merge to the single-machine render.
+#      from their image) still merge to the single-machine render;
+#   3. a part that fails makes --wait exit 1 naming it, and no merge runs.
 # Stops the daemons it started by their pids. Skips (exit 77) when not root or when Slurm or
 # munge is not installed (.ci/run installs them).
 # Usage: farm_slurm_test.sh BIN_DIR PROJECT_DATA_DIR SLURM_RENDER
@@ -147,7 +148,21 @@ for i in 1 2; do
   [ -n "$held" ] && [ "$held" -gt 0 ] && [ "$held" -lt "$planned" ] || fail "part $i did not resume mid-render: $(cat "$log")"
   restarts=$(scontrol -o show job "${array}_$i" | grep -o 'Restarts=[0-9]*' | cut -d= -f2)
   [ "${restarts:-0}" -ge 1 ] || fail "part $i: Slurm reports $restarts restarts"
+  echo "farm_slurm_test: part $i: $((restarts + 1)) runs, the first stopped at $held of $planned samples"
 done
 same "$tmp/out/cut.exr" "$tmp/ref2.exr" "parts cut by the time limit and resumed"
 echo "farm_slurm_test: 2 parts of $spp spp stopped by the time limit, requeued and resumed: equal to the single render (${SECONDS} s)"
+# --- 3. A failed part: --wait exits 1 naming it, and the merge never runs. Part 1's folder
+# holds an image of another render (the first of 2 parts of $spp spp), which its --resume
+# refuses (exit 2).
+mkdir -p "$tmp/out/failed.slurm"
+cp "$tmp/out/cut.slurm/part-1.exr" "$tmp/out/failed.slurm/part-1.exr"
+"$slurm_render" "$scene" --parts 2 --spp 16 --output "$tmp/out/failed.exr" --bin "$bin" --wait > "$tmp/failed.out" 2>&1
+rc=$?
+[ $rc = 1 ] || fail "slurm-render with a failing part exited $rc, expected 1: $(cat "$tmp/failed.out")"
+grep -q "part 1: FAILED (exit 2:0), see .*failed.slurm/part-1.log" "$tmp/failed.out" || fail "the failed part is not named: $(cat "$tmp/failed.out")"
+grep -q "cannot resume: not a partial of this render: sample range" "$tmp/out/failed.slurm/part-1.log" ||
+  fail "part 1's log lacks the reason: $(cat "$tmp/out/failed.slurm/part-1.log")"
+[ -e "$tmp/out/failed.exr" ] && fail "a merged image despite a failed part"
+echo "farm_slurm_test: a failed part: --wait exits 1 naming it, no merge (${SECONDS} s)"
 echo "farm_slurm_test: ok (${SECONDS} s)"

@@ -12,7 +12,8 @@
 # Usage: tools/split_cost.sh [BUILD_DIR [SCENE [SPP]]]
 #   default: build, ../shared/nori/scenes/pa5/table/table_mis.xml, the scene's spp
 # Environment: PARTS ("2 4 8 16"), THREADS (1), RUNS (1: repeats of the single render and of
-#   each split, the medians taken), WORK (a temporary folder).
+#   each split, the medians taken), RENDER_OPTIONS (more options for every render and part,
+#   e.g. "--exr-compression none"), WORK (a temporary folder).
 set -euo pipefail
 case "${1:-}" in -h | --help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -28,6 +29,7 @@ work=${WORK:-$(mktemp -d)}
 mkdir -p "$work"
 spp_option=()
 [ -n "$spp" ] && spp_option=(--spp "$spp")
+read -r -a extra <<< "${RENDER_OPTIONS:-}"
 
 # cpu COMMAND...: runs it quietly; prints its user + sys CPU seconds.
 cpu() {
@@ -50,13 +52,13 @@ build=$(awk -v t="$(echo "${tinies[*]}" | median)" -v l="$load" 'BEGIN { print t
 part() {
   local out=$1
   shift
-  cpu "$render" "$scene" "${spp_option[@]}" --threads "$threads" -q --output "$out.exr" "$@"
+  cpu "$render" "$scene" "${spp_option[@]}" "${extra[@]}" --threads "$threads" -q --output "$out.exr" "$@"
 }
 
 single_runs=()
 for ((r = 0; r < runs; ++r)); do single_runs+=("$(part "$work/single")"); done
 single=$(echo "${single_runs[*]}" | median)
-echo "# split_cost.sh $(date +%F): $(basename "$scene") ${spp:+--spp $spp }--threads $threads, $(nproc) cores, RUNS=$runs" >&2
+echo "# split_cost.sh $(date +%F): $(basename "$scene") ${spp:+--spp $spp }${RENDER_OPTIONS:+$RENDER_OPTIONS }--threads $threads, $(nproc) cores, RUNS=$runs" >&2
 
 printf '| parts | parts'"'"' CPU (s) | over one render | each added part (s CPU) | per part: load (s CPU) | BVH build (s CPU) | merge (s CPU) |\n'
 printf '|---|---|---|---|---|---|---|\n'
