@@ -18,6 +18,7 @@ struct IdentityField {
 };
 constexpr IdentityField kIdentityFields[] = {
     {"wf.sceneHash", "scene content (hash of the XML and its meshes)", &RenderIdentity::sceneHash},
+    {"wf.dialect", "dialect", &RenderIdentity::dialect},
     {"wf.integrator", "integrator", &RenderIdentity::integrator},
     {"wf.seed", "seed", &RenderIdentity::seed},
     {"wf.fullSize", "image size", &RenderIdentity::fullSize},
@@ -50,7 +51,13 @@ std::map<std::string, std::string> PartialHeaderAttributes(const PartialHeader& 
 
 PartialHeader ParsePartialHeader(const std::map<std::string, std::string>& attributes, const std::string& file) {
   PartialHeader h;
-  for (const IdentityField& f : kIdentityFields) h.identity.*f.member = Required(attributes, file, f.attribute);
+  for (const IdentityField& f : kIdentityFields) {
+    if (std::string(f.attribute) == "wf.dialect" && !attributes.count(f.attribute)) {
+      h.identity.dialect = "nori";  // written before the dialects: the original's
+      continue;
+    }
+    h.identity.*f.member = Required(attributes, file, f.attribute);
+  }
   const auto scene = attributes.find("wf.scene");
   if (scene != attributes.end()) h.scene = scene->second;
   char tail = 0;

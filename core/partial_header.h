@@ -1,8 +1,8 @@
 #pragma once
 // The header of a render's EXR that merge and render --resume read: which render the image
 // belongs to (RenderIdentity), where it sits in the full image, and its sample record. Stored
-// as string attributes: wf.sceneHash, wf.integrator, wf.seed, wf.fullSize, wf.rayOffset,
-// wf.crop ("x0 y0 x1 y1"), wf.record (core/sample_record.h), and wf.scene (the scene's path
+// as string attributes: wf.sceneHash, wf.dialect, wf.integrator, wf.seed, wf.fullSize,
+// wf.rayOffset, wf.crop ("x0 y0 x1 y1"), wf.record (core/sample_record.h), and wf.scene (the scene's path
 // where it was rendered: informational, never compared).
 
 #include <map>
@@ -17,6 +17,7 @@ namespace wf {
 /// What makes two images parts of one render: merge and --resume accept only equal identities.
 struct RenderIdentity {
   std::string sceneHash;   ///< the scene's content hash (scene/scene_hash.h)
+  std::string dialect;     ///< the Nori edition it was read as (scene/dialect.h): "nori" or "eth"
   std::string integrator;  ///< its type, then any parameter the scene file did not set
   std::string seed;
   std::string fullSize;    ///< "W H" of the full image
@@ -42,7 +43,8 @@ struct PartialHeader {
 /// The attributes WriteExr stores for `h`.
 std::map<std::string, std::string> PartialHeaderAttributes(const PartialHeader& h);
 /// The header from an EXR's attributes (ReadExrAttributes). Throws wf::Error "FILE: ..." when
-/// one is missing ("not an image of this renderer") or unreadable.
+/// one is missing ("not an image of this renderer") or unreadable; a missing wf.dialect is
+/// "nori" (images from before the dialects were all the original's).
 PartialHeader ParsePartialHeader(const std::map<std::string, std::string>& attributes, const std::string& file);
 /// ParsePartialHeader of the EXR at `path`.
 PartialHeader ReadPartialHeader(const std::string& path);

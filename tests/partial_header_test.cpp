@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 PartialHeader Example() {
   PartialHeader h;
   h.scene = "/somewhere/cbox.xml";
-  h.identity = {"0123456789abcdef", "path_mis", "7", "36 28", "error bound"};
+  h.identity = {"0123456789abcdef", "nori", "path_mis", "7", "36 28", "error bound"};
   h.x0 = 4, h.y0 = 2, h.x1 = 20, h.y1 = 28;
   h.record = {{4, 2, 20, 28, 0, 8, 100, 4000}};
   return h;
@@ -62,6 +62,9 @@ TEST(PartialHeader, RefusesForeignAndDamagedHeaders) {
   auto missing = a;
   missing.erase("wf.sceneHash");
   EXPECT_THROW(ParsePartialHeader(missing, "x.exr"), Error);
+  auto before = a;  // from before the dialects: the original's
+  before.erase("wf.dialect");
+  EXPECT_EQ(ParsePartialHeader(before, "x.exr").identity.dialect, "nori");
   for (const char* bad : {"0 0 10", "5 0 5 10", "-1 0 4 4"}) {
     auto damaged = a;
     damaged["wf.crop"] = bad;

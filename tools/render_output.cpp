@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "scene/dialect.h"
+
 namespace wf {
 
 std::string DescribeIntegrator(const IntegratorDesc& integrator) {
@@ -22,6 +24,7 @@ PartialHeader MakeRenderHeader(const SceneDesc& scene, const RenderSettings& set
   PartialHeader h;
   h.scene = std::filesystem::absolute(scene.file).lexically_normal().string();
   h.identity.sceneHash = sceneHash;
+  h.identity.dialect = DialectName(scene.dialect);
   h.identity.integrator = DescribeIntegrator(scene.integrator);
   h.identity.seed = std::to_string(settings.seed);
   h.identity.fullSize = fmt::format("{} {}", extent.width, extent.height);
