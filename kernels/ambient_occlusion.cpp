@@ -4,7 +4,7 @@
 
 #include "core/compaction.h"
 #include "core/frame.h"
-#include "core/rng.h"
+#include "core/sampler.h"
 #include "core/warp.h"
 #include "kernels/intersect.h"
 #include "kernels/queue_access.h"
@@ -13,13 +13,13 @@
 
 namespace wf {
 
-void SampleAmbientOcclusion(const RayQueue& q, uint64_t seed, ShadowQueue* shadows) {
+void SampleAmbientOcclusion(const RayQueue& q, const Sampler& sampler, ShadowQueue* shadows) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   shadows->size = CompactStable(
       q.size, [&](size_t i) { return q.geomId[i] != RayTracer::kInvalidId; },
       [&](size_t i, size_t j) {
         const uint32_t k = q.slot[i];
-        const auto u = Uniform4(seed, q.pixel[i], q.sample[i], BsdfGroup(0));
+        const auto u = Sample4(sampler, kBsdfLayout, q.pixel[i], q.sample[i], BsdfGroup(0));
         const Vec3 ns = ShadingNormal(q, i);
         const Vec3 d = Normalize(Frame::FromNormal(ns).ToWorld(SquareToCosineHemisphere({u[0], u[1]})));
         const Vec3 o = OffsetRayOrigin(HitPoint(q, i), GeometricNormal(q, i), q.pError[i], d);

@@ -6,12 +6,13 @@
 
 #include <cstdint>
 
+#include "core/sampler.h"
 #include "kernels/queues.h"
 
 namespace wf {
 
 /// One shadow ray per hit entry of q (in entry order). Random numbers: BsdfGroup(0) of each
 /// sample.
-void SampleAmbientOcclusion(const RayQueue& q, uint64_t seed, ShadowQueue* shadows);
+void SampleAmbientOcclusion(const RayQueue& q, const Sampler& sampler, ShadowQueue* shadows);
 
 }  // namespace wf

@@ -1,12 +1,13 @@
 #include "kernels/bsdf_kernels.h"
 
 #include "core/parallel.h"
-#include "core/rng_simd.h"
+#include "core/sampler.h"
+#include "kernels/sample_dims.h"
 #include "kernels/bsdf_vectors.h"
 
 namespace wf {
 
-void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, uint64_t seed, const uint32_t* entries,
+void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, const Sampler& sampler, const uint32_t* entries,
                    size_t n, RayQueue* q, ShadowQueue* shadows) {
   ParallelChunks(n, kBsdfChunk, [&](size_t begin, size_t end) {
     // Lanes [m, padded) repeat the last entry so whole vectors stay valid. The copies sit in
@@ -23,7 +24,7 @@ void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, ui
     BsdfRandom u;
     // u3 only decides Whitted's continuation at delta vertices.
     float* const u3 = mode.deltaContinueProbability < 1.0f ? u.u3 : nullptr;
-    Uniform4Batch(seed, keys.pixel, keys.sample, keys.group, padded, u.u1, u.u2, u3, nullptr);
+    SampleBatch(sampler, kBsdfLayout, keys.pixel, keys.sample, keys.group, padded, u.u1, u.u2, u3, nullptr);
     BsdfVectors(type, lanes, m, t, mode, u, q, shadows);
   });
 }

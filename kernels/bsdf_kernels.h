@@ -15,6 +15,7 @@
 
 #include <cstdint>
 
+#include "core/sampler.h"
 #include "kernels/path_mode.h"
 #include "kernels/queues.h"
 #include "kernels/scene_tables.h"
@@ -25,7 +26,7 @@ namespace wf {
 /// samples to finish, or is null when the plan's step does not finish any
 /// (PlanStep::finishesLightSamples). Random numbers: BsdfGroup(depth) (u1, u2 for the BSDF,
 /// the third for whitted's continuation at delta vertices).
-void RunBsdfKernel(BsdfType type, const SceneTables& tables, const PathMode& mode, uint64_t seed,
+void RunBsdfKernel(BsdfType type, const SceneTables& tables, const PathMode& mode, const Sampler& sampler,
                    const uint32_t* entries, size_t n, RayQueue* q, ShadowQueue* shadows);
 
 }  // namespace wf

@@ -2,12 +2,13 @@
 
 #include <algorithm>
 
-#include "core/rng_simd.h"
+#include "core/sampler.h"
+#include "kernels/sample_dims.h"
 #include "kernels/continue_lanes.h"
 
 namespace wf {
 
-void ContinuePaths(RayQueue* q, const PathMode& mode, uint64_t seed) {
+void ContinuePaths(RayQueue* q, const PathMode& mode, const Sampler& sampler) {
   RayQueue& r = *q;
   size_t survivors = 0;
   for (size_t b = 0; b < r.size; b += kContinueChunk) {
@@ -21,7 +22,7 @@ void ContinuePaths(RayQueue* q, const PathMode& mode, uint64_t seed) {
       // queue's pixel and sample columns (whole vectors: the columns are padded to them).
       alignas(64) float u[kContinueChunk + 16];
       const size_t padded = RoundUpToLanes(e - b);
-      Uniform4Batch(seed, r.pixel.data() + b, r.sample.data() + b, roulette.group, padded, nullptr, nullptr, nullptr,
+      SampleBatch(sampler, kBsdfLayout, r.pixel.data() + b, r.sample.data() + b, roulette.group, padded, nullptr, nullptr, nullptr,
                     u);
       RouletteFactors(roulette, u, e - b, factor);
     }

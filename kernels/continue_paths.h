@@ -9,6 +9,7 @@
 
 #include <cstdint>
 
+#include "core/sampler.h"
 #include "kernels/path_mode.h"
 #include "kernels/queues.h"
 
@@ -18,6 +19,6 @@ namespace wf {
 /// ended (q->live set to the survivors; q->size to 0 when there are none). Runs on the calling
 /// thread (the scheduler runs one stream per thread). Random numbers: the roulette dimension
 /// of BsdfGroup(depth).
-void ContinuePaths(RayQueue* q, const PathMode& mode, uint64_t seed);
+void ContinuePaths(RayQueue* q, const PathMode& mode, const Sampler& sampler);
 
 }  // namespace wf

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/filter.h"
+#include "kernels/sample_dims.h"
 
 namespace wf {
 
@@ -59,7 +60,7 @@ RenderContext::RenderContext(const SceneDesc& scene, const RenderSettings& setti
   inputs.integrator = &scene.integrator;
   inputs.features = &features;
   inputs.camera = camera;
-  inputs.seed = settings.seed;
+  inputs.sampler = PathSampler(settings.sampler.value_or(scene.sampler.type), settings.seed);
   inputs.onSamples = &settings.onSamples;
   const CropWindow& w = extent.sampled;
   inputs.work = {extent.width, extent.height, w.x0, w.y0, w.x1, w.y1, sampleBegin, sampleEnd};

@@ -36,6 +36,7 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   r.width = in.camera.width;
   r.height = in.camera.height;
   r.spp = ctx.spp;
+  r.sampler = ctx.inputs.sampler.type;
   r.sampleBegin = ctx.sampleBegin;
   r.sampleEnd = ctx.sampleEnd;
   r.cropX0 = ctx.crop.x0;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,8 @@ struct RenderSettings {
   /// an earlier, stopped run rendered them (render --resume): this render takes the rest.
   uint64_t firstSample = 0;
   uint64_t seed = 0;
+  /// The path sampler, overriding the scene's <sampler> type when set.
+  std::optional<SamplerType> sampler;
   /// Samples per wavefront: each is traced to the end, then splatted in canonical order; its
   /// per-sample results cost SampleSlots::BytesPerEntry() each.
   size_t wavefrontSize = size_t(1) << 18;
@@ -62,6 +65,7 @@ struct RenderResult {
   int cropX0 = 0, cropY0 = 0;  ///< where `image` sits in the full width x height image
   uint32_t sampleBegin = 0, sampleEnd = 0;
   int width = 0, height = 0, spp = 0;
+  SamplerType sampler = SamplerType::kIndependent;  ///< the path sampler that ran
   uint64_t samples = 0, closestRays = 0, shadowRays = 0, rejectedSamples = 0;  ///< of this run
   uint64_t plannedSamples = 0;  ///< samples asked for; more than `samples` when stopped early
   uint64_t firstSample = 0;     ///< RenderSettings::firstSample: samples left to an earlier run

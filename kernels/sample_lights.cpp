@@ -3,13 +3,14 @@
 #include <algorithm>
 
 #include "core/parallel.h"
-#include "core/rng_simd.h"
+#include "core/sampler.h"
+#include "kernels/sample_dims.h"
 #include "kernels/intersect.h"
 #include "kernels/light_lanes.h"
 
 namespace wf {
 
-void SampleLights(const SceneTables& t, const RayQueue& q, const PathMode& mode, uint64_t seed, ShadowQueue* s) {
+void SampleLights(const SceneTables& t, const RayQueue& q, const PathMode& mode, const Sampler& sampler, ShadowQueue* s) {
   const size_t nEmitters = t.emitters.size();
   // One point light (the common benchmark case) needs no random numbers: the choice of light
   // and the point on it are fixed. The numbers are keyed by pixel, sample and dimension, so
@@ -25,7 +26,7 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const PathMode& mode,
       // The chunk's random numbers in one SIMD call (entries that need none draw them too).
       alignas(64) uint32_t pixel[kLightChunk], sample[kLightChunk], group[kLightChunk];
       LightRngKeyLanes(q, b, e - b, pixel, sample, group);
-      Uniform4Batch(seed, pixel, sample, group, e - b, u0, lb.u1, lb.u2, nullptr);
+      SampleBatch(sampler, kLightLayout, pixel, sample, group, e - b, u0, lb.u1, lb.u2, nullptr);
     }
     for (size_t j = drawn; j < RoundUpToLanes(e - b); ++j) u0[j] = lb.u1[j] = lb.u2[j] = 0.0f;
     // Per entry on lanes: which light (or none) and, for an area light, which of its

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "core/sampler.h"
 #include "kernels/path_mode.h"
 #include "kernels/queues.h"
 #include "kernels/scene_tables.h"
@@ -16,7 +17,7 @@ namespace wf {
 /// For each entry of q: a shadow ray at the same index of `shadows` (shadows->size = q.size);
 /// entries with no valid light sample (miss, delta BSDF, no bounces left, light facing away) are inactive
 /// (tfar < tnear) with zero contribution. Random numbers: LightGroup(depth).
-void SampleLights(const SceneTables& tables, const RayQueue& q, const PathMode& mode, uint64_t seed,
+void SampleLights(const SceneTables& tables, const RayQueue& q, const PathMode& mode, const Sampler& sampler,
                   ShadowQueue* shadows);
 
 /// Marks shadow ray j inactive: Embree skips it, TraceShadowRays adds nothing.

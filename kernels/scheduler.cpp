@@ -39,7 +39,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
   const Coherence coherence = bounce == 0 ? step.coherence : Coherence::kIncoherent;
   switch (step.stage) {
     case Stage::kCameraRays:
-      GenerateCameraRays(in.camera, in.work, in.seed, first, count, &w.rays, &slots, slotBase);
+      GenerateCameraRays(in.camera, in.work, in.sampler, first, count, &w.rays, &slots, slotBase);
       break;
     case Stage::kTraceClosest:
       TraceClosestHits(*in.tracer, coherence, &w.rays);
@@ -55,7 +55,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       ShadeNormals(w.rays, &slots);
       break;
     case Stage::kSampleAmbientOcclusion:
-      SampleAmbientOcclusion(w.rays, in.seed, &w.shadows);
+      SampleAmbientOcclusion(w.rays, in.sampler, &w.shadows);
       break;
     case Stage::kSampleSimpleLight:
       SampleSimplePointLight(w.rays, in.integrator->position, in.integrator->energy, &w.shadows);
@@ -76,16 +76,16 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       ClassifyHits(*in.tables, w.rays, in.features->hasBsdf, plan.mode, &w.byBsdf);
       break;
     case Stage::kSampleLights:
-      SampleLights(*in.tables, w.rays, plan.mode, in.seed, &w.shadows);
+      SampleLights(*in.tables, w.rays, plan.mode, in.sampler, &w.shadows);
       break;
     case Stage::kBsdf: {
       const size_t t = size_t(step.bsdf);
-      RunBsdfKernel(step.bsdf, *in.tables, plan.mode, in.seed, w.byBsdf.entries[t].data(), w.byBsdf.size[t], &w.rays,
+      RunBsdfKernel(step.bsdf, *in.tables, plan.mode, in.sampler, w.byBsdf.entries[t].data(), w.byBsdf.size[t], &w.rays,
                     step.finishesLightSamples ? &w.shadows : nullptr);
       break;
     }
     case Stage::kContinuePaths:
-      ContinuePaths(&w.rays, plan.mode, in.seed);
+      ContinuePaths(&w.rays, plan.mode, in.sampler);
       break;
     case Stage::kSplat:  // RunWavefront splats the whole wavefront in canonical order
       break;

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <vector>
 
+#include "core/sampler.h"
 #include "kernels/classify_hits.h"
 #include "kernels/intersect.h"
 #include "kernels/plan.h"
@@ -23,7 +24,7 @@ namespace wf {
 class Film;
 struct WavefrontQueues;
 
-/// What the stages read: scene tables, the ray tracer, camera, sample order and seed.
+/// What the stages read: scene tables, the ray tracer, camera, sample order and sampler.
 struct StageInputs {
   const SceneTables* tables = nullptr;
   const RayTracer* tracer = nullptr;
@@ -39,7 +40,7 @@ struct StageInputs {
   /// Optional: every stage call's wall time is added here (render --stage-times).
   StageTimes* times = nullptr;
   WorkRange work;
-  uint64_t seed = 0;
+  Sampler sampler;  ///< the path sampler: type, seed and sequence depth
 };
 
 /// The queues of one stream: the paths one thread carries through all their bounces while

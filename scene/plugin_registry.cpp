@@ -151,6 +151,10 @@ const Plugin<IntegratorDesc> kIntegrators[] = {
 
 const Plugin<SamplerDesc> kSamplers[] = {
     {"independent", [](PropertyList& p, SamplerDesc& d) { d.sampleCount = AtLeast(p, "sampleCount", 1, 1); }},
+    {"sobol", [](PropertyList& p, SamplerDesc& d) {
+       d.sampleCount = AtLeast(p, "sampleCount", 1, 1);
+       d.type = SamplerType::kSobol;
+     }},
 };
 
 const Plugin<CameraDesc> kCameras[] = {

@@ -27,7 +27,7 @@ EmitterDesc MakeEmitter(XmlObject& obj);
 FilterDesc MakeFilter(XmlObject& obj);
 /// An <integrator>: normals, ao, simple, whitted, direct_*, path_* (maxDepth on path_* only).
 IntegratorDesc MakeIntegrator(XmlObject& obj);
-/// A <sampler>: independent.
+/// A <sampler>: independent or sobol.
 SamplerDesc MakeSampler(XmlObject& obj);
 /// A <camera>: perspective. The filter is a child object, set by the caller.
 CameraDesc MakeCamera(XmlObject& obj);

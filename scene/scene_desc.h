@@ -11,6 +11,7 @@
 #include "core/discrete_pdf.h"
 #include "core/filter_desc.h"
 #include "core/source_location.h"
+#include "core/sampler.h"
 #include "core/transform.h"
 #include "core/vec.h"
 
@@ -62,8 +63,11 @@ struct CameraDesc {
   SourceLocation where;
 };
 
+/// <sampler type="independent|sobol">: Nori's independent sampler or Owen-scrambled Sobol
+/// (core/sampler.h).
 struct SamplerDesc {
   int sampleCount = 1;  ///< samples per pixel
+  SamplerType type = SamplerType::kIndependent;
 };
 
 /// The integrator by its Nori name, with the parameters any of them take.

@@ -21,6 +21,7 @@ wf_add_test(NAME compact_hits_test SOURCES compact_hits_test.cpp LIBS kernels LA
 wf_add_test(NAME srgb8_test SOURCES srgb8_test.cpp LIBS core LABEL fast)
 wf_add_test(NAME image_test SOURCES image_test.cpp LIBS core LABEL fast)
 wf_add_test(NAME rng_test SOURCES rng_test.cpp LIBS core LABEL fast)
+wf_add_test(NAME sampler_test SOURCES sampler_test.cpp LIBS core LABEL fast)
 wf_add_test(NAME chi2_test_test SOURCES chi2_test_test.cpp LIBS core LABEL stat)
 wf_add_test(NAME warp_test SOURCES warp_test.cpp LIBS core LABEL stat)
 wf_add_test(NAME render_test SOURCES render_test.cpp LIBS kernels LABEL image)

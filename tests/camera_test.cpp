@@ -4,8 +4,9 @@
 
 #include <cmath>
 
-#include "core/rng.h"
+#include "core/sampler.h"
 #include "kernels/camera_rays.h"
+#include "kernels/sample_dims.h"
 #include "scene/camera.h"
 
 namespace wf {
@@ -84,8 +85,11 @@ TEST(Camera, KernelMatchesOneLaneVersion) {
   d.fov = 27.8f;
   d.width = 37;
   d.height = 23;
-  for (float aperture : {0.0f, 0.1f}) {
+  for (float aperture : {0.0f, 0.1f})
+  for (SamplerType type : {SamplerType::kIndependent, SamplerType::kSobol}) {
+    SCOPED_TRACE(SamplerName(type));
     d.apertureRadius = aperture;
+    const Sampler sampler = PathSampler(type, 5);
     const CameraModel cam = MakeCameraModel(d);
     const WorkRange work{37, 23, 0, 0, 37, 23, 0, 2};
     const size_t n = size_t(work.SampleCount());
@@ -93,7 +97,7 @@ TEST(Camera, KernelMatchesOneLaneVersion) {
     SampleSlots slots;
     q.Reserve(n);
     slots.Reserve(n);
-    GenerateCameraRays(cam, work, 5, 0, n, &q, &slots);
+    GenerateCameraRays(cam, work, sampler, 0, n, &q, &slots);
     ASSERT_EQ(q.size, n);
     // The kernel's lens samples are dimensions 2, 3 of the camera group.
     for (size_t i = 0; i < n; ++i) {
@@ -104,7 +108,7 @@ TEST(Camera, KernelMatchesOneLaneVersion) {
       EXPECT_EQ(q.sample[i], s);
       EXPECT_GE(slots.filmX[i], float(px));
       EXPECT_LT(slots.filmX[i], float(px + 1));
-      const auto u = Uniform4(5, q.pixel[i], s, 0);
+      const auto u = Sample4(sampler, kCameraLayout, q.pixel[i], s, kCameraGroup);
       const CameraRay r = GenerateCameraRay(cam, {slots.filmX[i], slots.filmY[i]}, {u[2], u[3]});
       EXPECT_NEAR(q.dirX[i], r.direction.x, 2e-6);
       EXPECT_NEAR(q.dirY[i], r.direction.y, 2e-6);
@@ -133,7 +137,7 @@ TEST(Camera, StreamWritesOnlyItsOwnSlots) {
   const float kSentinel = -3.0f;
   for (Column<float>* c : {&slots.filmX, &slots.filmY, &slots.radianceR, &slots.radianceG, &slots.radianceB})
     c->Fill(kSentinel, capacity);
-  GenerateCameraRays(cam, work, 5, first, count, &q, &slots, slotBase);
+  GenerateCameraRays(cam, work, PathSampler(SamplerType::kIndependent, 5), first, count, &q, &slots, slotBase);
   ASSERT_EQ(q.size, count);
   for (size_t k = 0; k < capacity; ++k) {
     const bool mine = k >= slotBase && k < slotBase + count;

@@ -8,6 +8,7 @@
 #include "core/t_test.h"
 #include "kernels/plan.h"
 #include "kernels/renderer.h"
+#include "kernels/sample_dims.h"
 #include "kernels/sample_statistics.h"
 #include "scene/camera.h"
 #include "scene/scene_loader.h"
@@ -16,6 +17,8 @@
 
 namespace wf {
 namespace {
+
+constexpr SamplerType kSamplers[] = {SamplerType::kIndependent, SamplerType::kSobol};
 
 SceneDesc Load(const std::string& relative, const std::string& integrator, int res) {
   SceneDesc s = LoadScene(test::DataDir() + "/scenes/" + relative);
@@ -27,10 +30,12 @@ SceneDesc Load(const std::string& relative, const std::string& integrator, int r
 // Every sample of the wavefront render against the scalar loop. SIMD targets use FMA where the
 // one-lane reference does not, so a rare discrete decision (Fresnel, roulette) may flip: allow
 // a handful of samples to differ, the rest must agree to float rounding.
-void ExpectMatchesReference(const SceneDesc& scene, int spp) {
+void ExpectMatchesReference(const SceneDesc& scene, int spp, SamplerType type) {
+  SCOPED_TRACE(SamplerName(type));
   RenderSettings s;
   s.spp = spp;
   s.seed = 3;
+  s.sampler = type;
   s.wavefrontSize = 1000;  // several wavefronts, partial last one
   // The wavefronts' samples in canonical order: sample i is pixel i % pixels of layer
   // i / pixels, row by row (the whole image, no crop).
@@ -47,7 +52,7 @@ void ExpectMatchesReference(const SceneDesc& scene, int spp) {
   size_t differ = 0, nonzero = 0;
   for (size_t i = 0; i < wavefront.size(); ++i) {
     const int px = int(i % pixels % size_t(cam.width)), py = int(i % pixels / size_t(cam.width));
-    const Color3 ref = test::ReferenceSample(tables, tracer, cam, mode, 3, px, py, uint32_t(i / pixels));
+    const Color3 ref = test::ReferenceSample(tables, tracer, cam, mode, PathSampler(type, 3), px, py, uint32_t(i / pixels));
     const Color3 got = wavefront[i];
     nonzero += !IsBlack(ref);
     for (int c = 0; c < 3; ++c)
@@ -67,19 +72,21 @@ TEST(PathTracer, WavefrontMatchesScalarLoopForEveryIntegrator) {
     SCOPED_TRACE(integrator);
     // BSDF sampling alone rarely finds the small light: more samples for the *_mats ones.
     const bool mats = std::string(integrator).find("mats") != std::string::npos;
-    ExpectMatchesReference(Load("cbox/cbox-spheres.xml", integrator, 20), mats ? 32 : 4);
+    for (SamplerType type : kSamplers)
+      ExpectMatchesReference(Load("cbox/cbox-spheres.xml", integrator, 20), mats ? 32 : 4, type);
   }
 }
 
 TEST(PathTracer, WavefrontMatchesScalarLoopForMicrofacetAndRoughDielectric) {
-  ExpectMatchesReference(Load("microfacet/microfacet-tori.xml", "path_mis", 24), 4);
+  for (SamplerType type : kSamplers)
+    ExpectMatchesReference(Load("microfacet/microfacet-tori.xml", "path_mis", 24), 4, type);
   SceneDesc rough = Load("cbox/cbox-spheres.xml", "path_mis", 20);
   for (BsdfDesc& b : rough.bsdfs)
     if (b.type == BsdfType::kDielectric) {
       b.type = BsdfType::kRoughDielectric;
       b.alpha = 0.2f;
     }
-  ExpectMatchesReference(rough, 4);
+  for (SamplerType type : kSamplers) ExpectMatchesReference(rough, 4, type);
 }
 
 // path_mats, path_ems and path_mis estimate the same integral: their means over all samples

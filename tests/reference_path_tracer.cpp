@@ -6,7 +6,7 @@
 
 #include "core/bsdf.h"
 #include "core/frame.h"
-#include "core/rng.h"
+#include "core/sampler.h"
 #include "core/warp.h"
 #include "kernels/camera_rays.h"
 #include "kernels/ray_offset.h"
@@ -80,9 +80,9 @@ LightSample SampleLight(const SceneTables& t, Vec3 x, const std::array<float, 4>
 }  // namespace
 
 Color3 ReferenceSample(const SceneTables& t, const RayTracer& tracer, const CameraModel& cam, const PathMode& mode,
-                       uint64_t seed, int px, int py, uint32_t sample) {
+                       const Sampler& sampler, int px, int py, uint32_t sample) {
   const uint32_t pixel = uint32_t(py) * uint32_t(cam.width) + uint32_t(px);
-  const auto uc = Uniform4(seed, pixel, sample, kCameraGroup);
+  const auto uc = Sample4(sampler, kCameraLayout, pixel, sample, kCameraGroup);
   const CameraRay cr = GenerateCameraRay(cam, {float(px) + uc[0], float(py) + uc[1]}, {uc[2], uc[3]});
   Vec3 o = cr.origin, d = cr.direction;
   float tnear = cr.tnear, tfar = cr.tfar;
@@ -115,7 +115,7 @@ Color3 ReferenceSample(const SceneTables& t, const RayTracer& tracer, const Came
     const Vec3 wi = f.ToLocal(-d);
     // Next-event estimation.
     if (mode.nextEvent && !t.emitters.empty() && !IsDeltaBsdf(bsdf.type)) {
-      const LightSample ls = SampleLight(t, s.p, Uniform4(seed, pixel, sample, LightGroup(depth)));
+      const LightSample ls = SampleLight(t, s.p, Sample4(sampler, kLightLayout, pixel, sample, LightGroup(depth)));
       if (ls.valid) {
         const Vec3 wl = f.ToLocal(ls.dir);
         const float pb = PdfBsdf(bsdf, wi, wl);
@@ -127,7 +127,7 @@ Color3 ReferenceSample(const SceneTables& t, const RayTracer& tracer, const Came
       }
     }
     // Continuation.
-    const auto ub = Uniform4(seed, pixel, sample, BsdfGroup(depth));
+    const auto ub = Sample4(sampler, kBsdfLayout, pixel, sample, BsdfGroup(depth));
     const BsdfSample bs = SampleBsdf(bsdf, wi, {ub[0], ub[1]});
     float scale = 1;
     bool go = bs.isDelta ? true : mode.continueNonDelta;

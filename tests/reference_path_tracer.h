@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "core/sampler.h"
 #include "core/vec.h"
 #include "kernels/intersect.h"
 #include "kernels/path_mode.h"
@@ -14,8 +15,8 @@
 
 namespace wf::test {
 
-/// Radiance of sample `sample` of pixel (px, py) of the camera's image.
+/// Radiance of sample `sample` of pixel (px, py) of the camera's image, drawn from `sampler`.
 Color3 ReferenceSample(const SceneTables& tables, const RayTracer& tracer, const CameraModel& camera,
-                       const PathMode& mode, uint64_t seed, int px, int py, uint32_t sample);
+                       const PathMode& mode, const Sampler& sampler, int px, int py, uint32_t sample);
 
 }  // namespace wf::test

@@ -31,6 +31,7 @@
 
 #include "core/parallel.h"
 #include "kernels/camera_rays.h"
+#include "kernels/sample_dims.h"
 #include "kernels/renderer.h"
 #include "scene/dialect.h"
 #include "scene/scene_loader.h"
@@ -95,7 +96,7 @@ void BenchCameraRays(benchmark::State& state, std::string path) {
   q.Reserve(n);
   slots.Reserve(n);
   for (auto _ : state) {
-    GenerateCameraRays(cam, work, 1, 0, n, &q, &slots);
+    GenerateCameraRays(cam, work, PathSampler(SamplerType::kIndependent, 1), 0, n, &q, &slots);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));

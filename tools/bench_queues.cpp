@@ -7,6 +7,7 @@
 #include "core/rng.h"
 #include "core/warp.h"
 #include "kernels/camera_rays.h"
+#include "kernels/sample_dims.h"
 #include "kernels/queue_access.h"
 #include "kernels/ray_offset.h"
 #include "kernels/resolve_hits.h"
@@ -63,7 +64,7 @@ std::unique_ptr<BenchScene> CaptureBenchScene(const std::string& path, int width
   SampleSlots slots;
   slots.Reserve(n);
   b->camera.Reserve(n);
-  GenerateCameraRays(cam, work, 1, 0, n, &b->camera, &slots);
+  GenerateCameraRays(cam, work, PathSampler(SamplerType::kIndependent, 1), 0, n, &b->camera, &slots);
 
   // Trace a copy to find the camera hits; bounce and shadow rays start there.
   RayQueue hits;
