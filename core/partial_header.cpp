@@ -19,6 +19,7 @@ struct IdentityField {
 constexpr IdentityField kIdentityFields[] = {
     {"wf.sceneHash", "scene content (hash of the XML and its meshes)", &RenderIdentity::sceneHash},
     {"wf.dialect", "dialect", &RenderIdentity::dialect},
+    {"wf.sampler", "sampler", &RenderIdentity::sampler},
     {"wf.integrator", "integrator", &RenderIdentity::integrator},
     {"wf.seed", "seed", &RenderIdentity::seed},
     {"wf.fullSize", "image size", &RenderIdentity::fullSize},
@@ -54,6 +55,10 @@ PartialHeader ParsePartialHeader(const std::map<std::string, std::string>& attri
   for (const IdentityField& f : kIdentityFields) {
     if (std::string(f.attribute) == "wf.dialect" && !attributes.count(f.attribute)) {
       h.identity.dialect = "nori";  // written before the dialects: the original's
+      continue;
+    }
+    if (std::string(f.attribute) == "wf.sampler" && !attributes.count(f.attribute)) {
+      h.identity.sampler = "independent";  // written before the samplers: Nori's
       continue;
     }
     h.identity.*f.member = Required(attributes, file, f.attribute);

@@ -1,7 +1,7 @@
 #pragma once
 // The header of a render's EXR that merge and render --resume read: which render the image
 // belongs to (RenderIdentity), where it sits in the full image, and its sample record. Stored
-// as string attributes: wf.sceneHash, wf.dialect, wf.integrator, wf.seed, wf.fullSize,
+// as string attributes: wf.sceneHash, wf.dialect, wf.sampler, wf.integrator, wf.seed, wf.fullSize,
 // wf.rayOffset, wf.crop ("x0 y0 x1 y1"), wf.record (core/sample_record.h), and wf.scene (the scene's path
 // where it was rendered: informational, never compared).
 
@@ -18,6 +18,7 @@ namespace wf {
 struct RenderIdentity {
   std::string sceneHash;   ///< the scene's content hash (scene/scene_hash.h)
   std::string dialect;     ///< the Nori edition it was read as (scene/dialect.h): "nori" or "eth"
+  std::string sampler;     ///< the path sampler (core/sampler.h): "independent" or "sobol"
   std::string integrator;  ///< its type, then any parameter the scene file did not set
   std::string seed;
   std::string fullSize;    ///< "W H" of the full image
@@ -44,7 +45,7 @@ struct PartialHeader {
 std::map<std::string, std::string> PartialHeaderAttributes(const PartialHeader& h);
 /// The header from an EXR's attributes (ReadExrAttributes). Throws wf::Error "FILE: ..." when
 /// one is missing ("not an image of this renderer") or unreadable; a missing wf.dialect is
-/// "nori" (images from before the dialects were all the original's).
+/// "nori" and a missing wf.sampler "independent" (images from before them were all those).
 PartialHeader ParsePartialHeader(const std::map<std::string, std::string>& attributes, const std::string& file);
 /// ParsePartialHeader of the EXR at `path`.
 PartialHeader ReadPartialHeader(const std::string& path);

@@ -7,6 +7,8 @@
 
 #include <hwy/highway.h>
 
+#include <type_traits>
+
 #include "core/sobol_simd.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -114,27 +116,42 @@ void SobolBatchImpl(uint64_t seed, PairLayout layout, const uint32_t* pixel, con
   PairOutputs pairs[2];
   for (int p = 0; p < 2; ++p)
     pairs[p] = {out[PairSlot(layout, p, 0)], out[PairSlot(layout, p, 1)]};
-  for (; j + lanes <= n; j += lanes) {
-    // SobolSeeds and SobolPairBits of core/sobol.h, per lane.
-    const auto pix = MixLanes(d, hn::Xor(hn::LoadU(d, pixel + j), key));
-    const auto g = hn::LoadU(d, group + j);
-    const auto reversed = reverse(hn::LoadU(d, sample + j));
-    for (int p = 0; p < 2; ++p) {
-      const PairOutputs& o = pairs[p];
-      if (!o.x && !o.y) continue;
-      const auto mult = hn::Add(hn::Add(g, g), hn::Set(d, uint32_t(p + 1)));
-      const auto h = MixLanes(d, hn::Add(pix, hn::Mul(mult, hn::Set(d, 0x9E3779B9u))));
-      const auto index = reverse(LaineKarrasLanes(d, reversed, h));
-      if (o.x) {
-        const auto sx = MixLanes(d, hn::Xor(h, hn::Set(d, 0x2545F491u)));
-        StoreUnit(d, reverse(LaineKarrasLanes(d, index, sx)), o.x + j);
+  // kV vectors of keys at a time: each hash is a chain of dependent multiplies, so independent
+  // vectors side by side keep the multipliers busy (as Philox in core/rng_simd.cpp).
+  auto blocks = [&](auto vectors) {
+    constexpr int kV = decltype(vectors)::value;
+    for (; j + kV * lanes <= n; j += kV * lanes) {
+      // SobolSeeds and SobolPairBits of core/sobol.h, per lane.
+      hn::Vec<decltype(d)> pix[kV], g2[kV], reversed[kV];
+      for (int v = 0; v < kV; ++v) {
+        const size_t o = j + v * lanes;
+        pix[v] = MixLanes(d, hn::Xor(hn::LoadU(d, pixel + o), key));
+        const auto g = hn::LoadU(d, group + o);
+        g2[v] = hn::Add(g, g);
+        reversed[v] = reverse(hn::LoadU(d, sample + o));
       }
-      if (o.y) {
-        const auto sy = MixLanes(d, hn::Xor(h, hn::Set(d, 0x68E31DA4u)));
-        StoreUnit(d, reverse(LaineKarrasLanes(d, SobolSecondReversedLanes(d, index), sy)), o.y + j);
+      for (int p = 0; p < 2; ++p) {
+        const PairOutputs& po = pairs[p];
+        if (!po.x && !po.y) continue;
+        for (int v = 0; v < kV; ++v) {
+          const size_t o = j + v * lanes;
+          const auto mult = hn::Add(g2[v], hn::Set(d, uint32_t(p + 1)));
+          const auto h = MixLanes(d, hn::Add(pix[v], hn::Mul(mult, hn::Set(d, 0x9E3779B9u))));
+          const auto index = reverse(LaineKarrasLanes(d, reversed[v], h));
+          if (po.x) {
+            const auto sx = MixLanes(d, hn::Xor(h, hn::Set(d, 0x2545F491u)));
+            StoreUnit(d, reverse(LaineKarrasLanes(d, index, sx)), po.x + o);
+          }
+          if (po.y) {
+            const auto sy = MixLanes(d, hn::Xor(h, hn::Set(d, 0x68E31DA4u)));
+            StoreUnit(d, reverse(LaineKarrasLanes(d, SobolSecondReversedLanes(d, index), sy)), po.y + o);
+          }
+        }
       }
     }
-  }
+  };
+  blocks(std::integral_constant<int, 4>());
+  blocks(std::integral_constant<int, 1>());
 #endif
   ScalarRange(seed, layout, pixel, sample, group, j, n, out);
 }

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 PartialHeader Example() {
   PartialHeader h;
   h.scene = "/somewhere/cbox.xml";
-  h.identity = {"0123456789abcdef", "nori", "path_mis", "7", "36 28", "error bound"};
+  h.identity = {"0123456789abcdef", "nori", "independent", "path_mis", "7", "36 28", "error bound"};
   h.x0 = 4, h.y0 = 2, h.x1 = 20, h.y1 = 28;
   h.record = {{4, 2, 20, 28, 0, 8, 100, 4000}};
   return h;
@@ -39,6 +39,9 @@ TEST(PartialHeader, IdentityDifferenceNamesFieldAndValues) {
   b = a;
   b.fullSize = "72 56";
   EXPECT_EQ(CompareIdentities(a, b)->field, "image size");
+  b = a;
+  b.sampler = "sobol";  // passes of a sobol and an independent render are not one render
+  EXPECT_EQ(CompareIdentities(a, b)->field, "sampler");
 }
 
 TEST(PartialHeader, RoundTripsThroughAnExr) {
@@ -65,6 +68,8 @@ TEST(PartialHeader, RefusesForeignAndDamagedHeaders) {
   auto before = a;  // from before the dialects: the original's
   before.erase("wf.dialect");
   EXPECT_EQ(ParsePartialHeader(before, "x.exr").identity.dialect, "nori");
+  before.erase("wf.sampler");  // and from before the samplers: independent
+  EXPECT_EQ(ParsePartialHeader(before, "x.exr").identity.sampler, "independent");
   for (const char* bad : {"0 0 10", "5 0 5 10", "-1 0 4 4"}) {
     auto damaged = a;
     damaged["wf.crop"] = bad;

@@ -171,13 +171,13 @@ std::string FormatBatchTable(const std::vector<BatchRow>& rows, double wallSecon
 std::string BatchReportCsv(const std::vector<BatchRow>& rows) {
   std::string out =
       "scene,integrator,dialect,spp,width,height,render_seconds,build_seconds,samples,planned_samples,samples_per_second,"
-      "rays_per_second,rays,rejected_samples,status,output,note\n";
+      "rays_per_second,rays,rejected_samples,status,output,note,sampler\n";
   for (const BatchRow& r : rows)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", CsvField(r.scene), CsvField(r.integrator),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", CsvField(r.scene), CsvField(r.integrator),
                        CsvField(r.dialect),
                        r.spp, r.width, r.height, r.renderSeconds, r.buildSeconds, r.samples, r.plannedSamples,
                        r.SamplesPerSecond(), r.RaysPerSecond(), r.rays, r.rejectedSamples,
-                       BatchStatusName(r.status), CsvField(r.output), CsvField(r.note));
+                       BatchStatusName(r.status), CsvField(r.output), CsvField(r.note), CsvField(r.sampler));
   return out;
 }
 
@@ -189,11 +189,11 @@ std::string BatchReportJson(const std::vector<BatchRow>& rows, double wallSecond
         "{}\n    {{\"scene\": {}, \"integrator\": {}, \"dialect\": {}, \"spp\": {}, \"width\": {}, \"height\": {}, "
         "\"renderSeconds\": {}, \"buildSeconds\": {}, \"samples\": {}, \"plannedSamples\": {}, "
         "\"samplesPerSecond\": {}, \"raysPerSecond\": {}, \"rays\": {}, \"rejectedSamples\": {}, "
-        "\"status\": {}, \"output\": {}, \"note\": {}}}",
+        "\"status\": {}, \"output\": {}, \"note\": {}, \"sampler\": {}}}",
         i ? "," : "", JsonString(r.scene), JsonString(r.integrator), JsonString(r.dialect), r.spp, r.width, r.height,
         JsonNumber(r.renderSeconds), JsonNumber(r.buildSeconds), r.samples, r.plannedSamples,
         JsonNumber(r.SamplesPerSecond()), JsonNumber(r.RaysPerSecond()), r.rays, r.rejectedSamples,
-        JsonString(BatchStatusName(r.status)), JsonString(r.output), JsonString(r.note));
+        JsonString(BatchStatusName(r.status)), JsonString(r.output), JsonString(r.note), JsonString(r.sampler));
   }
   const BatchTotals t = CountBatch(rows, wallSeconds);
   out += fmt::format(

@@ -26,6 +26,7 @@ struct BatchRow {
   std::string scene;       ///< the scene file as found (relative to the working directory or absolute)
   std::string integrator;  ///< the integrator that ran (after --integrator)
   std::string dialect = "nori";  ///< the edition of Nori the scene was read as (render --dialect)
+  std::string sampler;     ///< the path sampler that ran ("independent", "sobol"; "" if none)
   int spp = 0;             ///< samples per pixel asked for
   int width = 0, height = 0;
   double renderSeconds = 0;  ///< wall time of the render, wavefronts only

@@ -5,6 +5,8 @@
 //   frame/<integrator>/<scene>       a whole frame at 1 spp: paths/s, rays/s
 //   embree/<integrator>/<scene>      only the Embree calls of that frame, on its very rays
 //   paired/<integrator>/<scene>      the two back to back in every iteration: the median ratio
+//   sampler/<integrator>/<scene>     a frame with the independent and one with the sobol
+//                                    sampler back to back: the median ratio (sobol's cost)
 //   intersect_<kind>/<api>/<scene>   camera, first-bounce and shadow rays: stream, packet16 and single-ray calls
 //   camera_rays/<scene>              camera ray generation alone
 // After the run a table gives each frame's time over its bare Embree time (the overhead of
@@ -242,6 +244,30 @@ void BenchPaired(benchmark::State& state, std::string path, std::string integrat
   state.counters["overhead"] = Median(ratios);
 }
 
+// The same frame with the independent and with the sobol sampler back to back in every
+// iteration (in alternating order): "cost" is the median of the pairs' time ratios
+// sobol / independent, the steadiest figure of the sampler's cost per sample on a shared
+// machine; independent_ms and sobol_ms are the halves' medians.
+void BenchSamplerCost(benchmark::State& state, std::string path, std::string integrator) {
+  FrameSetup independent(path, integrator), sobol(path, integrator);
+  independent.settings.sampler = SamplerType::kIndependent;
+  sobol.settings.sampler = SamplerType::kSobol;
+  std::vector<double> a, b, ratios;
+  for (auto _ : state) {
+    const bool sobolFirst = a.size() % 2 == 1;
+    const double t0 = sobolFirst ? sobol.Render() : independent.Render();
+    const double t1 = sobolFirst ? independent.Render() : sobol.Render();
+    const double ti = sobolFirst ? t1 : t0, ts = sobolFirst ? t0 : t1;
+    state.SetIterationTime(ti + ts);
+    a.push_back(ti);
+    b.push_back(ts);
+    ratios.push_back(ts / ti);
+  }
+  state.counters["independent_ms"] = Median(a) * 1e3;
+  state.counters["sobol_ms"] = Median(b) * 1e3;
+  state.counters["cost"] = Median(ratios);
+}
+
 // Integrators for whole frames: the three path tracers, with the scene's own maxDepth and
 // roulette setting (so data/bench/embree_cornell.xml keeps Embree's 8 bounces, no roulette).
 const char* const kFrameIntegrators[] = {"path_mats", "path_ems", "path_mis"};
@@ -268,6 +294,10 @@ void RegisterAll(const std::vector<std::string>& scenes) {
           ->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark(("paired/" + std::string(integrator) + "/" + name).c_str(), BenchPaired, path,
                                    std::string(integrator))
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("sampler/" + std::string(integrator) + "/" + name).c_str(), BenchSamplerCost,
+                                   path, std::string(integrator))
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
     }

@@ -60,7 +60,7 @@ struct Options {
   wf::ExrCompression exrCompression = wf::ExrCompression::kZip;
   bool robust = false, filmFloat = false;
   float fixedOffset = 0;
-  std::string output, outputDir, resolution, pass, integrator, report;
+  std::string output, outputDir, resolution, pass, integrator, report, sampler;
   std::vector<int> crop;
   wf::Dialect dialect = wf::Dialect::kNori;
   double timeLimit = 0, checkpoint = 0;
@@ -121,6 +121,8 @@ wf::RenderSettings BaseSettings(const Options& o) {
   wf::RenderSettings s;
   s.spp = o.spp;
   s.seed = o.seed;
+  wf::SamplerType sampler;
+  if (wf::ParseSamplerName(o.sampler, &sampler)) s.sampler = sampler;  // CLI checked the name
   s.wavefrontSize = o.wavefront;
   s.streamSize = o.stream;
   s.accel.robust = o.robust;
@@ -240,6 +242,7 @@ std::vector<BatchItem> PrepareBatch(const Options& o) {
 // (a pass's share), its samples those of this run (a resumed render's own).
 void FillRow(wf::BatchRow& row, const wf::RenderResult& r, const std::string& exr) {
   row.spp = int(r.sampleEnd - r.sampleBegin);
+  row.sampler = wf::SamplerName(r.sampler);
   row.width = r.width;
   row.height = r.height;
   row.renderSeconds = r.renderSeconds;
@@ -301,10 +304,11 @@ void PrintSceneLine(const BatchItem& item, const wf::SceneDesc& scene, const wf:
   const wf::BatchRow& row = item.row;
   const std::string integrator = scene.integrator.type + (scene.dialect == wf::Dialect::kNori ? "" : " (eth)");
   std::printf("%s: %dx%d, %s, %s: %.3f s render (+%.3f s build), %.2f M samples/s, %.2f M rays/s, "
-              "queues %.1f MB%s -> %s\n",
+              "queues %.1f MB%s%s -> %s\n",
               item.entry.scene.c_str(), r.width, r.height, SamplesPhrase(r, o, held).c_str(), integrator.c_str(),
               r.renderSeconds, r.buildSeconds, row.SamplesPerSecond() * 1e-6, row.RaysPerSecond() * 1e-6,
-              r.queueBytes / 1048576.0, r.rejectedSamples ? (", " + row.note).c_str() : "", item.exr.c_str());
+              r.queueBytes / 1048576.0, r.rejectedSamples ? (", " + row.note).c_str() : "",
+              r.sampler == wf::SamplerType::kSobol ? ", sobol sampler" : "", item.exr.c_str());
   if (!r.stageSeconds.empty()) {
     // Wall time summed over the threads, plan order.
     double total = 0;
@@ -378,6 +382,8 @@ void AddOptions(CLI::App& app, Options& o) {
   app.add_option("--spp", o.spp, "samples per pixel (default: the scene's sampler)")->check(CLI::PositiveNumber);
   app.add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   app.add_option("--seed", o.seed, "random seed (same seed, same image)");
+  app.add_option("--sampler", o.sampler, "path sampler instead of the scene's: independent or sobol")
+      ->check(CLI::IsMember({"independent", "sobol"}));
   app.add_option("--output", o.output, "output EXR path (one scene only); the PNG goes beside it");
   app.add_option("--output-dir", o.outputDir,
                  "write each scene's EXR and PNG here (created if missing), named after the scene; "

@@ -25,6 +25,7 @@ PartialHeader MakeRenderHeader(const SceneDesc& scene, const RenderSettings& set
   h.scene = std::filesystem::absolute(scene.file).lexically_normal().string();
   h.identity.sceneHash = sceneHash;
   h.identity.dialect = DialectName(scene.dialect);
+  h.identity.sampler = SamplerName(settings.sampler.value_or(scene.sampler.type));
   h.identity.integrator = DescribeIntegrator(scene.integrator);
   h.identity.seed = std::to_string(settings.seed);
   h.identity.fullSize = fmt::format("{} {}", extent.width, extent.height);
