@@ -10,8 +10,8 @@
 #include "core/bsdf_types.h"
 #include "core/discrete_pdf.h"
 #include "core/filter_desc.h"
-#include "core/source_location.h"
 #include "core/sampler.h"
+#include "core/source_location.h"
 #include "core/transform.h"
 #include "core/vec.h"
 

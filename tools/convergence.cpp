@@ -31,6 +31,7 @@ namespace {
 struct Options {
   std::string scene, reference, resolution, budget = "60s", outputDir = ".", name, metric = "relmse";
   std::vector<std::string> integrators = {"path_mats", "path_ems", "path_mis"};
+  std::vector<std::string> samplers;  ///< empty: the scene's own
   std::vector<std::string> halves;  ///< two half renders of the reference, for its noise floor
   uint64_t seed = 0;
   int threads = 0;
@@ -92,11 +93,12 @@ void WriteTextFile(const std::string& path, const std::string& text) {
 
 std::string CsvText(const std::vector<wf::ConvergenceCurve>& curves) {
   // seconds: on the run's clock; both clocks follow for comparison.
-  std::string csv = "integrator,spp,seconds,rmse,relmse,mape,wall_seconds,cpu_seconds\n";
+  std::string csv = "integrator,spp,seconds,rmse,relmse,mape,wall_seconds,cpu_seconds,sampler\n";
   for (const auto& c : curves)
     for (const auto& s : c.steps)
-      csv += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", c.integrator, s.spp, s.seconds,
-                         s.error.rmse, s.error.relMse, s.error.mape, s.wallSeconds, s.cpuSeconds);
+      csv += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", c.integrator, s.spp, s.seconds,
+                         s.error.rmse, s.error.relMse, s.error.mape, s.wallSeconds, s.cpuSeconds,
+                         wf::SamplerName(c.sampler));
   return csv;
 }
 
@@ -125,7 +127,7 @@ std::string PlotSvg(const std::vector<wf::ConvergenceCurve>& curves, const Optio
   plot.y = {fmt::format("{} against the reference (log scale)", MetricLabel(o.metric)), true, false};
   const wf::ConvergenceCurve* best = &curves.front();
   for (const auto& c : curves) {
-    wf::PlotSeries s{c.integrator, {}, {}, "", false};
+    wf::PlotSeries s{c.Label(), {}, {}, "", false};
     for (const auto& st : c.steps) s.x.push_back(st.seconds), s.y.push_back(wf::StepMetric(st, o.metric));
     plot.series.push_back(std::move(s));
     if (wf::StepMetric(c.steps.back(), o.metric) < wf::StepMetric(best->steps.back(), o.metric)) best = &c;
@@ -160,7 +162,7 @@ wf::Image EqualTimeImage(const std::vector<wf::ConvergenceCurve>& curves, double
   std::vector<Panel> panels;
   for (const auto& c : curves) {
     const auto& st = c.steps[wf::NearestStep(c, seconds)];
-    panels.push_back({&st.image, {c.integrator, fmt::format("{} SPP {:.1f} S", st.spp, st.seconds),
+    panels.push_back({&st.image, {c.Label(), fmt::format("{} SPP {:.1f} S", st.spp, st.seconds),
                                   fmt::format("{} {:.3g}", MetricLabel(o.metric), wf::StepMetric(st, o.metric))}});
   }
   panels.push_back({&reference, {"reference", "", ""}});
@@ -204,7 +206,7 @@ void PrintSummary(const std::vector<wf::ConvergenceCurve>& curves, double second
   for (const auto& c : curves) {
     const double v = wf::MetricAtTime(c, metric, seconds);
     const auto& last = c.steps.back();
-    std::printf("  %-14s %10.1f %10d %12.5g %7.2fx", c.integrator.c_str(), last.spp / last.seconds, last.spp, v,
+    std::printf("  %-14s %10.1f %10d %12.5g %7.2fx", c.Label().c_str(), last.spp / last.seconds, last.spp, v,
                 v / best);
     if (corrected) std::printf(" %12.5g %7.2fx", v - f, (v - f) / bestCorrected);
     std::printf("\n");
@@ -231,6 +233,12 @@ int Run(const Options& o) {
   cs.clock = o.clock == "cpu" ? wf::ConvergenceClock::kCpu : wf::ConvergenceClock::kWall;
   cs.seed = o.seed;
   cs.clamp = o.clamp;
+  for (const std::string& name : o.samplers) {
+    wf::SamplerType t;
+    if (!wf::ParseSamplerName(name, &t))
+      throw wf::Error(fmt::format("--samplers: unknown sampler '{}' (independent or sobol)", name));
+    cs.samplers.push_back(t);
+  }
   if (!o.resolution.empty()) ParseResolution(o.resolution, cs.width, cs.height);
   if (!std::filesystem::is_regular_file(o.reference))
     throw wf::Error(fmt::format("--reference: '{}' does not exist", o.reference));
@@ -251,7 +259,7 @@ int Run(const Options& o) {
   if (!o.quiet)
     cs.onStep = [](const wf::ConvergenceCurve& c) {
       const auto& s = c.steps.back();
-      std::fprintf(stderr, "%-12s %7d spp %8.2f s  RMSE %.5g  relMSE %.5g  MAPE %.5g\n", c.integrator.c_str(), s.spp,
+      std::fprintf(stderr, "%-12s %7d spp %8.2f s  RMSE %.5g  relMSE %.5g  MAPE %.5g\n", c.Label().c_str(), s.spp,
                    s.seconds, s.error.rmse, s.error.relMse, s.error.mape);
     };
   const std::vector<wf::ConvergenceCurve> curves = wf::RunConvergence(scene, o.integrators, reference, cs);
@@ -279,6 +287,9 @@ int main(int argc, char** argv) {
   app.add_option("scene", o.scene, "scene file (Nori XML); its integrator is replaced")->required()->check(CLI::ExistingFile);
   app.add_option("--reference", o.reference, "reference image (.exr, or .png with --clamp), at the render's size")
       ->required();
+  app.add_option("--samplers", o.samplers,
+                 "comma-separated path samplers to run each integrator with: independent, sobol (default: the scene's)")
+      ->delimiter(',');
   app.add_option("--integrators", o.integrators, "comma-separated integrators to compare")->delimiter(',')
       ->capture_default_str();
   app.add_option("--budget", o.budget, "time per integrator on --clock, e.g. 60s or 2m (the run takes about budget x integrators)")

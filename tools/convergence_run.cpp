@@ -123,14 +123,19 @@ std::vector<ConvergenceCurve> RunConvergence(const SceneDesc& scene, const std::
                             reference.Width(), reference.Height(), width, height, reference.Width(),
                             reference.Height()));
   const Image ref = settings.clamp ? ClampedToUnit(reference) : reference;
-  std::vector<ProgressiveRun> runs(integrators.size());
+  const std::vector<SamplerType> samplers =
+      settings.samplers.empty() ? std::vector<SamplerType>{scene.sampler.type} : settings.samplers;
+  std::vector<ProgressiveRun> runs(integrators.size() * samplers.size());
   for (size_t i = 0; i < runs.size(); ++i) {
+    const std::string& integrator = integrators[i / samplers.size()];
     runs[i].scene = scene;
-    runs[i].scene.integrator.type = integrators[i];  // the other integrator properties stay valid
+    runs[i].scene.integrator.type = integrator;  // the other integrator properties stay valid
     runs[i].render.width = settings.width;
     runs[i].render.height = settings.height;
     runs[i].render.seed = settings.seed;
-    runs[i].curve.integrator = integrators[i];
+    runs[i].render.sampler = samplers[i % samplers.size()];
+    runs[i].curve.integrator = integrator;
+    runs[i].curve.sampler = samplers[i % samplers.size()];
   }
   // One pass of each in turn: a change in the machine's load (other jobs) falls on all alike.
   for (bool any = true; any;) {

@@ -29,10 +29,15 @@ struct ConvergenceStep {
   Image image;                ///< the merged image at this point
 };
 
-/// The curve of one integrator.
+/// The curve of one integrator under one path sampler.
 struct ConvergenceCurve {
   std::string integrator;
+  SamplerType sampler = SamplerType::kIndependent;
   std::vector<ConvergenceStep> steps;
+  /// "path_mis" under the independent sampler, "path_mis/sobol" under sobol.
+  std::string Label() const {
+    return sampler == SamplerType::kIndependent ? integrator : integrator + "/" + SamplerName(sampler);
+  }
 };
 
 /// How to run one curve.
@@ -42,12 +47,15 @@ struct ConvergenceSettings {
   int width = 0, height = 0;  ///< resolution override (0: the scene's)
   uint64_t seed = 0;
   bool clamp = false;         ///< compare both images clamped to [0, 1] (8-bit references)
+  /// The path samplers to run each integrator with (empty: the scene's own).
+  std::vector<SamplerType> samplers;
   /// Called after each step (for a progress line).
   std::function<void(const ConvergenceCurve&)> onStep;
 };
 
 /// Renders `scene` with its integrator replaced by each of `integrators` (other integrator
-/// properties kept), one pass of each in turn, and records the error against `reference` after
+/// properties kept), under each of settings.samplers (one curve per pair, integrators outer),
+/// one pass of each in turn, and records the error against `reference` after
 /// each pass; every integrator gets the whole budget. Throws wf::Error when an integrator is
 /// unknown or the reference's size differs from the render's (before rendering).
 std::vector<ConvergenceCurve> RunConvergence(const SceneDesc& scene, const std::vector<std::string>& integrators,
