@@ -57,6 +57,11 @@ inline std::array<float, 4> Sobol4(uint64_t seed, PairLayout layout, uint32_t pi
   return u;
 }
 
+/// How many independently scrambled replicates a statistical test splits a sobol estimate
+/// into: the points of one sequence are not independent, so the spread of single samples is
+/// not the error of their mean, while the replicates' means are independent.
+inline constexpr uint32_t kSobolReplicates = 16;
+
 /// Four uniform floats in [0, 1) of group `group` of (pixel, sample) under `sampler`.
 inline std::array<float, 4> Sample4(const Sampler& sampler, PairLayout layout, uint32_t pixel, uint32_t sample,
                                     uint32_t group) {

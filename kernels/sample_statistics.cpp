@@ -21,4 +21,15 @@ RunningStats SceneLuminanceStats(const SceneDesc& scene, uint64_t samples, uint6
   return stats;
 }
 
+RunningStats SceneLuminanceEstimates(const SceneDesc& scene, uint64_t samples, uint64_t seed, SamplerType sampler) {
+  SceneDesc s = scene;
+  s.sampler.type = sampler;
+  if (sampler == SamplerType::kIndependent) return SceneLuminanceStats(s, samples, seed);
+  RunningStats means;
+  const uint64_t each = (samples + kSobolReplicates - 1) / kSobolReplicates;
+  for (uint32_t r = 0; r < kSobolReplicates; ++r)
+    means.Add(SceneLuminanceStats(s, each, seed * kSobolReplicates + r).Mean());
+  return means;
+}
+
 }  // namespace wf

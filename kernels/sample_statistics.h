@@ -11,7 +11,13 @@
 namespace wf {
 
 /// Luminance statistics of at least `samples` camera samples of `scene` (rounded up to whole
-/// samples per pixel), rendered with `seed`.
+/// samples per pixel), rendered with `seed` and the scene's sampler.
 RunningStats SceneLuminanceStats(const SceneDesc& scene, uint64_t samples, uint64_t seed);
+
+/// Statistics of independent values whose mean estimates the scene's mean luminance from at
+/// least `samples` camera samples under `sampler`, for a t-test: independent: every sample
+/// (SceneLuminanceStats); sobol: the means of kSobolReplicates (core/sampler.h) renders of samples / replicates
+/// each, with seeds seed * kSobolReplicates + r (independent randomisations of the sequence).
+RunningStats SceneLuminanceEstimates(const SceneDesc& scene, uint64_t samples, uint64_t seed, SamplerType sampler);
 
 }  // namespace wf

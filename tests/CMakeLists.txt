@@ -33,6 +33,7 @@ wf_add_test(NAME bsdf_hard_cases_test SOURCES bsdf_hard_cases_test.cpp LIBS scen
 add_library(reference_path_tracer STATIC reference_path_tracer.cpp)
 target_link_libraries(reference_path_tracer PUBLIC kernels PRIVATE project_warnings)
 wf_add_test(NAME path_tracer_test SOURCES path_tracer_test.cpp LIBS reference_path_tracer LABEL stat)
+wf_add_test(NAME sampler_render_test SOURCES sampler_render_test.cpp LIBS kernels LABEL stat)
 wf_add_test(NAME integrator_ttest_test SOURCES integrator_ttest_test.cpp LIBS kernels LABEL stat)
 wf_add_test(NAME hard_case_render_test SOURCES hard_case_render_test.cpp LIBS kernels LABEL image)
 wf_add_test(NAME bsdf_simd_test SOURCES bsdf_simd_test.cpp LIBS scene LABEL fast)

@@ -12,6 +12,7 @@
 namespace wf {
 namespace {
 
+// Every case with both samplers: independent per-sample values, and sobol replicates.
 void RunSceneTTests(const std::string& path) {
   const SceneFile f = LoadSceneFile(path);
   ASSERT_TRUE(f.test.has_value()) << path << " is not a test file";
@@ -21,11 +22,13 @@ void RunSceneTTests(const std::string& path) {
   const double alpha = SidakSignificance(t.significanceLevel, int(t.scenes.size()));
   const size_t first = t.references.size() - t.scenes.size();  // BSDF cases come first
   const uint64_t samples = t.sampleCount > 0 ? uint64_t(t.sampleCount) : 100000;
-  for (size_t i = 0; i < t.scenes.size(); ++i) {
-    const RunningStats st = SceneLuminanceStats(t.scenes[i], samples, 1);
-    const TTestResult r = StudentTTest(st, t.references[first + i], alpha);
-    EXPECT_TRUE(r.pass) << path << " case " << i << " (" << t.scenes[i].integrator.type << "): " << r.summary;
-  }
+  for (SamplerType sampler : {SamplerType::kIndependent, SamplerType::kSobol})
+    for (size_t i = 0; i < t.scenes.size(); ++i) {
+      const RunningStats st = SceneLuminanceEstimates(t.scenes[i], samples, 1, sampler);
+      const TTestResult r = StudentTTest(st, t.references[first + i], alpha);
+      EXPECT_TRUE(r.pass) << path << " case " << i << " (" << t.scenes[i].integrator.type << ", "
+                          << SamplerName(sampler) << "): " << r.summary;
+    }
 }
 
 TEST(IntegratorTTest, NoriWhittedMeshLights) {

@@ -43,8 +43,9 @@ double WorstRelativeError(const Image& a, const Image& b) {
   return worst;
 }
 
-TEST(Merge, CropsAndPassesMergeToTheSingleRun) {
-  const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/cbox/cbox-spheres.xml");
+void ExpectCropsAndPassesMerge(SamplerType sampler) {
+  SceneDesc scene = LoadScene(test::DataDir() + "/scenes/cbox/cbox-spheres.xml");
+  scene.sampler.type = sampler;
   const RenderResult full = Part(scene, 0, 0, 0, 0, 0, 0);
   std::vector<PartialImage> parts;
   const auto dir = std::filesystem::temp_directory_path();
@@ -64,6 +65,15 @@ TEST(Merge, CropsAndPassesMergeToTheSingleRun) {
   EXPECT_LT(WorstRelativeError(merged.image, full.image), 1e-5);
 }
 
+// Both samplers key every number by pixel and sample index, so crops and passes are the
+// single run's pixels and samples.
+TEST(Merge, CropsAndPassesMergeToTheSingleRun) {
+  for (SamplerType sampler : {SamplerType::kIndependent, SamplerType::kSobol}) {
+    SCOPED_TRACE(SamplerName(sampler));
+    ExpectCropsAndPassesMerge(sampler);
+  }
+}
+
 TEST(Merge, MergedImagesKeepWeightsAndMergeAgain) {
   // Four passes merged two by two, then the two merges merged: the single run again.
   const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/cbox/cbox.xml");
@@ -80,10 +90,11 @@ TEST(Merge, MergedImagesKeepWeightsAndMergeAgain) {
     ASSERT_NEAR(again.weights[i], full.weights[i], 1e-5 * full.weights[i]) << "pixel " << i;
 }
 
-TEST(Merge, AResumedRenderEqualsTheUninterruptedOne) {
+void ExpectResumedRenderEqualsWhole(SamplerType sampler) {
   // A crop stopped after 3 wavefronts (mid-pass), resumed at the samples it holds, and the two
   // runs merged over the crop's window, as render --resume does.
-  const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/cbox/cbox-spheres.xml");
+  SceneDesc scene = LoadScene(test::DataDir() + "/scenes/cbox/cbox-spheres.xml");
+  scene.sampler.type = sampler;
   const RenderResult whole = Part(scene, 5, 3, 30, 20, 0, 8);
   RenderSettings s;
   s.width = 36, s.height = 28, s.spp = 8, s.seed = 9;
@@ -107,6 +118,14 @@ TEST(Merge, AResumedRenderEqualsTheUninterruptedOne) {
   // Nothing left to render is an error, not an empty image.
   s.firstSample = whole.samples;
   EXPECT_THROW(RenderScene(scene, s), Error);
+}
+
+// Under both samplers.
+TEST(Merge, AResumedRenderEqualsTheUninterruptedOne) {
+  for (SamplerType sampler : {SamplerType::kIndependent, SamplerType::kSobol}) {
+    SCOPED_TRACE(SamplerName(sampler));
+    ExpectResumedRenderEqualsWhole(sampler);
+  }
 }
 
 TEST(Merge, RejectsPartsOutsideTheImageAndBadRanges) {

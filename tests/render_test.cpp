@@ -20,9 +20,10 @@ namespace wf {
 namespace {
 
 RenderResult RenderWith(const SceneDesc& scene, int threads, size_t wavefront, int res, int spp,
-                        size_t stream = RenderSettings().streamSize) {
+                        size_t stream = RenderSettings().streamSize, SamplerType sampler = SamplerType::kIndependent) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   RenderSettings s;
+  s.sampler = sampler;
   s.width = s.height = res;
   s.spp = spp;
   s.wavefrontSize = wavefront;
@@ -61,6 +62,19 @@ TEST(Render, BitwiseIdenticalForAnyThreadCountAndWavefrontSize) {
     EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 1 << 18, 48, 6, 1000).image));
     EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 4096 + 7, 48, 6, 37).image));
   }
+}
+
+// The sobol sampler is keyed like the independent one: the same holds, and it changes the image.
+TEST(Render, SobolBitwiseIdenticalForAnyThreadCountAndWavefrontSize) {
+  const SceneDesc scene = CornellBox("path_mis");
+  const size_t stream = RenderSettings().streamSize;
+  const SamplerType sobol = SamplerType::kSobol;
+  const RenderResult ref = RenderWith(scene, 1, 1 << 18, 48, 6, stream, sobol);
+  EXPECT_EQ(ref.sampler, sobol);
+  EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 1 << 18, 48, 6, stream, sobol).image));
+  EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 1000, 48, 6, stream, sobol).image));
+  EXPECT_TRUE(BitwiseEqual(ref.image, RenderWith(scene, 2, 4096 + 7, 48, 6, 37, sobol).image));
+  EXPECT_FALSE(BitwiseEqual(ref.image, RenderWith(scene, 1, 1 << 18, 48, 6).image));
 }
 
 // The kernels compute every lane alone, so the image must not depend on the SIMD target

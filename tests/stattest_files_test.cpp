@@ -44,14 +44,28 @@ std::string TestName(const testing::TestParamInfo<std::string>& info) {
   return n;
 }
 
-void ExpectFilePasses(const std::string& path) {
-  std::ostringstream log;
-  StatRunOptions o;
-  o.log = &log;
-  const StatFileResult r = RunStatTestFile(path, o);
-  std::printf("%s%s\n", log.str().c_str(), r.Summary().c_str());
-  EXPECT_TRUE(r.Pass()) << log.str();
-  EXPECT_GT(r.passed, 0) << path;
+// Every file passes with Philox's points and with scrambled Sobol points. Sobol's replicate
+// t-tests resolve errors of ~1e-5 where Philox's resolve ~1e-3: with `exactUnderSobol` a
+// BSDF-mode ttest is held there to the quadrature's references (Nori's published microfacet
+// references are off by up to 1.6e-4, e.g. 0.215733 at 45 degrees where the quadrature and the
+// sobol mean both give 0.215892).
+void ExpectFilePasses(const std::string& path, bool exactUnderSobol = false) {
+  for (SamplerType sampler : {SamplerType::kIndependent, SamplerType::kSobol}) {
+    std::ostringstream log;
+    StatRunOptions o;
+    o.log = &log;
+    o.sampler = sampler;
+    SceneFile f = LoadSceneFile(path);
+    ASSERT_TRUE(f.test) << path;
+    if (exactUnderSobol && sampler == SamplerType::kSobol) {
+      const std::vector<double> exact = ComputeTTestReferences(*f.test);
+      f.test->references.assign(exact.begin(), exact.end());
+    }
+    const StatFileResult r = RunStatTest(*f.test, o);
+    std::printf("[%s] %s%s\n", SamplerName(sampler), log.str().c_str(), r.Summary().c_str());
+    EXPECT_TRUE(r.Pass()) << SamplerName(sampler) << "\n" << log.str();
+    EXPECT_GT(r.passed, 0) << path;
+  }
 }
 
 TEST(StatTestFiles, NoriChi2Microfacet) {
@@ -61,7 +75,21 @@ TEST(StatTestFiles, NoriChi2Microfacet) {
 
 TEST(StatTestFiles, NoriTTestMicrofacet) {
   WF_REQUIRE_NORI();
-  ExpectFilePasses(test::NoriDir() + "/scenes/pa5/tests/ttest-microfacet.xml");
+  ExpectFilePasses(test::NoriDir() + "/scenes/pa5/tests/ttest-microfacet.xml", true);
+}
+
+// The power the sobol replicates buy: against Nori's own references the 45-degree case fails
+// under sobol (its reference is 1.6e-4 low) while Philox's 100000 samples cannot tell.
+TEST(StatTestFiles, SobolReplicatesResolveNoriMicrofacetReferenceError) {
+  WF_REQUIRE_NORI();
+  const std::string path = test::NoriDir() + "/scenes/pa5/tests/ttest-microfacet.xml";
+  StatRunOptions o;
+  EXPECT_TRUE(RunStatTestFile(path, o).Pass());
+  o.sampler = SamplerType::kSobol;
+  const StatFileResult r = RunStatTestFile(path, o);
+  ASSERT_GE(r.cases.size(), 2u);
+  EXPECT_NE(r.cases[1].line.find("FAIL"), std::string::npos) << r.cases[1].line;
+  EXPECT_NE(r.cases[1].line.find("angle=45"), std::string::npos) << r.cases[1].line;
 }
 
 class OurStatFile : public testing::TestWithParam<std::string> {};

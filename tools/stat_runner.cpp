@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "scene/dialect.h"
+#include "core/sampler.h"
 #include "scene/scene_loader.h"
 #include "tools/stat_quadrature.h"
 
@@ -49,6 +50,27 @@ Vec3 RandomIncident(SequenceRng& rng, bool bothSides) {
   return {std::cos(phi) * sinTheta, std::sin(phi) * sinTheta, cosTheta};
 }
 
+// The (u1, u2) points of one case: Philox's sequence (SequenceRng, two values a point), or
+// the scrambled Sobol pair of key `id` (the points of one pixel of a render).
+class CasePoints {
+ public:
+  CasePoints(SamplerType type, uint64_t seed, uint32_t id) : philox_(seed, id), seed_(seed), id_(id), type_(type) {}
+  Vec2 Next() {
+    if (type_ == SamplerType::kIndependent) {
+      const float u1 = philox_.Next();
+      return {u1, philox_.Next()};
+    }
+    const auto u = Sobol4(seed_, PairLayout::k01_23, id_, i_++, 0);
+    return {u[0], u[1]};
+  }
+
+ private:
+  SequenceRng philox_;
+  uint64_t seed_;
+  uint32_t id_, i_ = 0;
+  SamplerType type_;
+};
+
 // ---- chi2test: testCount random incident directions per BSDF, each one chi-square test.
 
 void RunChi2Test(const TestDesc& t, const StatRunOptions& o, StatFileResult& r) {
@@ -76,7 +98,7 @@ void RunChi2Test(const TestDesc& t, const StatRunOptions& o, StatFileResult& r) 
     for (int l = 0; l < t.testCount; ++l) {
       const Vec3 wi = RandomIncident(directions, IsTransmissiveBsdf(b.type));
       opt.seed = o.seed * 1000003u + k * 101 + uint64_t(l);
-      const Chi2Result c = Chi2TestBsdf(b, wi, opt);
+      const Chi2Result c = Chi2TestBsdf(b, wi, opt, o.sampler);
       // The summary starts with its own verdict word; drop it, Record writes one.
       const std::string detail = c.summary.substr(c.summary.find(' ') + 1);
       Record(r, c.pass ? CaseStatus::kPass : CaseStatus::kFail, what + " wi=" + Format(wi), detail,
@@ -99,11 +121,21 @@ void RunTTest(const TestDesc& t, const StatRunOptions& o, StatFileResult& r) {
       const BsdfDesc& b = t.bsdfs[k];
       const double theta = double(angle) * M_PI / 180.0;
       const Vec3 wi(float(std::sin(theta)), 0.0f, float(std::cos(theta)));
-      // Nori's estimator: the mean luminance of N sampled weights, zero weights included.
-      SequenceRng rng(o.seed, uint32_t(ref));
+      // Nori's estimator: the mean luminance of N sampled weights, zero weights included;
+      // under sobol, the means of independently scrambled replicates.
       RunningStats stats;
-      for (uint64_t i = 0; i < n; ++i)
-        stats.Add(double(Luminance(SampleBsdf(b, wi, {rng.Next(), rng.Next()}).weight)));
+      if (o.sampler == SamplerType::kIndependent) {
+        CasePoints points(o.sampler, o.seed, uint32_t(ref));
+        for (uint64_t i = 0; i < n; ++i) stats.Add(double(Luminance(SampleBsdf(b, wi, points.Next()).weight)));
+      } else {
+        for (uint32_t r = 0; r < kSobolReplicates; ++r) {
+          CasePoints points(o.sampler, o.seed, uint32_t(ref) * kSobolReplicates + r);
+          RunningStats replicate;
+          for (uint64_t i = 0; i < (n + kSobolReplicates - 1) / kSobolReplicates; ++i)
+            replicate.Add(double(Luminance(SampleBsdf(b, wi, points.Next()).weight)));
+          stats.Add(replicate.Mean());
+        }
+      }
       const TTestResult tt = StudentTTest(stats, t.references[ref++], alpha);
       const std::string what = fmt::format("ttest bsdf {} (line {}: {}) angle={:g}", k + 1,
                                            b.where.line, DescribeBsdf(b), angle);
@@ -130,16 +162,16 @@ void RunTTest(const TestDesc& t, const StatRunOptions& o, StatFileResult& r) {
 
 }  // namespace
 
-Chi2Result Chi2TestBsdf(const BsdfDesc& b, Vec3 wi, const Chi2Options& o) {
+Chi2Result Chi2TestBsdf(const BsdfDesc& b, Vec3 wi, const Chi2Options& o, SamplerType sampler) {
   const int rows = std::max(1, o.cosThetaResolution);
   const int cols = o.phiResolution > 0 ? o.phiResolution : 2 * rows;
   std::vector<double> observed(size_t(rows) * cols, 0.0), expected(observed.size(), 0.0);
 
   // Histogram over (cos theta, phi), cells as Nori's chi2test.
-  SequenceRng rng(o.seed);
+  CasePoints points(sampler, o.seed, 0);
   uint64_t rejected = 0, invalid = 0;
   for (uint64_t i = 0; i < o.sampleCount; ++i) {
-    const BsdfSample s = SampleBsdf(b, wi, {rng.Next(), rng.Next()});
+    const BsdfSample s = SampleBsdf(b, wi, points.Next());
     if (IsBlack(s.weight)) {  // Nori drops zero-weight samples
       ++rejected;
       continue;

@@ -16,6 +16,13 @@
 //   sample counts as 0), two-sided Student t-test, Sidak over all cases of the file.
 // - ttest, scene mode: runs through StatRunOptions::estimateSceneCase (the integrators); without
 //   one, or when it declines a scene, the case is SKIP ("needs integrator X") and does not fail.
+// - sampler sobol: the chi2test histograms the first sampleCount points of one scrambled Sobol
+//   pair per case (their counts deviate from the expected ones less than multinomial counts,
+//   so a correct BSDF passes more surely and a wrong density shows more clearly); BSDF-mode
+//   ttests average kSobolReplicates independently scrambled replicates of sampleCount /
+//   replicates points each and test the replicates' means (points of one sequence are not
+//   independent, so their spread is not their mean's error); scene cases likewise through
+//   the hook (SceneLuminanceEstimates).
 // Seeds are fixed: a file gives the same statistics on every run.
 
 #include <cstdint>
@@ -45,6 +52,7 @@ struct StatRunOptions {
   std::ostream* log = nullptr;  ///< one line per case as it finishes (nullptr: quiet)
   uint64_t seed = 1;            ///< base seed; every case derives its own from it
   Dialect dialect = Dialect::kNori;  ///< the conventions the files' scenes are read with
+  SamplerType sampler = SamplerType::kIndependent;  ///< the BSDF cases' sample points
 };
 
 enum class CaseStatus { kPass, kFail, kSkip };
@@ -72,11 +80,12 @@ StatFileResult RunStatTest(const TestDesc& test, const StatRunOptions& options =
 StatFileResult RunStatTestFile(const std::string& path, const StatRunOptions& options = {});
 
 /// Nori's chi-square test of one BSDF at the unit vector wi: options.sampleCount samples of
-/// SampleBsdf (zero-weight samples dropped) binned on the cosThetaResolution x phiResolution grid
+/// SampleBsdf (points from Philox, or one Sobol pair keyed by options.seed) (zero-weight samples dropped) binned on the cosThetaResolution x phiResolution grid
 /// over the whole sphere, expected counts from PdfBsdf integrated over every cell by graded
 /// Gauss-Legendre (tools/stat_quadrature.h), then Chi2Evaluate of core/chi2_test.h (pooling,
 /// statistic, Sidak-corrected verdict over options.testCount).
-Chi2Result Chi2TestBsdf(const BsdfDesc& bsdf, Vec3 wi, const Chi2Options& options);
+Chi2Result Chi2TestBsdf(const BsdfDesc& bsdf, Vec3 wi, const Chi2Options& options,
+                        SamplerType sampler = SamplerType::kIndependent);
 
 /// Short description of a BSDF's parameters, e.g. "microfacet alpha=0.1 intIOR=1.5 ...".
 std::string DescribeBsdf(const BsdfDesc& bsdf);

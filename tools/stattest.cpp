@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
                "print the exact references of BSDF-mode ttests by quadrature instead of testing");
   app.add_option("--seed", seed, "base seed of the random numbers (fixed by default)");
   wf::AddDialectOption(app, &dialect);
+  std::string sampler = "independent";
+  app.add_option("--sampler", sampler, "sample points: independent (Philox) or sobol (scrambled replicates)")
+      ->check(CLI::IsMember({"independent", "sobol"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -69,9 +73,10 @@ int main(int argc, char** argv) {
     options.log = &std::cout;
     options.seed = seed;
     options.dialect = dialect;
+    wf::ParseSamplerName(sampler, &options.sampler);
     // Scene-mode cases: the wavefront renderer's raw per-sample radiance, as Nori's ttest.
-    options.estimateSceneCase = [seed](const wf::SceneDesc& scene, uint64_t samples) {
-      return std::optional<wf::RunningStats>(wf::SceneLuminanceStats(scene, samples, seed));
+    options.estimateSceneCase = [seed, &options](const wf::SceneDesc& scene, uint64_t samples) {
+      return std::optional<wf::RunningStats>(wf::SceneLuminanceEstimates(scene, samples, seed, options.sampler));
     };
     int failedFiles = 0;
     for (const std::string& f : files) {
