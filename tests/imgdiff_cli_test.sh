@@ -96,4 +96,17 @@ expect 1 "a pass of the spheres against mean and variance" -- "$tmp/spheres-3.ex
 expect 2 "--block with a variance image" -- "$tmp/box2-3.exr" --reference-mean "$tmp/mean.exr" \
   --reference-variance "$tmp/var.exr" --block 4
 expect 2 "mean without variance" -- "$tmp/box2-3.exr" --reference-mean "$tmp/mean.exr"
+
+# --- Independence: passes of one sobol render, or one render twice, are refused (naming the
+# files); sobol renders of their own seeds are independent.
+for i in 1 2 3 4; do
+  run_render "$cbox" --resolution 24x24 --spp 64 --seed 5 --pass $i/4 --sampler sobol --output "$tmp/qmc-$i.exr"
+  run_render "$cbox" --resolution 24x24 --spp 64 --seed $((10 + i)) --sampler sobol --output "$tmp/qmcseed-$i.exr"
+done
+expect 2 "passes of one sobol render" -- "$tmp"/qmc-?.exr --against "${box2[@]}" --block 4
+grep -q "qmc-1.exr and .*qmc-2.exr are passes of one sobol render" "$tmp/err" || fail "sobol passes: $(cat "$tmp/err")"
+expect 2 "variance of sobol passes" -- "$tmp"/qmc-?.exr --write-variance "$tmp/qvar.exr"
+expect 2 "one render twice" -- "$tmp/box2-1.exr" "$tmp/box2-1.exr" --against "${box1[@]}" --block 4
+grep -q "hold the same samples" "$tmp/err" || fail "same samples: $(cat "$tmp/err")"
+expect 0 "sobol renders of their own seeds" -- "$tmp"/qmcseed-?.exr --against "${box2[@]}" --block 4
 echo "imgdiff_cli_test: all checks passed"

@@ -14,6 +14,11 @@
 // failure; a uniform brightening is caught from 2.8-3.4% (cbox), 4.4-8.0% (cbox-spheres),
 // 0.7-0.9% (veach), 5.2-9.0% (glass-grid), 2.0-2.8% (microfacet-tori).
 //
+// Under the sobol sampler the passes of one render are parts of one scrambled sequence, not
+// independent samples of the pixel mean (their spread is not their mean's error), so the 16
+// renders are then 4-spp renders with seeds of their own (independent scramblings); every scene
+// passes that way too.
+//
 // On failure the test writes <name>-ours.exr, <name>-reference.exr and <name>-heatmap.png
 // (|z| per block) into its working directory and prints their paths.
 #include <fmt/format.h>
@@ -24,6 +29,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <tuple>
 
 #include "core/heatmap.h"
 #include "core/image.h"
@@ -56,20 +62,23 @@ std::vector<Case> Cases() {
   return cases;
 }
 
-// The passes of one scene and seed, rendered once per test program.
-const std::vector<Image>& Passes(const Case& c, uint64_t seed) {
-  static std::map<std::pair<std::string, uint64_t>, std::vector<Image>> cache;
-  std::vector<Image>& passes = cache[{c.scene, seed}];
+// The kPasses independent renders of one scene and seed, rendered once per test program:
+// passes of one render under the independent sampler, renders of their own seeds under sobol.
+const std::vector<Image>& Passes(const Case& c, uint64_t seed, SamplerType sampler = SamplerType::kIndependent) {
+  static std::map<std::tuple<std::string, uint64_t, SamplerType>, std::vector<Image>> cache;
+  std::vector<Image>& passes = cache[{c.scene, seed, sampler}];
   if (passes.empty()) {
     const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/" + c.scene);
+    const bool replicates = sampler == SamplerType::kSobol;
     for (int i = 0; i < kPasses; ++i) {
       RenderSettings s;
       s.width = c.width;
       s.height = c.height;
-      s.spp = kPasses * kSppPerPass;
-      s.sampleBegin = uint32_t(i * kSppPerPass);
-      s.sampleEnd = uint32_t((i + 1) * kSppPerPass);
-      s.seed = seed;
+      s.sampler = sampler;
+      s.spp = replicates ? kSppPerPass : kPasses * kSppPerPass;
+      s.sampleBegin = replicates ? 0 : uint32_t(i * kSppPerPass);
+      s.sampleEnd = replicates ? 0 : uint32_t((i + 1) * kSppPerPass);
+      s.seed = replicates ? seed * kPasses + uint64_t(i) : seed;
       passes.push_back(RenderScene(scene, s).image);
     }
   }
@@ -130,6 +139,16 @@ TEST(Regression, OurScenesMatchTheirReferences) {
     std::printf("%-32s %s (%.1f s)\n", c.scene.c_str(), Summary(r).c_str(), seconds);
     EXPECT_TRUE(r.pass) << Summary(r);
     if (!r.pass) WriteFailureImages(c, passes, Reference(c), r);
+  }
+}
+
+// The sobol sampler's renders (as independent replicates) match the same references.
+TEST(Regression, SobolReplicatesMatchTheReferences) {
+  for (const Case& c : Cases()) {
+    SCOPED_TRACE(c.scene);
+    const PixelTestResult r = AgainstReference(c, Passes(c, 1, SamplerType::kSobol));
+    std::printf("%-32s sobol: %s\n", c.scene.c_str(), Summary(r).c_str());
+    EXPECT_TRUE(r.pass) << Summary(r);
   }
 }
 

@@ -67,6 +67,39 @@ std::vector<wf::Image> ReadAll(const std::vector<std::string>& paths, const std:
   return images;
 }
 
+// The statistical mode takes its renders as independent samples of the pixel means. Two of
+// render's EXRs of one scene and seed (its wf.* attributes; other files cannot be checked) hold
+// the same samples where their sample ranges overlap, and under the sobol sampler are parts of
+// one scrambled sequence even where they do not: such a pair is refused, naming both files.
+void CheckIndependentRenders(const std::vector<std::string>& paths) {
+  struct Render {
+    std::string path, key, sampler;
+    unsigned s0 = 0, s1 = ~0u;  // no wf.samples (a merged image): all of them
+  };
+  std::vector<Render> renders;
+  for (const std::string& p : paths) {
+    if (p.size() < 4 || p.compare(p.size() - 4, 4, ".exr") != 0) continue;
+    const auto a = wf::ReadExrAttributes(p);
+    if (!a.count("wf.scene") || !a.count("wf.seed")) continue;
+    Render r{p, a.at("wf.scene") + "\n" + a.at("wf.seed"), a.count("wf.sampler") ? a.at("wf.sampler") : "independent"};
+    if (a.count("wf.samples")) std::sscanf(a.at("wf.samples").c_str(), "%u %u", &r.s0, &r.s1);
+    for (const Render& o : renders) {
+      if (o.key != r.key) continue;
+      const std::string seed = a.at("wf.seed");
+      if (r.s0 < o.s1 && o.s0 < r.s1)
+        throw wf::Error(fmt::format("{} and {} hold the same samples (one scene, seed {}, overlapping sample ranges): "
+                                    "they are not independent renders",
+                                    o.path, p, seed));
+      if (r.sampler == "sobol" || o.sampler == "sobol")
+        throw wf::Error(fmt::format("{} and {} are passes of one sobol render (seed {}): parts of one scrambled "
+                                    "sequence are not independent samples of the pixel mean; give each render its "
+                                    "own --seed",
+                                    o.path, p, seed));
+    }
+    renders.push_back(r);
+  }
+}
+
 void PrintMetrics(const wf::ImageMetrics& m) {
   std::printf("%-6s %12s %12s %12s %12s %12s %9s %12s %12s\n", "", "MSE", "RMSE", "relMSE", "MAPE", "max", "PSNR",
               "mean", "mean(ref)");
@@ -169,6 +202,9 @@ struct StatisticalInputs {
 // variance is theirs per render: s^2 (1 + 1/n) in all.
 void ReadGroups(const Options& o, const std::vector<wf::Image>& tests, StatisticalInputs* in) {
   in->block = o.block;
+  std::vector<std::string> all = o.images;
+  all.insert(all.end(), o.against.begin(), o.against.end());
+  CheckIndependentRenders(all);
   const std::vector<wf::Image> refs = ReadAll(o.against, o.images[0], &tests[0]);
   if (tests.size() < 2 && refs.size() < 2)
     throw wf::Error(
@@ -267,6 +303,7 @@ int RunStatistical(const Options& o) {
 int RunMoments(const Options& o) {
   const std::vector<wf::Image> renders = ReadAll(o.images, "", nullptr);
   if (renders.size() < 2) throw wf::Error("--write-mean/--write-variance need at least two independent renders");
+  if (!o.writeVariance.empty()) CheckIndependentRenders(o.images);
   const std::string n = std::to_string(renders.size());
   if (!o.writeMean.empty()) {
     wf::WriteExr(o.writeMean, wf::EstimateFromRenders(renders).mean, {{"wf.meanRenders", n}});
