@@ -7,8 +7,8 @@
 
 namespace wf {
 
-void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, const Sampler& sampler, const uint32_t* entries,
-                   size_t n, RayQueue* q, ShadowQueue* shadows) {
+void RunBsdfKernel(BsdfType type, const SceneTables& t, const PathMode& mode, const Sampler& sampler,
+                   const uint32_t* entries, size_t n, RayQueue* q, ShadowQueue* shadows) {
   ParallelChunks(n, kBsdfChunk, [&](size_t begin, size_t end) {
     // Lanes [m, padded) repeat the last entry so whole vectors stay valid. The copies sit in
     // the same vector as the entry itself, so its read-modify-writes all start from its

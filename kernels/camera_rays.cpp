@@ -21,8 +21,8 @@ namespace HWY_NAMESPACE {
 // samples in all): their pixels, sample indices and random numbers, then per vector the film
 // position, the ray and the initial path state. All on this target's lanes: the scalar
 // version's row-stepping and fills were as costly as the ray maths.
-void CameraChunk(const CameraModel& cam, const WorkRange& work, const Sampler& sampler, uint64_t first, size_t b, size_t e,
-                 size_t count, size_t slotBase, RayQueue& q, SampleSlots& slots) {
+void CameraChunk(const CameraModel& cam, const WorkRange& work, const Sampler& sampler, uint64_t first, size_t b,
+                 size_t e, size_t count, size_t slotBase, RayQueue& q, SampleSlots& slots) {
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;
   const hn::RebindToSigned<decltype(d)> di;
@@ -71,7 +71,8 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, const Sampler& s
   // GCC cannot see that the loops above fill [0, n) (every run is at least one pixel long).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-  SampleBatch(sampler, kCameraLayout, pixel, sample, group, n, u0, u1, lens ? lensU + b : nullptr, lens ? lensV + b : nullptr);
+  SampleBatch(sampler, kCameraLayout, pixel, sample, group, n, u0, u1, lens ? lensU + b : nullptr,
+              lens ? lensV + b : nullptr);
 #pragma GCC diagnostic pop
   for (size_t j = n; j < RoundUpToLanes(n); ++j) {  // the last chunk's padding lanes: defined values
     pixel[j] = sample[j] = 0;
@@ -129,8 +130,8 @@ HWY_AFTER_NAMESPACE();
 namespace wf {
 HWY_EXPORT(CameraChunk);
 
-void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, const Sampler& sampler, uint64_t first, size_t count,
-                        RayQueue* q, SampleSlots* slots, size_t slotBase) {
+void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, const Sampler& sampler, uint64_t first,
+                        size_t count, RayQueue* q, SampleSlots* slots, size_t slotBase) {
   ParallelChunks(count, kChunkSize, [&](size_t b, size_t e) {
     HWY_DYNAMIC_DISPATCH(CameraChunk)(cam, work, sampler, first, b, e, count, slotBase, *q, *slots);
   });

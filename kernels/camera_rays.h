@@ -15,8 +15,8 @@ namespace wf {
 /// set) and their results' slots [slotBase, slotBase + count) (slots->size is the caller's:
 /// streams of one wavefront fill its slots side by side): path state starts at depth 0,
 /// throughput 1, eta 1, previous pdf 0.
-void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, const Sampler& sampler, uint64_t first, size_t count,
-                        RayQueue* q, SampleSlots* slots, size_t slotBase = 0);
+void GenerateCameraRays(const CameraModel& cam, const WorkRange& work, const Sampler& sampler, uint64_t first,
+                        size_t count, RayQueue* q, SampleSlots* slots, size_t slotBase = 0);
 
 /// One camera ray, through the same code as the kernel (one SIMD lane): for tests and the
 /// scalar reference path tracer.

@@ -22,8 +22,8 @@ void ContinuePaths(RayQueue* q, const PathMode& mode, const Sampler& sampler) {
       // queue's pixel and sample columns (whole vectors: the columns are padded to them).
       alignas(64) float u[kContinueChunk + 16];
       const size_t padded = RoundUpToLanes(e - b);
-      SampleBatch(sampler, kBsdfLayout, r.pixel.data() + b, r.sample.data() + b, roulette.group, padded, nullptr, nullptr, nullptr,
-                    u);
+      SampleBatch(sampler, kBsdfLayout, r.pixel.data() + b, r.sample.data() + b, roulette.group, padded, nullptr,
+                  nullptr, nullptr, u);
       RouletteFactors(roulette, u, e - b, factor);
     }
     survivors += ContinueLanes(factor, e - b, b, q);

@@ -10,7 +10,8 @@
 
 namespace wf {
 
-void SampleLights(const SceneTables& t, const RayQueue& q, const PathMode& mode, const Sampler& sampler, ShadowQueue* s) {
+void SampleLights(const SceneTables& t, const RayQueue& q, const PathMode& mode, const Sampler& sampler,
+                  ShadowQueue* s) {
   const size_t nEmitters = t.emitters.size();
   // One point light (the common benchmark case) needs no random numbers: the choice of light
   // and the point on it are fixed. The numbers are keyed by pixel, sample and dimension, so

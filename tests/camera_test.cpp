@@ -85,10 +85,10 @@ TEST(Camera, KernelMatchesOneLaneVersion) {
   d.fov = 27.8f;
   d.width = 37;
   d.height = 23;
-  for (float aperture : {0.0f, 0.1f})
-  for (SamplerType type : {SamplerType::kIndependent, SamplerType::kSobol}) {
+  for (int k = 0; k < 4; ++k) {  // pinhole and lens, under both samplers
+    const SamplerType type = k < 2 ? SamplerType::kIndependent : SamplerType::kSobol;
     SCOPED_TRACE(SamplerName(type));
-    d.apertureRadius = aperture;
+    d.apertureRadius = k % 2 ? 0.1f : 0.0f;
     const Sampler sampler = PathSampler(type, 5);
     const CameraModel cam = MakeCameraModel(d);
     const WorkRange work{37, 23, 0, 0, 37, 23, 0, 2};

@@ -52,7 +52,8 @@ void ExpectMatchesReference(const SceneDesc& scene, int spp, SamplerType type) {
   size_t differ = 0, nonzero = 0;
   for (size_t i = 0; i < wavefront.size(); ++i) {
     const int px = int(i % pixels % size_t(cam.width)), py = int(i % pixels / size_t(cam.width));
-    const Color3 ref = test::ReferenceSample(tables, tracer, cam, mode, PathSampler(type, 3), px, py, uint32_t(i / pixels));
+    const Color3 ref =
+        test::ReferenceSample(tables, tracer, cam, mode, PathSampler(type, 3), px, py, uint32_t(i / pixels));
     const Color3 got = wavefront[i];
     nonzero += !IsBlack(ref);
     for (int c = 0; c < 3; ++c)

@@ -40,7 +40,8 @@ uint32_t SobolSecondByDirectionNumbers(uint32_t index) {
 
 TEST(Sobol, SecondDimensionMatchesDirectionNumbers) {
   SequenceRng rng(2);
-  for (uint32_t i = 0; i < 4096; ++i) ASSERT_EQ(SobolSecondReversed(i), ReverseBits32(SobolSecondByDirectionNumbers(i)));
+  for (uint32_t i = 0; i < 4096; ++i)
+    ASSERT_EQ(SobolSecondReversed(i), ReverseBits32(SobolSecondByDirectionNumbers(i))) << i;
   for (int i = 0; i < 10000; ++i) {
     const uint32_t x = uint32_t(rng.Next() * 4294967296.0) ^ (uint32_t(rng.Next() * 65536) << 16);
     ASSERT_EQ(SobolSecondReversed(x), ReverseBits32(SobolSecondByDirectionNumbers(x))) << x;
@@ -78,7 +79,8 @@ TEST(Sobol, AlignedBlocksOfAPixelAreNets) {
           }
           for (uint32_t k = 0; k <= m; ++k) {
             std::set<uint64_t> cells;
-            for (auto [x, y] : pts) cells.insert(uint64_t(k ? x >> (32 - k) : 0) << 32 | (m - k ? y >> (32 - (m - k)) : 0));
+            for (auto [x, y] : pts)
+              cells.insert(uint64_t(k ? x >> (32 - k) : 0) << 32 | (m - k ? y >> (32 - (m - k)) : 0));
             ASSERT_EQ(cells.size(), size_t(1) << m) << "m " << m << " block " << block << " k " << k;
           }
         }

@@ -173,10 +173,10 @@ std::string BatchReportCsv(const std::vector<BatchRow>& rows) {
       "scene,integrator,dialect,spp,width,height,render_seconds,build_seconds,samples,planned_samples,samples_per_second,"
       "rays_per_second,rays,rejected_samples,status,output,note,sampler\n";
   for (const BatchRow& r : rows)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", CsvField(r.scene), CsvField(r.integrator),
-                       CsvField(r.dialect),
-                       r.spp, r.width, r.height, r.renderSeconds, r.buildSeconds, r.samples, r.plannedSamples,
-                       r.SamplesPerSecond(), r.RaysPerSecond(), r.rays, r.rejectedSamples,
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", CsvField(r.scene),
+                       CsvField(r.integrator), CsvField(r.dialect), r.spp, r.width, r.height, r.renderSeconds,
+                       r.buildSeconds, r.samples, r.plannedSamples, r.SamplesPerSecond(), r.RaysPerSecond(), r.rays,
+                       r.rejectedSamples,
                        BatchStatusName(r.status), CsvField(r.output), CsvField(r.note), CsvField(r.sampler));
   return out;
 }

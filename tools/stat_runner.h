@@ -80,9 +80,9 @@ StatFileResult RunStatTest(const TestDesc& test, const StatRunOptions& options =
 StatFileResult RunStatTestFile(const std::string& path, const StatRunOptions& options = {});
 
 /// Nori's chi-square test of one BSDF at the unit vector wi: options.sampleCount samples of
-/// SampleBsdf (points from Philox, or one Sobol pair keyed by options.seed) (zero-weight samples dropped) binned on the cosThetaResolution x phiResolution grid
-/// over the whole sphere, expected counts from PdfBsdf integrated over every cell by graded
-/// Gauss-Legendre (tools/stat_quadrature.h), then Chi2Evaluate of core/chi2_test.h (pooling,
+/// SampleBsdf (points from Philox, or one Sobol pair keyed by options.seed; zero-weight samples
+/// dropped) binned on the cosThetaResolution x phiResolution grid over the whole sphere,
+/// expected counts from PdfBsdf integrated over every cell by graded Gauss-Legendre (tools/stat_quadrature.h), then Chi2Evaluate of core/chi2_test.h (pooling,
 /// statistic, Sidak-corrected verdict over options.testCount).
 Chi2Result Chi2TestBsdf(const BsdfDesc& bsdf, Vec3 wi, const Chi2Options& options,
                         SamplerType sampler = SamplerType::kIndependent);
