@@ -6,7 +6,7 @@
 //   embree/<integrator>/<scene>      only the Embree calls of that frame, on its very rays
 //   paired/<integrator>/<scene>      the two back to back in every iteration: the median ratio
 //   sampler/<integrator>/<scene>     a frame with the independent and one with the sobol
-//                                    sampler back to back: the median ratio (sobol's cost)
+//                                    sampler back to back: the median CPU-time ratio (sobol's cost)
 //   intersect_<kind>/<api>/<scene>   camera, first-bounce and shadow rays: stream, packet16 and single-ray calls
 //   camera_rays/<scene>              camera ray generation alone
 // After the run a table gives each frame's time over its bare Embree time (the overhead of
@@ -28,6 +28,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <unistd.h>
 #include <exception>
 
@@ -244,10 +245,20 @@ void BenchPaired(benchmark::State& state, std::string path, std::string integrat
   state.counters["overhead"] = Median(ratios);
 }
 
+// CPU seconds of one frame: the bench renders on one thread, so the process's CPU time is the
+// frame's work, which other tenants' load changes far less than the wall time.
+double FrameCpuSeconds(const FrameSetup& frame) {
+  timespec a{}, b{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &a);
+  frame.Render();
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
+  return double(b.tv_sec - a.tv_sec) + 1e-9 * double(b.tv_nsec - a.tv_nsec);
+}
+
 // The same frame with the independent and with the sobol sampler back to back in every
-// iteration (in alternating order): "cost" is the median of the pairs' time ratios
-// sobol / independent, the steadiest figure of the sampler's cost per sample on a shared
-// machine; independent_ms and sobol_ms are the halves' medians.
+// iteration (in alternating order), timed by CPU time: "cost" is the median of the pairs'
+// ratios sobol / independent, the steadiest figure of the sampler's cost per sample on a
+// shared machine; independent_ms and sobol_ms are the halves' medians.
 void BenchSamplerCost(benchmark::State& state, std::string path, std::string integrator) {
   FrameSetup independent(path, integrator), sobol(path, integrator);
   independent.settings.sampler = SamplerType::kIndependent;
@@ -255,8 +266,8 @@ void BenchSamplerCost(benchmark::State& state, std::string path, std::string int
   std::vector<double> a, b, ratios;
   for (auto _ : state) {
     const bool sobolFirst = a.size() % 2 == 1;
-    const double t0 = sobolFirst ? sobol.Render() : independent.Render();
-    const double t1 = sobolFirst ? independent.Render() : sobol.Render();
+    const double t0 = FrameCpuSeconds(sobolFirst ? sobol : independent);
+    const double t1 = FrameCpuSeconds(sobolFirst ? independent : sobol);
     const double ti = sobolFirst ? t1 : t0, ts = sobolFirst ? t0 : t1;
     state.SetIterationTime(ti + ts);
     a.push_back(ti);
