@@ -19,7 +19,7 @@ grep -q -- "--budget" "$tmp/help.txt" || fail "--help does not describe --budget
     --name run > "$tmp/stdout.txt" || fail "run exited $?"
 csv="$tmp/out/run.csv"
 [ -s "$csv" ] || fail "no CSV"
-[ "$(head -1 "$csv")" = "integrator,spp,seconds,rmse,relmse,mape,wall_seconds,cpu_seconds" ] ||
+[ "$(head -1 "$csv")" = "integrator,spp,seconds,rmse,relmse,mape,wall_seconds,cpu_seconds,sampler" ] ||
   fail "CSV header: $(head -1 "$csv")"
 for integ in path_mats path_ems path_mis; do
   rows=$(grep -c "^$integ," "$csv")
@@ -47,6 +47,14 @@ png="$tmp/out/run-equal-time.png"
 [ "$(head -c 4 "$png" | tail -c 3)" = "PNG" ] || fail "equal-time file is not a PNG"
 grep -q "at equal time" "$tmp/stdout.txt" || fail "no equal-time summary"
 
+# --samplers: one curve per integrator and sampler, the sampler in the CSV's last column.
+"$bin" "$scene" --reference "$ref" --resolution 64x64 --budget 1s --integrators path_mis --samplers independent,sobol \
+    -q --output-dir "$tmp/out" --name samplers > "$tmp/samplers.txt" || fail "--samplers run exited $?"
+for s in independent sobol; do
+  grep -q "^path_mis,.*,$s\$" "$tmp/out/samplers.csv" || fail "--samplers: no $s rows"
+done
+grep -q "path_mis/sobol" "$tmp/samplers.txt" || fail "--samplers: summary lacks path_mis/sobol"
+
 # Bad input: exit 2, one line on stderr naming the problem.
 expect_bad() {
   local what=$1 pattern=$2
@@ -58,6 +66,8 @@ expect_bad() {
 }
 expect_bad "missing reference" "does not exist" "$scene" --reference "$tmp/none.exr" --budget 1s
 expect_bad "size mismatch" "--resolution 64x64" "$scene" --reference "$ref" --budget 1s
+expect_bad "unknown sampler" "unknown sampler 'halton'" "$scene" --reference "$ref" --resolution 64x64 --budget 1s \
+    --samplers sobol,halton
 expect_bad "unknown integrator" "path_foo" "$scene" --reference "$ref" --resolution 64x64 --integrators path_mis,path_foo
 expect_bad "bad budget" "--budget" "$scene" --reference "$ref" --resolution 64x64 --budget soon
 expect_bad "bad clock" "--clock" "$scene" --reference "$ref" --resolution 64x64 --clock sundial

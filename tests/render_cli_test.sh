@@ -159,6 +159,23 @@ grep -aq "wf.dialect" "$tmp/eth.exr" || fail "the EXR header lacks wf.dialect"
 cmp -s "$tmp/eth.png" "$tmp/zip.png" && fail "--dialect eth gave the original's image"
 expect_usage "unknown dialect" "dialect" "$cbox" --dialect ethz
 expect_usage "av needs its length" "--integrator av" "$cbox" --integrator av
+# --- --sampler: recorded in the EXR (wf.sampler) and the report, a changed image; merge keeps
+# the parts of one sampler together.
+"$bin" "$cbox" "${small[@]}" --sampler sobol --output "$tmp/sobol.exr" --report "$tmp/sobol.csv" > "$tmp/sobol.out" 2>&1 ||
+  fail "--sampler sobol exited $?"
+grep -aq "wf.sampler.*sobol" "$tmp/sobol.exr" || fail "the EXR does not record wf.sampler sobol"
+grep -aq "wf.sampler.*independent" "$tmp/zip.exr" || fail "the EXR does not record wf.sampler independent"
+grep -q "sobol sampler" "$tmp/sobol.out" || fail "the scene line does not name the sobol sampler"
+[ "$(head -1 "$tmp/sobol.csv" | awk -F, '{print $NF}')" = "sampler" ] || fail "CSV: no sampler column"
+[ "$(tail -1 "$tmp/sobol.csv" | awk -F, '{print $NF}')" = "sobol" ] || fail "CSV: sampler not sobol"
+cmp -s "$tmp/sobol.exr" "$tmp/zip.exr" && fail "--sampler sobol gave the independent image"
+expect_usage "unknown sampler" "--sampler" "$cbox" --sampler halton
+if [ -n "$merge" ]; then
+  "$bin" "$cbox" "${small[@]}" --pass 2/2 --sampler sobol --output "$tmp/spass2.exr" > /dev/null 2>&1 || fail "sobol pass"
+  "$merge" "$tmp/pass1.exr" "$tmp/spass2.exr" --output "$tmp/mixed.exr" > /dev/null 2> "$tmp/mixed.err" &&
+    fail "merge accepted parts of two samplers"
+  grep -q "sampler" "$tmp/mixed.err" || fail "merge's refusal does not name the sampler: $(cat "$tmp/mixed.err")"
+fi
 
 expect_usage "unknown integrator" "known: .*path_mis" "$cbox" --integrator path_tracer
 expect_usage "simple needs properties" "--integrator simple" "$cbox" --integrator simple
