@@ -308,6 +308,20 @@ TEST(Errors, UnknownPlugin) {
   ExpectErrorAt(av, "<integrator", {"'length'", "required"});
 }
 
+// <sampler type="sobol"> takes sampleCount as independent does; other names are refused with
+// the list of known ones.
+TEST(Samplers, IndependentAndSobol) {
+  const std::string count = "<integer name=\"sampleCount\" value=\"8\"/>";
+  const SceneDesc a = ParseScene(Scene("<sampler type=\"independent\">" + count + "</sampler>\n"));
+  EXPECT_EQ(a.sampler.type, SamplerType::kIndependent);
+  EXPECT_EQ(a.sampler.sampleCount, 8);
+  const SceneDesc b = ParseScene(Scene("<sampler type=\"sobol\">" + count + "</sampler>\n"));
+  EXPECT_EQ(b.sampler.type, SamplerType::kSobol);
+  EXPECT_EQ(b.sampler.sampleCount, 8);
+  EXPECT_EQ(ParseScene(Scene("")).sampler.type, SamplerType::kIndependent);
+  ExpectErrorAt(Scene("<sampler type=\"halton\"/>\n"), "<sampler", {"unknown sampler type 'halton'", "sobol"});
+}
+
 TEST(Errors, UnknownProperty) {
   const std::string xml = Scene("", "    <float name=\"fvo\" value=\"30\"/>\n");
   ExpectErrorAt(xml, "<float name=\"fvo\"", {"unknown property 'fvo' for camera 'perspective'"});
