@@ -2,7 +2,7 @@
 
 #include "core/compaction.h"
 #include "core/frame.h"
-#include "core/rng.h"
+#include "core/sampler.h"
 #include "core/warp.h"
 #include "kernels/intersect.h"
 #include "kernels/queue_access.h"
@@ -11,7 +11,7 @@
 
 namespace wf {
 
-void SampleAverageVisibility(const RayQueue& q, float length, uint64_t seed, ShadowQueue* shadows,
+void SampleAverageVisibility(const RayQueue& q, float length, const Sampler& sampler, ShadowQueue* shadows,
                              SampleSlots* slots) {
   // Sky: fully visible. The slots belong to this stream alone, so the writes do not race.
   for (size_t i = 0; i < q.size; ++i)
@@ -22,7 +22,7 @@ void SampleAverageVisibility(const RayQueue& q, float length, uint64_t seed, Sha
   shadows->size = CompactStable(
       q.size, [&](size_t i) { return q.geomId[i] != RayTracer::kInvalidId; },
       [&](size_t i, size_t j) {
-        const auto u = Uniform4(seed, q.pixel[i], q.sample[i], BsdfGroup(0));
+        const auto u = Sample4(sampler, kBsdfLayout, q.pixel[i], q.sample[i], BsdfGroup(0));
         const Vec3 ns = ShadingNormal(q, i);
         const Vec3 d = Normalize(Frame::FromNormal(ns).ToWorld(SquareToUniformHemisphere({u[0], u[1]})));
         const Vec3 o = OffsetRayOrigin(HitPoint(q, i), GeometricNormal(q, i), q.pError[i], d);

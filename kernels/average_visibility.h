@@ -5,13 +5,14 @@
 
 #include <cstdint>
 
+#include "core/sampler.h"
 #include "kernels/queues.h"
 
 namespace wf {
 
 /// Misses of q write radiance 1 to their slots; each hit gets one shadow ray of length `length`
 /// carrying 1 (in entry order). Random numbers: BsdfGroup(0) of each sample.
-void SampleAverageVisibility(const RayQueue& q, float length, uint64_t seed, ShadowQueue* shadows,
+void SampleAverageVisibility(const RayQueue& q, float length, const Sampler& sampler, ShadowQueue* shadows,
                              SampleSlots* slots);
 
 }  // namespace wf

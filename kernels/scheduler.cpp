@@ -61,7 +61,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       SampleSimplePointLight(w.rays, in.integrator->position, in.integrator->energy, &w.shadows);
       break;
     case Stage::kSampleAverageVisibility:
-      SampleAverageVisibility(w.rays, in.integrator->length, in.seed, &w.shadows, &slots);
+      SampleAverageVisibility(w.rays, in.integrator->length, in.sampler, &w.shadows, &slots);
       break;
     case Stage::kSamplePointLight:
       SamplePointLight(*in.tables, w.rays, step.light, &w.shadows);

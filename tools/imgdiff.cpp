@@ -20,6 +20,7 @@
 #include "core/heatmap.h"
 #include "core/image.h"
 #include "core/image_metrics.h"
+#include "core/partial_header.h"
 #include "core/pixel_statistics.h"
 
 namespace {
@@ -68,35 +69,35 @@ std::vector<wf::Image> ReadAll(const std::vector<std::string>& paths, const std:
 }
 
 // The statistical mode takes its renders as independent samples of the pixel means. Two of
-// render's EXRs of one scene and seed (its wf.* attributes; other files cannot be checked) hold
-// the same samples where their sample ranges overlap, and under the sobol sampler are parts of
-// one scrambled sequence even where they do not: such a pair is refused, naming both files.
+// render's EXRs of one render (equal identities, core/partial_header.h; other files cannot be
+// checked) hold the same samples where their sample records overlap, and under the sobol
+// sampler are parts of one scrambled sequence even where they do not: such a pair is refused,
+// naming both files.
 void CheckIndependentRenders(const std::vector<std::string>& paths) {
-  struct Render {
-    std::string path, key, sampler;
-    unsigned s0 = 0, s1 = ~0u;  // no wf.samples (a merged image): all of them
-  };
-  std::vector<Render> renders;
+  std::vector<std::pair<std::string, wf::PartialHeader>> renders;
   for (const std::string& p : paths) {
     if (p.size() < 4 || p.compare(p.size() - 4, 4, ".exr") != 0) continue;
-    const auto a = wf::ReadExrAttributes(p);
-    if (!a.count("wf.scene") || !a.count("wf.seed")) continue;
-    Render r{p, a.at("wf.scene") + "\n" + a.at("wf.seed"), a.count("wf.sampler") ? a.at("wf.sampler") : "independent"};
-    if (a.count("wf.samples")) std::sscanf(a.at("wf.samples").c_str(), "%u %u", &r.s0, &r.s1);
-    for (const Render& o : renders) {
-      if (o.key != r.key) continue;
-      const std::string seed = a.at("wf.seed");
-      if (r.s0 < o.s1 && o.s0 < r.s1)
-        throw wf::Error(fmt::format("{} and {} hold the same samples (one scene, seed {}, overlapping sample ranges): "
-                                    "they are not independent renders",
-                                    o.path, p, seed));
-      if (r.sampler == "sobol" || o.sampler == "sobol")
+    wf::PartialHeader h;
+    try {
+      h = wf::ReadPartialHeader(p);
+    } catch (const wf::Error&) {
+      continue;  // not a render of ours
+    }
+    for (const auto& [other, o] : renders) {
+      if (wf::CompareIdentities(h.identity, o.identity)) continue;
+      for (const wf::SampleBlock& a : h.record)
+        for (const wf::SampleBlock& b : o.record)
+          if (wf::BlocksOverlap(a, b))
+            throw wf::Error(fmt::format("{} and {} hold the same samples (one render, seed {}, overlapping sample "
+                                        "ranges): they are not independent renders",
+                                        other, p, h.identity.seed));
+      if (h.identity.sampler == "sobol")
         throw wf::Error(fmt::format("{} and {} are passes of one sobol render (seed {}): parts of one scrambled "
                                     "sequence are not independent samples of the pixel mean; give each render its "
                                     "own --seed",
-                                    o.path, p, seed));
+                                    other, p, h.identity.seed));
     }
-    renders.push_back(r);
+    renders.push_back({p, std::move(h)});
   }
 }
 

@@ -12,8 +12,8 @@
 #include "core/chi2_test.h"
 #include "core/error.h"
 #include "core/rng.h"
-#include "scene/dialect.h"
 #include "core/sampler.h"
+#include "scene/dialect.h"
 #include "scene/scene_loader.h"
 #include "tools/stat_quadrature.h"
 
