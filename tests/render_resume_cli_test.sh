@@ -108,6 +108,7 @@ resume_refused() {
   grep -q -- "$pattern" "$tmp/refused.err" || fail "resume, $what: $(cat "$tmp/refused.err")"
 }
 resume_refused "other seed" "seed is '4' in the file, '5' here" --seed 5
+resume_refused "other sampler" "sampler is 'independent' in the file, 'sobol' here" --sampler sobol
 resume_refused "other pass" "sample range (--spp, --pass) is \[0, 512) in the file, \[256, 512) here" --pass 2/2
 resume_refused "other spp" "sample range (--spp, --pass) is \[0, 512) in the file, \[0, 256) here" --spp 256
 resume_refused "other crop" "crop is '0 0 48 36' in the file, '0 0 24 36' here" --crop 0 0 24 36
