@@ -29,11 +29,13 @@ size_t CompactHitsImpl(RayQueue* q, const PathColumns& read) {
   auto bits = [](auto& column) { return reinterpret_cast<uint32_t*>(column.data()); };
   const uint32_t* const unread[] = {read.eta ? nullptr : bits(q->eta), read.prevPdf ? nullptr : bits(q->prevPdf),
                                     read.prevFlags ? nullptr : bits(q->prevFlags)};
-  uint32_t* columns[8 + kPathColumnCount];
+  uint32_t* columns[11 + kPathColumnCount];
   size_t moved = 0;
   for (uint32_t* c : {bits(q->dirX), bits(q->dirY), bits(q->dirZ), bits(q->tfar), bits(q->u), bits(q->v),
                       bits(q->primId), bits(q->geomId)})
     columns[moved++] = c;
+  if (read.origin)  // scenes with spheres: resolve-sphere-hits reads it
+    for (uint32_t* c : {bits(q->orgX), bits(q->orgY), bits(q->orgZ)}) columns[moved++] = c;
   auto path = [&](uint32_t* c) {
     if (std::find(std::begin(unread), std::end(unread), c) == std::end(unread)) columns[moved++] = c;
   };

@@ -9,10 +9,12 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "kernels/intersect_sphere.h"
 
 namespace wf {
 
@@ -21,6 +23,7 @@ struct RayTracer::Impl {
   RTCScene scene = nullptr;
   TraceApi api = TraceApi::kStream;
   ConstantColumns constants;
+  std::vector<SphereGeometryData> spheres;  ///< user data of the sphere geometries (kept in place)
   std::string firstError;
 };
 
@@ -63,8 +66,14 @@ RayTracer::RayTracer(const SceneDesc& desc, const AccelOptions& options) : impl_
   if (options.compact) flags |= RTC_SCENE_FLAG_COMPACT;
   rtcSetSceneFlags(impl_->scene, RTCSceneFlags(flags));
 
+  impl_->spheres.reserve(desc.meshes.size());
   for (size_t id = 0; id < desc.meshes.size(); ++id) {
     const MeshDesc& m = desc.meshes[id];
+    if (m.sphere) {
+      impl_->spheres.push_back({m.center, m.radius});
+      AttachSphereGeometry(impl_->device, impl_->scene, unsigned(id), &impl_->spheres.back());
+      continue;
+    }
     RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     rtcSetGeometryBuildQuality(g, ToEmbree(options.quality));
     // Embree-owned copies: Embree reads vertex buffers with 16-byte loads past the last

@@ -19,6 +19,7 @@ inline constexpr size_t kLightChunk = 256;
 inline constexpr uint32_t kLightActive = 1u;   ///< the entry samples a light
 inline constexpr uint32_t kLightPoint = 2u;    ///< a point light at p0
 inline constexpr uint32_t kLightNormals = 4u;  ///< the triangle has vertex normals n0..n2
+inline constexpr uint32_t kLightSphere = 8u;   ///< a sphere: centre p0, radius p1.x (kernels/sphere_lanes.h)
 
 /// Per entry, what the choice pass chose: the light and its record (LightTable), and the
 /// samples left for the point on it.

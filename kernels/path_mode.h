@@ -27,6 +27,9 @@ struct PathMode {
   /// Whether the scene has BSDFs that refract (the only ones that change eta). Set from the
   /// scene.
   bool refraction = true;
+  /// Whether the scene has analytic spheres, whose hits resolve-sphere-hits computes from the
+  /// ray's origin (so compact-hits moves it). Set from the scene.
+  bool spheres = false;
 };
 
 /// The optional path columns the mode reads after the camera's first bounce. The ones it does
@@ -37,10 +40,11 @@ struct PathColumns {
   bool eta = true;        ///< russian roulette's eta^2, where the scene refracts
   bool prevPdf = true;    ///< MIS of emitter hits
   bool prevFlags = true;  ///< emission weighted by the previous vertex being delta
+  bool origin = false;    ///< the ray's origin (resolve-sphere-hits), not a path column
 };
 inline PathColumns ReadColumns(const PathMode& m) {
   return {m.russianRoulette && m.refraction, m.emission == EmissionWeight::kBalance,
-          m.emission != EmissionWeight::kAlways};
+          m.emission != EmissionWeight::kAlways, m.spheres};
 }
 
 /// Whether a path vertex at `depth` may still scatter (sample lights, continue). The kernels

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "core/error.h"
 #include "scene/compiled_bsdfs.h"
 
@@ -13,6 +15,7 @@ const char* StageName(Stage s) {
     case Stage::kTraceClosest: return "trace-closest";
     case Stage::kCompactHits: return "compact-hits";
     case Stage::kResolveHits: return "resolve-hits";
+    case Stage::kResolveSphereHits: return "resolve-sphere-hits";
     case Stage::kShadeNormals: return "shade-normals";
     case Stage::kSampleAmbientOcclusion: return "sample-ambient-occlusion";
     case Stage::kSampleSimpleLight: return "sample-simple-light";
@@ -91,9 +94,34 @@ void AddPathStages(Plan& p, const SceneFeatures& f) {
     p.skipped.push_back("the rays leaving the last scattering vertex: no area emitters for them to hit");
 }
 
+// The analytic spheres' work, only for scenes that have spheres: their hits resolved before
+// resolve-hits, and the tracing and light-sampling steps marked.
+void AddSphereStages(Plan& p, const SceneFeatures& f) {
+  if (f.sphereCount == 0) return;
+  p.mode.spheres = true;
+  std::vector<PlanStep> bounce;
+  for (PlanStep s : p.bounce) {
+    if (s.stage == Stage::kResolveHits) bounce.push_back({Stage::kResolveSphereHits});
+    if (s.stage == Stage::kTraceClosest || s.stage == Stage::kTraceShadowRays) s.spheres = true;
+    if (s.stage == Stage::kSampleLights) s.spheres = f.hasSphereEmitters;
+    bounce.push_back(s);
+  }
+  p.bounce = std::move(bounce);
+}
+
+Plan MakeStagePlan(const IntegratorDesc& integrator, const SceneFeatures& features);
+
 }  // namespace
 
 Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
+  Plan p = MakeStagePlan(integrator, features);
+  AddSphereStages(p, features);
+  return p;
+}
+
+namespace {
+
+Plan MakeStagePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
   Plan p;
   p.integrator = integrator.type;
   p.camera = {{Stage::kCameraRays}};
@@ -141,10 +169,13 @@ Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
   return p;
 }
 
+}  // namespace
+
 std::string StepName(const PlanStep& step) {
   std::string name = StageName(step.stage);
   if (step.stage == Stage::kBsdf) name += std::string(" ") + BsdfTypeName(step.bsdf);
   if (step.stage == Stage::kSamplePointLight) name += fmt::format(" {}", step.light);
+  if (step.spheres) name += step.stage == Stage::kSampleLights ? " +sphere-lights" : " +spheres";
   return name;
 }
 

@@ -19,6 +19,7 @@ enum class Stage : uint8_t {
   kTraceClosest,            ///< closest hits (Embree)
   kCompactHits,             ///< drop misses (and ended paths) before the bounce's other stages
   kResolveHits,             ///< hit point, normals, error bounds
+  kResolveSphereHits,       ///< the same for hits on analytic spheres (before resolve-hits)
   kShadeNormals,            ///< normals integrator
   kSampleAmbientOcclusion,  ///< ao integrator: cosine-weighted visibility ray
   kSampleSimpleLight,       ///< simple integrator: its point light
@@ -44,9 +45,13 @@ struct PlanStep {
   /// event estimation with emitters, and a type that is not delta).
   bool finishesLightSamples = false;
   uint32_t light = 0;  ///< kSamplePointLight: the emitter (index into the scene's emitters)
+  /// Tracing stages: the scene has analytic spheres (Embree calls their intersector);
+  /// kSampleLights: some lights are spheres (their points come from sphere light sampling).
+  bool spheres = false;
 };
 /// The step's name as `render --plan` prints it: the stage's, plus the type for a BSDF kernel
-/// ("bsdf diffuse"), or the emitter for a point light's ("sample-point-light 2").
+/// ("bsdf diffuse"), or the emitter for a point light's ("sample-point-light 2"); steps with
+/// sphere work say so ("trace-closest +spheres", "sample-lights +sphere-lights").
 std::string StepName(const PlanStep& step);
 
 /// A whole integrator. Per wavefront: `camera` once, then `bounce` while paths are alive

@@ -69,7 +69,8 @@ HWY_INLINE void FetchTriangles(D d, const TriangleRecords& t, const IndexColumn<
     for (int k = 0; k < 9; ++k) n[k] = hn::Load(d, lanes[9 + k]);
 }
 
-void ResolveLanesImpl(const TriangleRecords& triangles, size_t begin, size_t end, RayQueue* q) {
+void ResolveLanesImpl(const TriangleRecords& triangles, const std::vector<uint32_t>& skip, size_t begin, size_t end,
+                      RayQueue* q) {
   const hn::ScalableTag<float> d;
   const hn::RebindToUnsigned<decltype(d)> du;
   using V = hn::Vec<decltype(d)>;
@@ -79,10 +80,17 @@ void ResolveLanesImpl(const TriangleRecords& triangles, size_t begin, size_t end
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), g7 = hn::Set(d, kGamma7), inf = hn::Set(d, HUGE_VALF);
   // Each mesh's first record and stride (kernels/index_column-inl.h).
   const IndexColumn<hn::RebindToUnsigned<hn::ScalableTag<float>>> first(triangles.first), stride(triangles.stride);
+  const IndexColumn<decltype(du)> skipped(skip);
+  const bool anySkipped = !skip.empty();
   for (size_t i = begin; i < end; i += N) {
     // Misses (plans without compact-hits have them) keep their columns untouched.
-    const auto hit = hn::And(hn::FirstN(d, end - i),
-                             hn::RebindMask(d, hn::Ne(hn::LoadU(du, q->geomId.data() + i), hn::Set(du, 0xFFFFFFFFu))));
+    auto hit = hn::And(hn::FirstN(d, end - i),
+                       hn::RebindMask(d, hn::Ne(hn::LoadU(du, q->geomId.data() + i), hn::Set(du, 0xFFFFFFFFu))));
+    if (anySkipped) {  // scenes with spheres only: their hits are resolve-sphere-hits'
+      const auto g = hn::BitCast(hn::RebindToSigned<decltype(d)>(),
+                                 hn::IfThenElseZero(hn::RebindMask(du, hit), hn::LoadU(du, q->geomId.data() + i)));
+      hit = hn::And(hit, hn::RebindMask(d, hn::Eq(skipped.At(g), hn::Zero(du))));
+    }
     V p[9], m[9];
     hn::Mask<decltype(d)> withNormals;
     FetchTriangles(d, triangles, first, stride, *q, i, hit, p, m, &withNormals);
@@ -147,8 +155,9 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace wf {
 HWY_EXPORT(ResolveLanesImpl);
-void ResolveLanes(const TriangleRecords& triangles, size_t begin, size_t end, RayQueue* q) {
-  HWY_DYNAMIC_DISPATCH(ResolveLanesImpl)(triangles, begin, end, q);
+void ResolveLanes(const TriangleRecords& triangles, const std::vector<uint32_t>& skip, size_t begin, size_t end,
+                  RayQueue* q) {
+  HWY_DYNAMIC_DISPATCH(ResolveLanesImpl)(triangles, skip, begin, end, q);
 }
 }  // namespace wf
 #endif  // HWY_ONCE

@@ -5,6 +5,8 @@
 // their order (kernels/ray_offset.h, core/vec.h), so the results are the same bit for bit.
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "kernels/queues.h"
 #include "kernels/scene_tables.h"
@@ -15,6 +17,9 @@ namespace wf {
 inline constexpr size_t kResolveChunk = 256;
 
 /// Resolves entries [begin, end) of q (misses are left alone; capacity is a lane multiple).
-void ResolveLanes(const TriangleRecords& triangles, size_t begin, size_t end, RayQueue* q);
+/// `skip`: per geomID, non-zero for geometries that are not triangle meshes (analytic spheres,
+/// resolved by their own stage), whose entries are left alone too; empty when there are none.
+void ResolveLanes(const TriangleRecords& triangles, const std::vector<uint32_t>& skip, size_t begin, size_t end,
+                  RayQueue* q);
 
 }  // namespace wf

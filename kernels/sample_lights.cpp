@@ -7,6 +7,7 @@
 #include "kernels/sample_dims.h"
 #include "kernels/intersect.h"
 #include "kernels/light_lanes.h"
+#include "kernels/sphere_lanes.h"
 
 namespace wf {
 
@@ -34,6 +35,7 @@ void SampleLights(const SceneTables& t, const RayQueue& q, const PathMode& mode,
     // triangles (u1 reused for the point on it). Then the lanes gather the records.
     LightChoiceLanes(q, b, e - b, u0, t, mode.maxDepth, &lb);
     LightLanes(lb, e - b, t.lights, t.emitterPickPdf, q, b, s);
+    if (t.lights.sphereLights) SphereLightLanes(lb, e - b, t.lights, t.emitterPickPdf, q, b, s);
   });
   s->size = q.size;
 }

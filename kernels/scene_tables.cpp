@@ -22,6 +22,13 @@ LightTable MakeLightTable(const SceneTables& t) {
       auto r = record();
       for (int c = 0; c < 3; ++c) r[c] = em.position[c];
       for (int c = 0; c < 3; ++c) lt.le[c].push_back(em.intensity[c]);
+    } else if (!t.spheres.isSphere.empty() && t.spheres.isSphere[size_t(em.mesh)]) {
+      flags = kLightSphere;
+      lt.sphereLights = true;
+      auto r = record();
+      const size_t g = size_t(em.mesh);
+      r[0] = t.spheres.cx[g], r[1] = t.spheres.cy[g], r[2] = t.spheres.cz[g], r[3] = t.spheres.radius[g];
+      for (int c = 0; c < 3; ++c) lt.le[c].push_back(em.radiance[c]);
     } else {
       const MeshView& m = t.meshes[size_t(em.mesh)];
       if (m.normals) flags = kLightNormals;
@@ -73,7 +80,7 @@ LightTable MakeLightTable(const SceneTables& t) {
 TriangleRecords MakeTriangleRecords(const SceneDesc& scene) {
   TriangleRecords r;
   size_t total = 16;
-  for (const MeshDesc& m : scene.meshes) total += m.TriangleCount() * (m.normals.empty() ? 9 : 18);
+  for (const MeshDesc& m : scene.meshes) total += m.sphere ? 9 : m.TriangleCount() * (m.normals.empty() ? 9 : 18);
   // Lanes address records with 32-bit offsets.
   if (total > size_t(UINT32_MAX))
     throw Error(fmt::format("{}: {} floats of triangle records exceed hit resolution's 32-bit offsets", scene.file,
@@ -82,6 +89,7 @@ TriangleRecords MakeTriangleRecords(const SceneDesc& scene) {
   for (const MeshDesc& m : scene.meshes) {
     r.first.push_back(uint32_t(r.floats.size()));
     r.stride.push_back(m.normals.empty() ? 9u : 18u);
+    if (m.sphere) r.floats.insert(r.floats.end(), 9, 0.0f);  // read, never used (resolve-sphere-hits)
     for (size_t tri = 0; tri < m.TriangleCount(); ++tri) {
       for (int v = 0; v < 3; ++v)
         for (int c = 0; c < 3; ++c) r.floats.push_back(m.positions[m.indices[3 * tri + size_t(v)]][c]);
@@ -114,6 +122,7 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
     t.meshes.push_back(v);
   }
   t.triangles = MakeTriangleRecords(scene);
+  t.spheres = MakeSphereTable(scene);
   t.bsdfs = scene.bsdfs;
   for (const MeshView& v : t.meshes) {
     t.meshBsdfType.push_back(uint32_t(t.bsdfs[size_t(v.bsdf)].type));

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kernels/sphere_table.h"
 #include "scene/scene_desc.h"
 
 namespace wf {
@@ -52,6 +53,9 @@ struct LightTable {
   std::vector<uint32_t> guide;
   std::vector<uint32_t> triangles, cdfFirst, guideFirst, guideLastCell;
   std::vector<float> guideScale;
+  /// Whether an emitter is a sphere (kLightSphere: its record holds the centre as p0 and the
+  /// radius as p1.x; kernels/sphere_lanes.h samples it).
+  bool sphereLights = false;
 };
 
 /// Every triangle of every mesh as one record, so hit resolution reads a hit's triangle with
@@ -67,7 +71,8 @@ struct TriangleRecords {
 /// Everything kernels read about the scene.
 struct SceneTables {
   std::vector<MeshView> meshes;
-  TriangleRecords triangles;  ///< by geomID, as meshes
+  TriangleRecords triangles;  ///< by geomID, as meshes (a sphere's record: 9 zeros)
+  SphereTable spheres;        ///< by geomID (kernels/sphere_table.h)
   std::vector<BsdfDesc> bsdfs;
   std::vector<EmitterView> emitters;
   /// BsdfType of each mesh's BSDF (by geomID), 32-bit: classify-hits gathers it on lanes.

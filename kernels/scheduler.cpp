@@ -21,6 +21,7 @@
 #include "kernels/resolve_hits.h"
 #include "kernels/shade_normals.h"
 #include "kernels/simple_light.h"
+#include "kernels/sphere_lanes.h"
 #include "kernels/trace_rays.h"
 
 namespace wf {
@@ -50,6 +51,9 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       break;
     case Stage::kResolveHits:
       ResolveHits(*in.tables, &w.rays);
+      break;
+    case Stage::kResolveSphereHits:
+      ResolveSphereHits(in.tables->spheres, &w.rays);
       break;
     case Stage::kShadeNormals:
       ShadeNormals(w.rays, &slots);

@@ -179,6 +179,11 @@ const Plugin<MeshProperties> kMeshes[] = {
        if (d.filename.empty()) p.Fail("filename", "is empty");
        d.toWorld = p.GetTransform("toWorld", Transform());
      }},
+    {"sphere", [](PropertyList& p, MeshProperties& d) {
+       d.sphere = true;
+       d.center = p.GetPoint("center", Vec3());
+       d.radius = Positive(p, "radius", d.radius);
+     }},
 };
 
 const Plugin<TestDesc> kTests[] = {

@@ -34,11 +34,14 @@ CameraDesc MakeCamera(XmlObject& obj);
 
 /// The properties of a <mesh>: the file name as written and the object-to-world transform.
 struct MeshProperties {
+  bool sphere = false;  ///< type "sphere": center and radius instead of a file
+  Vec3 center;
+  float radius = 1;
   std::string filename;
   SourceLocation filenameWhere;  ///< of the filename property, for file errors
   Transform toWorld;
 };
-/// A <mesh>: obj. Reads filename and toWorld; the file itself is loaded by the caller.
+/// A <mesh>: obj (reads filename and toWorld) or sphere (center, radius); the file itself is loaded by the caller.
 MeshProperties MakeMeshProperties(XmlObject& obj);
 
 /// Test parameters of a <test> (ttest or chi2test); bsdfs and scenes are left to the caller.

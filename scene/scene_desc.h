@@ -34,6 +34,7 @@ struct EmitterDesc {
 };
 
 /// A triangle mesh in world space. `normals` and `uvs` are per vertex and may be empty.
+/// An analytic sphere (`sphere`, scene/sphere_mesh.h) has no triangles: its centre and radius.
 struct MeshDesc {
   std::string filename;           ///< as resolved on disk
   std::vector<Vec3> positions;
@@ -43,7 +44,10 @@ struct MeshDesc {
   int bsdf = -1;                  ///< index into SceneDesc::bsdfs (Nori's default diffuse if none given)
   int emitter = -1;               ///< index into SceneDesc::emitters, or -1
   DiscretePdf triangleAreas;      ///< normalised, by triangle area: uniform-by-area sampling
-  float surfaceArea = 0;          ///< sum of the triangle areas
+  float surfaceArea = 0;          ///< sum of the triangle areas (a sphere's: 4 pi r^2)
+  bool sphere = false;            ///< an analytic sphere: center, radius; no triangles
+  Vec3 center;
+  float radius = 0;
   SourceLocation where;
   size_t TriangleCount() const { return indices.size() / 3; }
 };

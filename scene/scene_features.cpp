@@ -9,6 +9,8 @@ SceneFeatures ComputeSceneFeatures(const SceneDesc& scene) {
   // Only BSDFs that some mesh uses count: an unused <bsdf> costs no kernel.
   for (const MeshDesc& m : scene.meshes) {
     f.triangleCount += m.TriangleCount();
+    f.sphereCount += m.sphere ? 1 : 0;
+    if (m.sphere && m.emitter >= 0) f.hasSphereEmitters = true;
     if (m.bsdf >= 0) f.hasBsdf[size_t(scene.bsdfs[size_t(m.bsdf)].type)] = true;
   }
   f.meshCount = scene.meshes.size();
@@ -27,10 +29,11 @@ std::string SceneFeatures::ToString() const {
   std::string bsdfs;
   for (int t = 0; t < kBsdfTypeCount; ++t)
     if (hasBsdf[size_t(t)]) bsdfs += std::string(bsdfs.empty() ? "" : " ") + BsdfTypeName(BsdfType(t));
-  return fmt::format("bsdfs: {}; emitters: {}{}{}; meshes: {}; triangles: {}{}",
+  return fmt::format("bsdfs: {}; emitters: {}{}{}; meshes: {}; triangles: {}{}{}",
                      bsdfs.empty() ? "none" : bsdfs, emitterCount,
                      hasAreaEmitters ? " area" : "", hasPointEmitters ? " point" : "", meshCount,
-                     triangleCount, hasThinLens ? "; thin lens" : "");
+                     triangleCount, sphereCount ? fmt::format("; spheres: {}", sphereCount) : "",
+                     hasThinLens ? "; thin lens" : "");
 }
 
 }  // namespace wf

@@ -21,6 +21,8 @@ struct SceneFeatures {
   std::vector<uint32_t> pointEmitters;  ///< indices of the point emitters in SceneDesc::emitters
   size_t meshCount = 0;
   size_t triangleCount = 0;
+  size_t sphereCount = 0;         ///< analytic spheres (sphere intersection and resolution)
+  bool hasSphereEmitters = false; ///< an area emitter on a sphere (sphere light sampling)
 
   bool Has(BsdfType t) const { return hasBsdf[size_t(t)]; }
   /// Whether a type present refracts (the paths' eta can change).

@@ -12,6 +12,7 @@
 #include "scene/obj_loader.h"
 #include "scene/plugin_registry.h"
 #include "scene/scene_loader.h"
+#include "scene/sphere_mesh.h"
 #include "scene/xml_tree.h"
 
 namespace wf {
@@ -115,12 +116,13 @@ void SceneBuilder::AddMesh(XmlObject& obj, SceneDesc& scene) {
     }
   }
 
-  LoadMeshFile(props, mesh, scene.warnings);
+  if (props.sphere) MakeSphereMesh(props.center, props.radius, mesh);
+  else LoadMeshFile(props, mesh, scene.warnings);
   mesh.bsdf = int(scene.bsdfs.size());
   scene.bsdfs.push_back(bsdf);
   if (emitterObj) {
     if (!(mesh.surfaceArea > 0))
-      Fail(emitterObj->where, "area emitter on mesh '" + props.filename + "', which has zero surface area");
+      Fail(emitterObj->where, "area emitter on mesh '" + (props.sphere ? "sphere" : props.filename) + "', which has zero surface area");
     emitter.mesh = int(scene.meshes.size());
     mesh.emitter = int(scene.emitters.size());
     scene.emitters.push_back(emitter);

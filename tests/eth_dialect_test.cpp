@@ -169,7 +169,11 @@ TEST(EthScenes, RenderUnderTheEthDialect) {
   const char* scenes[] = {"pa1/sphere-mesh.xml", "pa3/odyssey/odyssey_ems.xml", "pa3/odyssey/odyssey_mats.xml",
                           "pa3/odyssey/odyssey_mis.xml", "pa3/sphere/sphere_mesh_ems.xml",
                           "pa3/sphere/sphere2_mesh_ems.xml", "pa3/veach_mi/veach_mis.xml",
-                          "pa4/table/table_path_mats.xml", "pa4/table/table_path_mis.xml"};
+                          "pa4/table/table_path_mats.xml", "pa4/table/table_path_mis.xml",
+                          // analytic spheres
+                          "pa1/sphere-analytic.xml", "pa3/sphere/sphere_ems.xml", "pa3/sphere/sphere_mats.xml",
+                          "pa3/sphere/sphere2_ems.xml", "pa3/sphere/sphere2_mats.xml",
+                          "pa3/sphere/sphere_pointlights_ems.xml"};
   for (const char* name : scenes) {
     SCOPED_TRACE(name);
     SceneDesc scene = LoadScene(dir + "/" + name);

@@ -78,6 +78,16 @@ TEST(PathTracer, WavefrontMatchesScalarLoopForEveryIntegrator) {
   }
 }
 
+// Analytic spheres (glass, mirror, and an emitting one beside the triangle light): hits on them,
+// rays through them, sphere-light sampling and its MIS weights, as the scalar loop does them.
+TEST(PathTracer, WavefrontMatchesScalarLoopWithAnalyticSpheres) {
+  for (const char* integrator : {"whitted", "direct_ems", "direct_mats", "direct_mis", "path_mis"}) {
+    SCOPED_TRACE(integrator);
+    const bool mats = std::string(integrator).find("mats") != std::string::npos;
+    ExpectMatchesReference(Load("cbox/cbox-analytic-spheres.xml", integrator, 20), mats ? 32 : 4);
+  }
+}
+
 TEST(PathTracer, WavefrontMatchesScalarLoopForMicrofacetAndRoughDielectric) {
   for (SamplerType type : kSamplers)
     ExpectMatchesReference(Load("microfacet/microfacet-tori.xml", "path_mis", 24), 4, type);

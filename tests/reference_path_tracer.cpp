@@ -11,6 +11,7 @@
 #include "kernels/camera_rays.h"
 #include "kernels/ray_offset.h"
 #include "kernels/sample_dims.h"
+#include "kernels/sphere_lanes.h"
 
 namespace wf::test {
 namespace {
@@ -21,7 +22,21 @@ struct Surface {
   const MeshView* mesh = nullptr;
 };
 
-Surface Resolve(const SceneTables& t, const RayTracer::Hit& h, Vec3 dir) {
+// A hit on an analytic sphere: the one-lane version of resolve-sphere-hits' maths.
+Surface ResolveSphere(const SceneTables& t, const RayTracer::Hit& h, Vec3 o, Vec3 dir) {
+  Surface s;
+  s.mesh = &t.meshes[h.geomId];
+  const SphereTable& sp = t.spheres;
+  const SphereSurface ss = SphereSurfaceOne({sp.cx[h.geomId], sp.cy[h.geomId], sp.cz[h.geomId]}, sp.radius[h.geomId],
+                                            o + dir * h.t);
+  s.p = ss.p;
+  s.ng = s.ns = ss.n;
+  s.err = ss.err;
+  return s;
+}
+
+Surface Resolve(const SceneTables& t, const RayTracer::Hit& h, Vec3 o, Vec3 dir) {
+  if (!t.spheres.isSphere.empty() && t.spheres.isSphere[h.geomId]) return ResolveSphere(t, h, o, dir);
   Surface s;
   s.mesh = &t.meshes[h.geomId];
   const uint32_t* tri = s.mesh->indices + 3 * size_t(h.primId);
@@ -45,6 +60,7 @@ struct LightSample {
   float dist = 0, pdf = 0;
   Color3 leOverPdf;
   bool valid = false;
+  bool aimFromOrigin = false;  ///< spheres: the shadow ray aims at y from its offset origin
 };
 
 LightSample SampleLight(const SceneTables& t, Vec3 x, const std::array<float, 4>& u) {
@@ -55,6 +71,17 @@ LightSample SampleLight(const SceneTables& t, Vec3 x, const std::array<float, 4>
     ls.y = e.position;
     ls.dist = Length(ls.y - x);
     ls.leOverPdf = e.intensity * (1.0f / (ls.dist * ls.dist * t.emitterPickPdf));
+  } else if (!t.spheres.isSphere.empty() && t.spheres.isSphere[size_t(e.mesh)]) {
+    // Uniform by area on the whole sphere; points facing away give nothing (one-sided).
+    const size_t g = size_t(e.mesh);
+    Vec3 nl;
+    SphereLightPointOne({t.spheres.cx[g], t.spheres.cy[g], t.spheres.cz[g]}, t.spheres.radius[g], u[1], u[2], &ls.y,
+                        &nl);
+    ls.dist = Length(ls.y - x);
+    const float cosL = ls.dist > 0 ? -Dot(nl, ls.y - x) / ls.dist : 0;
+    ls.pdf = cosL > 0 ? t.emitterPickPdf * ls.dist * ls.dist / (e.area * cosL) : 0;
+    ls.leOverPdf = ls.pdf > 0 && std::isfinite(ls.pdf) ? e.radiance * (1 / ls.pdf) : Color3(0);
+    ls.aimFromOrigin = true;
   } else {
     float u1 = u[1];
     const size_t tri = e.triangles->SampleReuse(u1);
@@ -92,7 +119,7 @@ Color3 ReferenceSample(const SceneTables& t, const RayTracer& tracer, const Came
   for (uint32_t depth = 0;; ++depth) {
     RayTracer::Hit h;
     if (!tracer.IntersectOne(o, d, tnear, tfar, &h)) break;
-    const Surface s = Resolve(t, h, d);
+    const Surface s = Resolve(t, h, o, d);
     // Emission, weighted as the integrator asks.
     if (s.mesh->emitter >= 0) {
       const EmitterView& e = t.emitters[size_t(s.mesh->emitter)];
@@ -117,12 +144,13 @@ Color3 ReferenceSample(const SceneTables& t, const RayTracer& tracer, const Came
     if (mode.nextEvent && !t.emitters.empty() && !IsDeltaBsdf(bsdf.type)) {
       const LightSample ls = SampleLight(t, s.p, Sample4(sampler, kLightLayout, pixel, sample, LightGroup(depth)));
       if (ls.valid) {
-        const Vec3 wl = f.ToLocal(ls.dir);
+        const Vec3 so = OffsetRayOrigin(s.p, s.ng, s.err, ls.dir);
+        const Vec3 sd = ls.aimFromOrigin ? Normalize(ls.y - so) : ls.dir;
+        const Vec3 wl = f.ToLocal(sd);
         const float pb = PdfBsdf(bsdf, wi, wl);
         const float w = mode.misNextEvent && ls.pdf > 0 ? ls.pdf / (ls.pdf + pb) : 1;
         const Color3 c = beta * EvalBsdf(bsdf, wi, wl) * ls.leOverPdf * (std::fabs(wl.z) * w);
-        const Vec3 so = OffsetRayOrigin(s.p, s.ng, s.err, ls.dir);
-        if (!IsBlack(c) && IsFinite(c) && !tracer.OccludedOne(so, ls.dir, 0, Length(ls.y - so) * (1 - 0x1p-12f)))
+        if (!IsBlack(c) && IsFinite(c) && !tracer.OccludedOne(so, sd, 0, Length(ls.y - so) * (1 - 0x1p-12f)))
           L += c;
       }
     }
