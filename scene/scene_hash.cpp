@@ -8,7 +8,10 @@ std::string SceneContentHash(const SceneDesc& scene) {
   ContentHash hash;
   hash.AddFile(scene.file);
   // The meshes in the order the scene names them: the XML fixes which file is which mesh.
-  for (const MeshDesc& mesh : scene.meshes) hash.AddFile(mesh.filename);
+  // An analytic sphere has no file: its centre and radius are in the XML.
+  for (const MeshDesc& mesh : scene.meshes)
+    if (mesh.sphere) hash.AddField("sphere");
+    else hash.AddFile(mesh.filename);
   return hash.Hex();
 }
 

@@ -28,6 +28,7 @@
 #include "kernels/sphere_lanes.h"
 #include "kernels/sphere_quadratic.h"
 #include "scene/scene_features.h"
+#include "scene/scene_hash.h"
 #include "scene/scene_loader.h"
 #include "scene/sphere_mesh.h"
 #include "tests/test_paths.h"
@@ -85,6 +86,12 @@ TEST(SphereLoading, DefaultsAndChecks) {
                 .find("radius"), std::string::npos);
   EXPECT_NE(ErrorOf("<scene><mesh type=\"sphere\"><string name=\"filename\" value=\"a.obj\"/></mesh></scene>")
                 .find("filename"), std::string::npos);
+}
+
+// A render's identity hashes the XML and the mesh files; a sphere has no file.
+TEST(SphereLoading, SceneContentHashSkipsTheSpheresFile) {
+  const SceneDesc s = LoadScene(test::DataDir() + "/scenes/cbox/cbox-analytic-spheres.xml");
+  EXPECT_EQ(SceneContentHash(s).size(), SceneContentHash(LoadScene(test::DataDir() + "/scenes/cbox/cbox.xml")).size());
 }
 
 TEST(SphereQuadratic, NearAndFarRootsMissesAndTangents) {
@@ -322,6 +329,60 @@ TEST(SphereLightSampling, ChiSquareAgainstTheMisPdf) {
       EXPECT_NEAR(mass, exact, 2e-3 * exact + 1e-7) << "row " << i;
     }
   }
+}
+
+// The sphere lights' shadow rays on SIMD lanes equal the one-lane point (SphereLightPointOne)
+// taken through the same scalar operations bit for bit: pdf, Le / pdf, direction, extent.
+TEST(SphereLightSampling, LanesEqualOneLaneBitForBit) {
+  const Vec3 c{1.5f, -2, 40}, x{0.25f, 0.5f, 30};
+  const float r = 3;
+  SceneDesc scene = SphereScene(c, r, true);
+  scene.emitters[0].radiance = Color3(0.5f, 2, 7);
+  const SceneTables t = MakeSceneTables(scene);
+  const size_t n = kLightChunk - 3;  // a partial last vector
+  RayQueue q;
+  q.Reserve(kLightChunk);
+  ShadowQueue s;
+  s.Reserve(kLightChunk);
+  LightLaneBuffers b;
+  SequenceRng rng(9);
+  for (size_t i = 0; i < kLightChunk; ++i) {
+    q.orgX[i] = x.x, q.orgY[i] = x.y, q.orgZ[i] = x.z;
+    q.ngX[i] = 0, q.ngY[i] = 0, q.ngZ[i] = 1;
+    q.pError[i] = 0;
+    q.slot[i] = uint32_t(i);
+    b.u1[i] = rng.Next(), b.u2[i] = rng.Next();
+    b.emitter[i] = 0, b.record[i] = t.lights.first[0];
+    b.flags[i] = i % 7 == 3 ? 0u : kLightActive | kLightSphere;  // some lanes sample nothing
+    s.tfar[i] = -5;  // lanes that are not the sphere's keep what they hold
+  }
+  SphereLightLanes(b, n, t.lights, t.emitterPickPdf, q, 0, &s);
+  size_t front = 0;
+  for (size_t i = 0; i < kLightChunk; ++i) {
+    if (i >= n || b.flags[i] == 0) {
+      EXPECT_EQ(s.tfar[i], -5.0f) << i;
+      continue;
+    }
+    Vec3 y, nl;
+    SphereLightPointOne(c, r, b.u1[i], b.u2[i], &y, &nl);
+    const Vec3 v = y - x;
+    const float dist = std::sqrt(Dot(v, v));
+    const float cosL = -Dot(nl, v) / dist;
+    if (!(cosL > 0)) {
+      EXPECT_EQ(s.tfar[i], -1.0f) << i;
+      continue;
+    }
+    ++front;
+    const float pdf = (t.emitterPickPdf * dist * dist) / (t.lights.area[0] * cosL);
+    const float scale = 1 / pdf;
+    const float invDist = 1 / dist;
+    const float got[] = {s.lightPdf[i], s.contribR[i], s.contribG[i], s.contribB[i],
+                         s.dirX[i],     s.dirY[i],     s.dirZ[i],     s.tfar[i]};
+    const float want[] = {pdf, 0.5f * scale, 2 * scale, 7 * scale, v.x * invDist, v.y * invDist, v.z * invDist,
+                          dist * (1.0f - 0x1p-12f)};
+    ASSERT_EQ(std::memcmp(got, want, sizeof(got)), 0) << "lane " << i << ": pdf " << got[0] << " vs " << want[0];
+  }
+  EXPECT_GT(front, n / 4);
 }
 
 // data/tests/sphere-light.xml: a floor under an emitting sphere (derivation in the file).
