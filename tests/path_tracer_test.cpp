@@ -84,7 +84,8 @@ TEST(PathTracer, WavefrontMatchesScalarLoopWithAnalyticSpheres) {
   for (const char* integrator : {"whitted", "direct_ems", "direct_mats", "direct_mis", "path_mis"}) {
     SCOPED_TRACE(integrator);
     const bool mats = std::string(integrator).find("mats") != std::string::npos;
-    ExpectMatchesReference(Load("cbox/cbox-analytic-spheres.xml", integrator, 20), mats ? 32 : 4);
+    for (SamplerType type : kSamplers)
+      ExpectMatchesReference(Load("cbox/cbox-analytic-spheres.xml", integrator, 20), mats ? 32 : 4, type);
   }
 }
 
