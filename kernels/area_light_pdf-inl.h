@@ -1,6 +1,6 @@
 // Per-target helper (Highway -inl.h, per-target include guard): the solid-angle pdf with which
 // light sampling picks a point of an area emitter, one formula for light sampling
-// (kernels/light_lanes.cpp) and the emitter hits' MIS weights (kernels/emitter_hits.cpp), so
+// (kernels/sample_lights.cpp) and the emitter hits' MIS weights (kernels/emitter_hits.cpp), so
 // both weights use the same number.
 #if defined(WF_KERNELS_AREA_LIGHT_PDF_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef WF_KERNELS_AREA_LIGHT_PDF_INL_H_

@@ -10,8 +10,8 @@
 // gets tfar = -1, by which continue-paths ends it (compact-hits then drops it).
 //
 // Maths: core/bsdf_*-inl.h on full SIMD vectors (Highway dynamic dispatch), one pass per
-// vector of entries: the BSDF parameters, the directions and the write-back all on lanes
-// (kernels/bsdf_vectors.h); the random numbers in one batched Philox call per chunk.
+// vector of entries: the BSDF parameters, the directions and the write-back all on lanes;
+// the random numbers in one batched call of the sampler per chunk.
 
 #include <cstdint>
 

@@ -51,7 +51,7 @@ void EmitterHitsImpl(const SceneTables& t, const RayQueue& q, EmissionWeight wei
     // Its emitting side only (a one-sided emitter's back adds nothing).
     auto add = hn::And(hn::RebindMask(d, onEmitter), hn::Gt(cosLight, zero));
     // Seen from the camera or through a delta lobe. Only the weights below read the previous
-    // vertex's columns: kAlways leaves them unwritten (kernels/bsdf_vectors.cpp).
+    // vertex's columns: kAlways leaves them unwritten (kernels/bsdf_kernels.cpp).
     auto direct = [&] {
       return hn::RebindMask(
           d, hn::Or(hn::Eq(hn::LoadU(du, q.depth.data() + i), hn::Zero(du)),

@@ -5,7 +5,6 @@
 #include <cstdint>
 
 #include "core/error.h"
-#include "kernels/light_lanes.h"
 
 namespace wf {
 

@@ -32,6 +32,12 @@ struct EmitterView {
   Color3 intensity;                       ///< point: power / (4 pi), W/sr
 };
 
+/// Bits of LightTable::flags (and of the light-sampling lanes' flags, kernels/sample_lights.h).
+inline constexpr uint32_t kLightActive = 1u;   ///< the entry samples a light (lanes only)
+inline constexpr uint32_t kLightPoint = 2u;    ///< a point light at p0
+inline constexpr uint32_t kLightNormals = 4u;  ///< the triangle has vertex normals n0..n2
+inline constexpr uint32_t kLightSphere = 8u;   ///< a sphere: centre p0, radius p1.x (kernels/sphere_lanes.h)
+
 /// What light sampling gathers on SIMD lanes, laid out for gathers: one record per emissive
 /// triangle (and one per point light), a few values per emitter, and the area lights'
 /// triangle-choice tables. Built once per render; light sampling's lanes pick a record per
@@ -42,7 +48,7 @@ struct LightTable {
   static constexpr size_t kRecordFloats = 18;
   std::vector<float> records;    ///< kRecordFloats per record; at least one (zeros)
   std::vector<uint32_t> first;   ///< per emitter: its first record
-  std::vector<uint32_t> flags;   ///< per emitter: kLightPoint / kLightNormals bits (light_lanes.h)
+  std::vector<uint32_t> flags;   ///< per emitter: kLightPoint / kLightNormals / kLightSphere bits
   std::vector<float> le[3];      ///< per emitter: area radiance or point intensity
   std::vector<float> area;       ///< per emitter: area lights' total area
   /// The area lights' triangle choice (DiscretePdf), concatenated for gathers: per emitter its

@@ -83,7 +83,7 @@ void SphereLightLanesImpl(const LightLaneBuffers& b, size_t n, const LightTable&
     SphereLightPointLanes(d, hn::GatherIndex(d, r, record), hn::GatherIndex(d, r + 1, record),
                           hn::GatherIndex(d, r + 2, record), hn::GatherIndex(d, r + 3, record), hn::Load(d, b.u1 + j),
                           hn::Load(d, b.u2 + j), yx, yy, yz, nx, ny, nz);
-    // From here as LightLanes forms an area light's shadow ray.
+    // From here as sample-lights forms an area light's shadow ray.
     const V xx = hn::LoadU(d, q.orgX.data() + i), xy = hn::LoadU(d, q.orgY.data() + i),
             xz = hn::LoadU(d, q.orgZ.data() + i);
     const V vx = hn::Sub(yx, xx), vy = hn::Sub(yy, xy), vz = hn::Sub(yz, xz);

@@ -7,7 +7,7 @@
 #include <cstddef>
 
 #include "core/vec.h"
-#include "kernels/light_lanes.h"
+#include "kernels/sample_lights.h"
 #include "kernels/queues.h"
 #include "kernels/sphere_table.h"
 
@@ -22,7 +22,7 @@ void ResolveSphereHits(const SphereTable& spheres, RayQueue* q);
 /// ResolveSphereHits on entries [b, e) of q, on this thread.
 void ResolveSphereLanes(const SphereTable& spheres, size_t b, size_t e, RayQueue* q);
 
-/// The sphere lights' shadow rays of one light-sampling chunk (as LightLanes, whose results it
+/// The sphere lights' shadow rays of one light-sampling chunk (as sample-lights' area-light pass, whose results it
 /// replaces for the lanes that chose a sphere, kLightSphere): the point y = c + r n with
 /// n = SquareToUniformSphere(u1, u2), the solid-angle pdf pick d^2 / (4 pi r^2 cos) (0 where y
 /// faces away from the shading point: one-sided emitters), Le / pdf, the offset origin, and

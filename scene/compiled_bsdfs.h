@@ -1,7 +1,7 @@
 #pragma once
 // Which BSDF types this build contains. The CMake option WF_BSDF_TYPES (default: all of the
 // registry, core/bsdf_types.h) leaves types out; such a type's kernels are not instantiated
-// (kernels/bsdf_vectors.cpp), and a scene that uses it fails to load. The reduced build exists
+// (kernels/bsdf_kernels.cpp), and a scene that uses it fails to load. The reduced build exists
 // to measure what the other kernels cost a scene that does not use them (tools/speed_lean.sh):
 // the stage plan already skips them, so the answer should be nothing.
 

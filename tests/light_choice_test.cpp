@@ -1,4 +1,4 @@
-// Light sampling's choice on SIMD lanes (kernels/light_lanes.h) against the scalar functions
+// Light sampling's choice on SIMD lanes (kernels/sample_lights.h) against the scalar functions
 // it replaced: the same light, the same triangle as DiscretePdf::SampleReuse and the same
 // reused sample, bit for bit, for emitters small enough to count bounds and large enough to
 // walk a guide table (with zero-area triangles and samples on the cdf's own values).
@@ -12,7 +12,7 @@
 
 #include "core/soa.h"
 #include "kernels/intersect.h"
-#include "kernels/light_lanes.h"
+#include "kernels/sample_lights.h"
 #include "kernels/queues.h"
 #include "kernels/scene_tables.h"
 #include "scene/obj_loader.h"

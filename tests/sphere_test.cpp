@@ -19,7 +19,7 @@
 #include "core/t_test.h"
 #include "core/warp.h"
 #include "kernels/intersect.h"
-#include "kernels/light_lanes.h"
+#include "kernels/sample_lights.h"
 #include "kernels/plan.h"
 #include "kernels/ray_offset.h"
 #include "kernels/renderer.h"
