@@ -8,7 +8,7 @@
 
 #include "core/film.h"
 #include "kernels/plan.h"
-#include "kernels/renderer.h"
+#include "kernels/render_settings.h"
 #include "kernels/scheduler.h"
 #include "scene/scene_desc.h"
 #include "scene/scene_features.h"
