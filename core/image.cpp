@@ -10,18 +10,23 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <ImfStdIO.h>
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
 #include <ImfThreading.h>
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
+#include "core/bounded_file.h"
 #include "core/error.h"
+#include "core/image_exr_input.h"
+#include "core/memory_budget.h"
 #include "core/srgb8.h"
 
 namespace wf {
@@ -72,14 +77,31 @@ Error ReadError(const std::string& path, const std::string& reason) {
   return Error(fmt::format("cannot read image '{}': {}", path, reason));
 }
 
+// An image path must name a regular file: a FIFO or device would block or never end.
+void CheckImageFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw ReadError(path, "file not found");
+  try {
+    CheckRegularFile(path);
+  } catch (const Error& e) {
+    throw ReadError(path, e.what());
+  }
+}
+
 // ---- OpenEXR --------------------------------------------------------------------------------
 
-// body(file) on the EXR at `path`: the library's exceptions become one-line read errors that
-// name the file (our own errors pass through).
+// body(file) on the EXR read from `in` (`fileBytes` long), named `path` in errors: the header
+// is checked first (core/image_exr_input.h), and the library's exceptions become one-line
+// read errors that name the file (our own errors pass through).
 template <class Body>
-auto WithExrFile(const std::string& path, const Body& body) {
+auto WithExrStream(Imf::IStream& in, uint64_t fileBytes, const std::string& path, const Body& body) {
   try {
-    Imf::InputFile file(path.c_str());
+    try {
+      CheckExrHeader(in, fileBytes);
+    } catch (const Error& e) {
+      throw ReadError(path, e.what());
+    }
+    Imf::InputFile file(in);
     return body(file);
   } catch (const Error&) {
     throw;
@@ -88,39 +110,77 @@ auto WithExrFile(const std::string& path, const Body& body) {
   }
 }
 
-// WithExrFile for a path that must be an existing file ("file not found" otherwise, before
-// the library's own message).
+// WithExrStream on the file at `path`.
+template <class Body>
+auto WithExrFile(const std::string& path, const Body& body) {
+  std::error_code ec;
+  const uint64_t bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw ReadError(path, ec.message());
+  std::unique_ptr<Imf::StdIFStream> in;
+  try {
+    in = std::make_unique<Imf::StdIFStream>(path.c_str());
+  } catch (const std::exception& e) {
+    throw ReadError(path, FirstLine(e.what()));
+  }
+  return WithExrStream(*in, bytes, path, body);
+}
+
+// WithExrFile for a path that must be an existing regular file ("file not found" otherwise,
+// before the library's own message).
 template <class Body>
 auto WithExistingExrFile(const std::string& path, const Body& body) {
-  if (!std::filesystem::is_regular_file(path)) throw ReadError(path, "file not found");
+  CheckImageFile(path);
   return WithExrFile(path, body);
 }
 
-Image ReadExr(const std::string& path) {
-  return WithExrFile(path, [&](Imf::InputFile& file) {
-    const Imath::Box2i dw = file.header().dataWindow();
-    const Imf::ChannelList& channels = file.header().channels();
-    const bool rgb = channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B");
-    const bool grey = !rgb && channels.findChannel("Y");
-    if (!rgb && !grey) throw ReadError(path, "EXR has no R, G, B (or Y) channels");
+// The image of an opened EXR.
+Image ReadExrImage(Imf::InputFile& file, const std::string& path) {
+  const Imath::Box2i dw = file.header().dataWindow();
+  const Imf::ChannelList& channels = file.header().channels();
+  const bool rgb = channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B");
+  const bool grey = !rgb && channels.findChannel("Y");
+  if (!rgb && !grey) throw ReadError(path, "EXR has no R, G, B (or Y) channels");
 
-    Image image(dw.max.x - dw.min.x + 1, dw.max.y - dw.min.y + 1);
-    // The library converts half/uint channels to FLOAT while reading into our interleaved RGB.
-    const size_t xStride = 3 * sizeof(float), yStride = xStride * image.Width();
-    char* base = reinterpret_cast<char*>(image.Data());
-    Imf::FrameBuffer frameBuffer;
-    const char* names[3] = {"R", "G", "B"};
-    for (int c = 0; c < (rgb ? 3 : 1); ++c)
-      frameBuffer.insert(rgb ? names[c] : "Y", Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float),
-                                                               dw, xStride, yStride));
-    file.setFrameBuffer(frameBuffer);
-    file.readPixels(dw.min.y, dw.max.y);
-    if (grey) {
-      float* p = image.Data();
-      for (size_t i = 0; i < image.PixelCount(); ++i) p[3 * i + 1] = p[3 * i + 2] = p[3 * i];
-    }
-    return image;
-  });
+  Image image(dw.max.x - dw.min.x + 1, dw.max.y - dw.min.y + 1);  // sizes checked by CheckExrHeader
+  // The library converts half/uint channels to FLOAT while reading into our interleaved RGB.
+  const size_t xStride = 3 * sizeof(float), yStride = xStride * image.Width();
+  char* base = reinterpret_cast<char*>(image.Data());
+  Imf::FrameBuffer frameBuffer;
+  const char* names[3] = {"R", "G", "B"};
+  for (int c = 0; c < (rgb ? 3 : 1); ++c)
+    frameBuffer.insert(rgb ? names[c] : "Y",
+                       Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), dw, xStride, yStride));
+  file.setFrameBuffer(frameBuffer);
+  file.readPixels(dw.min.y, dw.max.y);
+  if (grey) {
+    float* p = image.Data();
+    for (size_t i = 0; i < image.PixelCount(); ++i) p[3 * i + 1] = p[3 * i + 2] = p[3 * i];
+  }
+  return image;
+}
+
+// The per-pixel weights (channel "W") of an opened EXR.
+std::vector<float> ReadExrWeightsOf(Imf::InputFile& file, const std::string& path) {
+  if (!file.header().channels().findChannel("W")) throw ReadError(path, "EXR has no W (weight) channel");
+  const Imath::Box2i dw = file.header().dataWindow();
+  const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
+  std::vector<float> weights(size_t(w) * size_t(h));
+  Imf::FrameBuffer frameBuffer;
+  frameBuffer.insert("W", Imf::Slice::Make(Imf::FLOAT, weights.data(), dw, sizeof(float), sizeof(float) * size_t(w)));
+  file.setFrameBuffer(frameBuffer);
+  file.readPixels(dw.min.y, dw.max.y);
+  return weights;
+}
+
+// Every string attribute of an opened EXR's header.
+std::map<std::string, std::string> ReadExrAttributesOf(Imf::InputFile& file) {
+  std::map<std::string, std::string> result;
+  const Imf::Header& header = file.header();
+  // Compare type names instead of dynamic_cast: RTTI across shared libraries is fragile.
+  for (auto it = header.begin(); it != header.end(); ++it)
+    if (std::strcmp(it.attribute().typeName(), Imf::StringAttribute::staticTypeName()) == 0)
+      result[it.name()] = static_cast<const Imf::StringAttribute&>(it.attribute()).value();
+  return result;
 }
 
 }  // namespace
@@ -216,32 +276,11 @@ void WriteExr(const std::string& path, const Image& image,
 }
 
 std::vector<float> ReadExrWeights(const std::string& path) {
-  return WithExistingExrFile(path, [&](Imf::InputFile& file) {
-    if (!file.header().channels().findChannel("W")) throw ReadError(path, "EXR has no W (weight) channel");
-    const Imath::Box2i dw = file.header().dataWindow();
-    const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
-    std::vector<float> weights(size_t(w) * size_t(h));
-    // The slice addresses pixel (x, y) of the data window at base + x * xStride + y * yStride.
-    char* base = reinterpret_cast<char*>(weights.data()) -
-                 (ptrdiff_t(dw.min.x) + ptrdiff_t(dw.min.y) * w) * ptrdiff_t(sizeof(float));
-    Imf::FrameBuffer frameBuffer;
-    frameBuffer.insert("W", Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * size_t(w)));
-    file.setFrameBuffer(frameBuffer);
-    file.readPixels(dw.min.y, dw.max.y);
-    return weights;
-  });
+  return WithExistingExrFile(path, [&](Imf::InputFile& file) { return ReadExrWeightsOf(file, path); });
 }
 
 std::map<std::string, std::string> ReadExrAttributes(const std::string& path) {
-  return WithExistingExrFile(path, [](Imf::InputFile& file) {
-    std::map<std::string, std::string> result;
-    const Imf::Header& header = file.header();
-    // Compare type names instead of dynamic_cast: RTTI across shared libraries is fragile.
-    for (auto it = header.begin(); it != header.end(); ++it)
-      if (std::strcmp(it.attribute().typeName(), Imf::StringAttribute::staticTypeName()) == 0)
-        result[it.name()] = static_cast<const Imf::StringAttribute&>(it.attribute()).value();
-    return result;
-  });
+  return WithExistingExrFile(path, [](Imf::InputFile& file) { return ReadExrAttributesOf(file); });
 }
 
 // ---- PNG ------------------------------------------------------------------------------------
@@ -264,16 +303,35 @@ void PngWarning(png_structp, png_const_charp) {}  // e.g. "iCCP: known incorrect
 
 struct PngPixels {
   int width = 0, height = 0, bitDepth = 0;
+  size_t rowBytes = 0;
   std::vector<unsigned char> bytes;  // rows of RGB, 1 or 2 bytes (big-endian) per channel
   std::vector<png_bytep> rows;
 };
 
-bool DecodePng(png_structp png, png_infop info, std::FILE* file, PngPixels* out) {
+// Where libpng's bytes come from: an open file, or bytes in memory (the fuzz harness).
+struct PngSource {
+  std::FILE* file = nullptr;
+  const unsigned char* data = nullptr;
+  size_t size = 0, position = 0;
+};
+
+void ReadPngSource(png_structp png, png_bytep out, size_t n) {
+  auto* source = static_cast<PngSource*>(png_get_io_ptr(png));
+  if (source->file) {
+    if (std::fread(out, 1, n, source->file) != n) png_error(png, "unexpected end of file");
+    return;
+  }
+  if (n > source->size - source->position) png_error(png, "unexpected end of file");
+  std::memcpy(out, source->data + source->position, n);
+  source->position += n;
+}
+
+// The header, with every colour type normalised to 8- or 16-bit RGB without alpha.
+bool ReadPngHeader(png_structp png, png_infop info, PngSource* source, PngPixels* out) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_init_io(png, file);
+  png_set_read_fn(png, source, ReadPngSource);
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
-  // Normalise every colour type to 8- or 16-bit RGB without alpha.
   const int colorType = png_get_color_type(png, info);
   if (colorType == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
   if (colorType == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8) png_set_expand_gray_1_2_4_to_8(png);
@@ -284,40 +342,43 @@ bool DecodePng(png_structp png, png_infop info, std::FILE* file, PngPixels* out)
   out->height = static_cast<int>(png_get_image_height(png, info));
   out->bitDepth = png_get_bit_depth(png, info);
   if (png_get_channels(png, info) != 3) png_error(png, "unexpected channel count after conversion");
-  const size_t rowBytes = png_get_rowbytes(png, info);
-  out->bytes.resize(rowBytes * out->height);
-  out->rows.resize(out->height);
-  for (int y = 0; y < out->height; ++y) out->rows[y] = out->bytes.data() + y * rowBytes;
+  out->rowBytes = png_get_rowbytes(png, info);
+  return true;
+}
+
+// The rows, into buffers the caller allocated.
+bool ReadPngRows(png_structp png, PngPixels* out) {
+  if (setjmp(png_jmpbuf(png))) return false;
   png_read_image(png, out->rows.data());
   png_read_end(png, nullptr);
   return true;
 }
 
-Image ReadPng(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) throw ReadError(path, std::strerror(errno));
-  unsigned char signature[8];
-  if (std::fread(signature, 1, 8, file) != 8 || png_sig_cmp(signature, 0, 8) != 0) {
-    std::fclose(file);
-    throw ReadError(path, "not a PNG file");
-  }
+// Decodes a PNG whose 8 signature bytes `source` has passed (`path` names it in errors).
+Image DecodePng(PngSource& source, const std::string& path) {
   PngErrorState errorState;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errorState, PngError, PngWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
+  struct Cleanup {
+    png_structp* png;
+    png_infop* info;
+    ~Cleanup() { png_destroy_read_struct(png, *info ? info : nullptr, nullptr); }
+  } cleanup{&png, &info};
+  if (!info) throw ReadError(path, "out of memory");
   PngPixels pixels;
-  bool ok = false;
-  if (info) {
-    try {
-      ok = DecodePng(png, info, file, &pixels);
-    } catch (...) {  // bad_alloc from the row buffers
-      png_destroy_read_struct(&png, &info, nullptr);
-      std::fclose(file);
-      throw;
-    }
+  bool ok = ReadPngHeader(png, info, &source, &pixels);
+  if (ok) {
+    // The rows and the float image, checked before they are allocated (a few bytes of header
+    // may declare a million by a million pixels).
+    const uint64_t pixelCount = uint64_t(pixels.width) * uint64_t(pixels.height);
+    CheckFitsInMemory(fmt::format("reading '{}' ({}x{})", path, pixels.width, pixels.height),
+                      uint64_t(pixels.rowBytes) * uint64_t(pixels.height) + pixelCount * 12);
+    pixels.bytes.resize(pixels.rowBytes * size_t(pixels.height));
+    pixels.rows.resize(size_t(pixels.height));
+    for (int y = 0; y < pixels.height; ++y) pixels.rows[size_t(y)] = pixels.bytes.data() + size_t(y) * pixels.rowBytes;
+    ok = ReadPngRows(png, &pixels);
   }
-  png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
-  std::fclose(file);
-  if (!ok) throw ReadError(path, info ? fmt::format("corrupt PNG: {}", errorState.message) : "out of memory");
+  if (!ok) throw ReadError(path, fmt::format("corrupt PNG: {}", errorState.message));
 
   // The file's gAMA/iCCP are ignored: previews and Nori's references are sRGB.
   float table8[256];
@@ -334,6 +395,21 @@ Image ReadPng(const std::string& path) {
     }
   }
   return image;
+}
+
+Image ReadPng(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw ReadError(path, std::strerror(errno));
+  struct Close {
+    std::FILE* f;
+    ~Close() { std::fclose(f); }
+  } close{file};
+  unsigned char signature[8];
+  if (std::fread(signature, 1, 8, file) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+    throw ReadError(path, "not a PNG file");
+  PngSource source;
+  source.file = file;
+  return DecodePng(source, path);
 }
 
 bool EncodePng(png_structp png, png_infop info, std::FILE* file, int width, int height, png_bytep* rows) {
@@ -376,14 +452,36 @@ void WritePng(const std::string& path, const Image& image, float exposure) {
 
 Image ReadImage(const std::string& path) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ReadError(path, "file not found");
-  if (fs::is_directory(path, ec)) throw ReadError(path, "is a directory");
+  CheckImageFile(path);
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".exr") return ReadExr(path);
+  if (ext == ".exr") return WithExrFile(path, [&](Imf::InputFile& file) { return ReadExrImage(file, path); });
   if (ext == ".png") return ReadPng(path);
   throw ReadError(path, fmt::format("unsupported format '{}' (expected .exr or .png)", ext));
+}
+
+Image ReadImageBytes(std::string_view bytes, ImageFormat format, const std::string& name) {
+  if (format == ImageFormat::kPng) {
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    if (bytes.size() < 8 || png_sig_cmp(data, 0, 8) != 0) throw ReadError(name, "not a PNG file");
+    PngSource source;
+    source.data = data;
+    source.size = bytes.size();
+    source.position = 8;
+    return DecodePng(source, name);
+  }
+  MemoryExrStream in(bytes, name);
+  return WithExrStream(in, bytes.size(), name, [&](Imf::InputFile& file) { return ReadExrImage(file, name); });
+}
+
+std::map<std::string, std::string> ReadExrAttributesBytes(std::string_view bytes, const std::string& name) {
+  MemoryExrStream in(bytes, name);
+  return WithExrStream(in, bytes.size(), name, [](Imf::InputFile& file) { return ReadExrAttributesOf(file); });
+}
+
+std::vector<float> ReadExrWeightsBytes(std::string_view bytes, const std::string& name) {
+  MemoryExrStream in(bytes, name);
+  return WithExrStream(in, bytes.size(), name, [&](Imf::InputFile& file) { return ReadExrWeightsOf(file, name); });
 }
 
 }  // namespace wf

@@ -4,8 +4,10 @@
 // OpenEXR and libpng.
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/aligned_allocator.h"
@@ -59,8 +61,19 @@ class Image {
 /// the data window, first part only) or a .png
 /// (8/16-bit grey, grey+alpha, RGB, RGBA or palette; sRGB decoded to linear, alpha ignored).
 /// The format is chosen by the extension, case-insensitively. Throws wf::Error naming the path
-/// and the reason (missing, corrupt, unsupported).
+/// and the reason (missing, not a regular file, corrupt, unsupported, or an image that would
+/// not fit in memory, core/memory_budget.h; EXR sides are limited to 1048576 pixels).
 Image ReadImage(const std::string& path);
+
+/// The file formats ReadImage reads.
+enum class ImageFormat : uint8_t { kExr, kPng };
+
+/// ReadImage on a file's bytes already in memory; `name` stands for the path in errors. The
+/// same decoders and checks as for files (the fuzz harnesses read through these).
+Image ReadImageBytes(std::string_view bytes, ImageFormat format, const std::string& name);
+/// ReadExrAttributes and ReadExrWeights on bytes in memory, as ReadImageBytes.
+std::map<std::string, std::string> ReadExrAttributesBytes(std::string_view bytes, const std::string& name);
+std::vector<float> ReadExrWeightsBytes(std::string_view bytes, const std::string& name);
 
 /// Threads WriteExr may compress with (OpenEXR's pool; 0 or 1: on the calling thread). The
 /// renderer gives it its own thread count: the file is the same, its zlib blocks compress in

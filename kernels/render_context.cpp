@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/filter.h"
+#include "kernels/render_memory.h"
 #include "kernels/sample_dims.h"
 
 namespace wf {
@@ -15,6 +16,7 @@ namespace wf {
 RenderContext::RenderContext(const SceneDesc& scene, const RenderSettings& settings)
     : features(ComputeSceneFeatures(scene)), plan(MakePlan(scene.integrator, features)) {
   // Everything that can fail on bad input fails before any work.
+  CheckRenderFits(scene, settings);
   const CameraModel camera = MakeCameraModel(scene.camera, settings.width, settings.height);
   const RenderExtent extent = ComputeRenderExtent(scene, settings);
   spp = extent.spp;

@@ -2,14 +2,19 @@
 
 #include <tiny_obj_loader.h>
 
-#include <cerrno>
-#include <cstring>
+#include <fmt/format.h>
+
+#include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <istream>
 #include <sstream>
+#include <streambuf>
 #include <unordered_map>
 
+#include "core/bounded_file.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
+#include "scene/obj_lines.h"
 
 namespace wf {
 namespace {
@@ -41,15 +46,19 @@ void AddWarnings(const std::string& text, std::vector<std::string>& warnings) {
   }
 }
 
-/// Reads the file with tinyobjloader, from a stream we opened ourselves so that a missing
-/// file gives the system's reason and mtllib lines are skipped (no MaterialReader).
-void ReadObj(const std::string& path, tinyobj::attrib_t& attrib, std::vector<tinyobj::shape_t>& shapes,
+/// A read-only stream over text in memory, for tinyobjloader's istream interface.
+struct MemoryStreamBuffer : std::streambuf {
+  explicit MemoryStreamBuffer(std::string_view text) {
+    char* p = const_cast<char*>(text.data());  // only read: the get area is never written
+    setg(p, p, p + text.size());
+  }
+};
+
+/// Parses the text with tinyobjloader; mtllib lines are skipped (no MaterialReader).
+void ReadObj(std::string_view text, tinyobj::attrib_t& attrib, std::vector<tinyobj::shape_t>& shapes,
              std::vector<std::string>& warnings) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw Error("Is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(errno != 0 ? std::strerror(errno) : "cannot open file");
+  MemoryStreamBuffer buffer(text);
+  std::istream in(&buffer);
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
   // triangulate = false: we fan-split ourselves, like Nori, instead of tinyobj's ear clipping.
@@ -60,27 +69,59 @@ void ReadObj(const std::string& path, tinyobj::attrib_t& attrib, std::vector<tin
     std::string reason = err.empty() ? "invalid OBJ file" : err;
     while (!reason.empty() && (reason.back() == '\n' || reason.back() == '\r')) reason.pop_back();
     for (char& c : reason)
-      if (c == '\n') c = ' ';  // keep the error on one line
+      if (c == '\n' || c == '\r') c = ' ';  // keep the error on one line
     throw Error(reason);
   }
 }
 
-void CheckIndex(int index, size_t count, const char* what, size_t face) {
+/// Every parsed coordinate finite (tinyobjloader turns "1e39" into inf and "0e999" into NaN).
+void CheckFinite(const std::vector<tinyobj::real_t>& values, size_t arity, const std::vector<uint32_t>& lines,
+                 const char* what) {
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw Error(fmt::format("{}{} {} is not finite as a float ({})", LinePrefix(lines, i / arity), what,
+                              i / arity + 1, values[i]));
+}
+
+void CheckIndex(int index, size_t count, const char* what, size_t face, const ObjLines& lines) {
   if (index < 0 || size_t(index) >= count)
-    throw Error("face " + std::to_string(face + 1) + " refers to " + what + " " + std::to_string(index + 1) +
-                " of " + std::to_string(count));
+    throw Error(fmt::format("{}face {} refers to {} {} of {}", LinePrefix(lines.faces, face), face + 1, what,
+                            int64_t(index) + 1, count));
 }
 
 }  // namespace
 
 void LoadObjMesh(const std::string& path, const Transform& toWorld, MeshDesc& mesh,
                  std::vector<std::string>& warnings) {
+  CheckRegularFile(path);
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  // tinyobjloader's tables and ours take up to about three times the text (a face line of ~20
+  // bytes becomes three 12-byte index triples), on top of the text itself.
+  if (!ec) CheckFitsInMemory(fmt::format("reading it ({})", FormatBytes(size)), 4 * size);
+  ParseObjMesh(ReadBoundedFile(path, kMaxMeshFileBytes), path, toWorld, mesh, warnings);
+}
+
+void ParseObjMesh(std::string_view text, const std::string& name, const Transform& toWorld, MeshDesc& mesh,
+                  std::vector<std::string>& warnings) {
+  const ObjLines lines = ScanObjLines(text);
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
-  ReadObj(path, attrib, shapes, warnings);
+  ReadObj(text, attrib, shapes, warnings);
   const size_t positionCount = attrib.vertices.size() / 3;
   const size_t normalCount = attrib.normals.size() / 3;
   const size_t uvCount = attrib.texcoords.size() / 2;
+  // The line tables describe tinyobjloader's tables only if both counted alike.
+  ObjLines at = lines;
+  if (at.positions.size() != positionCount) at.positions.clear();
+  if (at.normals.size() != normalCount) at.normals.clear();
+  if (at.uvs.size() != uvCount) at.uvs.clear();
+  size_t faceCount = 0;
+  for (const tinyobj::shape_t& s : shapes) faceCount += s.mesh.num_face_vertices.size();
+  if (at.faces.size() != faceCount) at.faces.clear();
+  CheckFinite(attrib.vertices, 3, at.positions, "position");
+  CheckFinite(attrib.normals, 3, at.normals, "normal");
+  CheckFinite(attrib.texcoords, 2, at.uvs, "texture coordinate");
 
   // An attribute is kept only if every face corner has it (Nori cannot mix either).
   bool haveNormals = normalCount > 0, haveUvs = uvCount > 0;
@@ -90,7 +131,7 @@ void LoadObjMesh(const std::string& path, const Transform& toWorld, MeshDesc& me
       haveUvs = haveUvs && i.texcoord_index >= 0;
     }
 
-  mesh.filename = path;
+  mesh.filename = name;
   mesh.positions.clear();
   mesh.normals.clear();
   mesh.uvs.clear();
@@ -102,9 +143,10 @@ void LoadObjMesh(const std::string& path, const Transform& toWorld, MeshDesc& me
     size_t next = 0;  // first corner of the face in s.mesh.indices
     for (unsigned char cornerCount : s.mesh.num_face_vertices) {
       if (next + cornerCount > s.mesh.indices.size())
-        throw Error("inconsistent face table (a polygon with more than 255 corners?)");
+        throw Error(LinePrefix(at.faces, face) + "inconsistent face table (a polygon with more than 255 corners?)");
       if (cornerCount < 3) {
-        warnings.push_back("face " + std::to_string(face + 1) + " has fewer than 3 corners; skipped");
+        warnings.push_back(LinePrefix(at.faces, face) + "face " + std::to_string(face + 1) +
+                           " has fewer than 3 corners; skipped");
         next += cornerCount;
         ++face;
         continue;
@@ -112,20 +154,26 @@ void LoadObjMesh(const std::string& path, const Transform& toWorld, MeshDesc& me
       corners.clear();
       for (size_t c = 0; c < cornerCount; ++c) {
         const tinyobj::index_t& i = s.mesh.indices[next + c];
-        CheckIndex(i.vertex_index, positionCount, "position", face);
-        if (haveNormals) CheckIndex(i.normal_index, normalCount, "normal", face);
-        if (haveUvs) CheckIndex(i.texcoord_index, uvCount, "texture coordinate", face);
+        CheckIndex(i.vertex_index, positionCount, "position", face, at);
+        if (haveNormals) CheckIndex(i.normal_index, normalCount, "normal", face, at);
+        if (haveUvs) CheckIndex(i.texcoord_index, uvCount, "texture coordinate", face, at);
         const VertexKey key{i.vertex_index, haveUvs ? i.texcoord_index : -1, haveNormals ? i.normal_index : -1};
         auto [it, inserted] = vertexOf.try_emplace(key, uint32_t(mesh.positions.size()));
         if (inserted) {
           const float* v = &attrib.vertices[3 * size_t(key.p)];
-          mesh.positions.push_back(toWorld.ApplyPoint({v[0], v[1], v[2]}));
+          const Vec3 p = toWorld.ApplyPoint({v[0], v[1], v[2]});
+          if (!IsFinite(p))
+            throw Error(fmt::format("{}position {} ({}, {}, {}) is not finite after the toWorld transform",
+                                    LinePrefix(at.positions, size_t(key.p)), key.p + 1, v[0], v[1], v[2]));
+          mesh.positions.push_back(p);
           if (haveNormals) {
             const float* n = &attrib.normals[3 * size_t(key.n)];
             const Vec3 wn = toWorld.ApplyNormal({n[0], n[1], n[2]});
             const float len = Length(wn);
             if (!(len > 0) || !std::isfinite(len))
-              throw Error("normal " + std::to_string(key.n + 1) + " has zero length");
+              throw Error(fmt::format("{}normal {} ({}, {}, {}) {}", LinePrefix(at.normals, size_t(key.n)), key.n + 1,
+                                      n[0], n[1], n[2], len > 0 ? "is not finite after the toWorld transform"
+                                                                : "has zero length"));
             mesh.normals.push_back(wn / len);
           }
           if (haveUvs) {
@@ -142,8 +190,6 @@ void LoadObjMesh(const std::string& path, const Transform& toWorld, MeshDesc& me
       ++face;
     }
   }
-  for (const Vec3& p : mesh.positions)
-    if (!IsFinite(p)) throw Error("a vertex position is not finite after the toWorld transform");
   if (mesh.indices.empty()) throw Error("the file has no faces");
   ComputeTriangleAreas(mesh);
 }

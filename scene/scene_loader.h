@@ -4,6 +4,7 @@
 // wrong property type, unparseable or non-finite number, missing required value, missing or
 // unreadable mesh) throws wf::Error whose message is one line "file:line:col: problem".
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -16,6 +17,10 @@ struct SceneFile {
   std::optional<SceneDesc> scene;
   std::optional<TestDesc> test;
 };
+
+/// Scene files larger than this are refused unread (Nori's scenes are a few kilobytes; meshes
+/// live in their own files). Like meshes, a scene path must name a regular file.
+inline constexpr uint64_t kMaxSceneFileBytes = uint64_t(64) << 20;
 
 /// Parses a file whose root is <scene> or <test>. Relative paths inside it (mesh filenames)
 /// resolve against the file's directory, as in Nori.

@@ -2,12 +2,9 @@
 // rules that need plugin types (area emitters only in meshes, point emitters only in scenes),
 // counts (one camera, one integrator) and mesh files.
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "core/bounded_file.h"
 #include "core/error.h"
 #include "scene/obj_loader.h"
 #include "scene/plugin_registry.h"
@@ -173,15 +170,11 @@ TestDesc SceneBuilder::BuildTest(XmlObject& obj) {
 }
 
 std::string ReadTextFile(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw Error(path + ": cannot read scene file: Is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot read scene file: " + (errno ? std::strerror(errno) : "cannot open"));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path + ": cannot read scene file: read error");
-  return text.str();
+  try {
+    return ReadBoundedFile(path, kMaxSceneFileBytes);
+  } catch (const Error& e) {
+    throw Error(path + ": cannot read scene file: " + e.what());
+  }
 }
 
 }  // namespace
