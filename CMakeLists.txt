@@ -25,6 +25,7 @@ find_package(benchmark REQUIRED)
 # the SIMD kernels differed from the scalar formulas they mirror (light sampling: up to 7.7e-5
 # per pixel on the Cornell box; 0 without contraction). Explicit MulAdd still fuses.
 add_compile_options(-ffp-contract=off)
+include(cmake/sanitizers.cmake)
 
 # BSDF types compiled into the kernels. A reduced set exists to measure what the other kernels
 # cost a scene that does not use them (tools/speed_lean.sh); scenes naming a left-out type fail
@@ -78,4 +79,5 @@ if(BUILD_TESTING AND WF_BSDF_REDUCED)
 endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
 endif()

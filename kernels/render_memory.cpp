@@ -43,16 +43,17 @@ void CheckRenderMemory(const RenderMemory& memory) {
 
 void CheckRenderFits(const SceneDesc& scene, const RenderSettings& settings) {
   const CameraModel camera = MakeCameraModel(scene.camera, settings.width, settings.height);
-  const uint64_t pixels = uint64_t(camera.width) * uint64_t(camera.height);
-  if (pixels > kMaxImagePixels)
-    throw Error(fmt::format("the image has {} pixels ({}x{}); at most {} are supported (32-bit pixel keys)", pixels,
-                            camera.width, camera.height, kMaxImagePixels));
   CropWindow crop{0, 0, camera.width, camera.height};
   if (settings.cropX1 > 0 || settings.cropY1 > 0) crop = {settings.cropX0, settings.cropY0, settings.cropX1, settings.cropY1};
   const uint64_t spp = uint64_t(settings.spp > 0 ? settings.spp : scene.sampler.sampleCount);
   const uint64_t range = settings.sampleEnd > settings.sampleBegin ? settings.sampleEnd - settings.sampleBegin : spp;
   const uint64_t cropPixels = uint64_t(std::max(0, crop.Width())) * uint64_t(std::max(0, crop.Height()));
   CheckRenderMemory(EstimateRenderMemory(crop, settings.filmPrecision, cropPixels * range, settings, RenderThreads()));
+  // Checked second: beyond memory is the likelier reason, and the one a user can act on.
+  const uint64_t pixels = uint64_t(camera.width) * uint64_t(camera.height);
+  if (pixels > kMaxImagePixels)
+    throw Error(fmt::format("the image has {} pixels ({}x{}); at most {} are supported (32-bit pixel keys)", pixels,
+                            camera.width, camera.height, kMaxImagePixels));
 }
 
 }  // namespace wf

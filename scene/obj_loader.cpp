@@ -138,6 +138,7 @@ void ParseObjMesh(std::string_view text, const std::string& name, const Transfor
   mesh.indices.clear();
   std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vertexOf;
   std::vector<uint32_t> corners;  // vertex ids of the current polygon
+  std::vector<uint32_t> faceOfTriangle;  // for errors: the face each triangle comes from
   size_t face = 0;
   for (const tinyobj::shape_t& s : shapes) {
     size_t next = 0;  // first corner of the face in s.mesh.indices
@@ -184,14 +185,33 @@ void ParseObjMesh(std::string_view text, const std::string& name, const Transfor
         corners.push_back(it->second);
       }
       // Fan split; for a quad this gives Nori's two triangles (0,1,2) and (0,2,3).
-      for (size_t c = 1; c + 1 < corners.size(); ++c)
+      for (size_t c = 1; c + 1 < corners.size(); ++c) {
         mesh.indices.insert(mesh.indices.end(), {corners[0], corners[c], corners[c + 1]});
+        faceOfTriangle.push_back(uint32_t(face));
+      }
       next += cornerCount;
       ++face;
     }
   }
   if (mesh.indices.empty()) throw Error("the file has no faces");
   ComputeTriangleAreas(mesh);
+  // Finite positions can still give areas beyond float range (coordinates near 1e19 and up):
+  // light sampling divides by them, so such a mesh is refused here.
+  if (!std::isfinite(mesh.surfaceArea)) {
+    size_t t = 0;
+    while (t + 1 < mesh.TriangleCount() && std::isfinite(TriangleArea(mesh, t))) ++t;
+    const size_t f = faceOfTriangle[t];
+    throw Error(fmt::format("{}face {}: the {} area overflows a float after the toWorld transform",
+                            LinePrefix(at.faces, f), f + 1,
+                            std::isfinite(TriangleArea(mesh, t)) ? "mesh's total" : "face's"));
+  }
+}
+
+float TriangleArea(const MeshDesc& mesh, size_t t) {
+  const Vec3 a = mesh.positions[mesh.indices[3 * t]];
+  const Vec3 b = mesh.positions[mesh.indices[3 * t + 1]];
+  const Vec3 c = mesh.positions[mesh.indices[3 * t + 2]];
+  return 0.5f * Length(Cross(b - a, c - a));
 }
 
 void ComputeTriangleAreas(MeshDesc& mesh) {
@@ -199,10 +219,7 @@ void ComputeTriangleAreas(MeshDesc& mesh) {
   mesh.triangleAreas.Reserve(mesh.TriangleCount());
   double total = 0;
   for (size_t t = 0; t < mesh.TriangleCount(); ++t) {
-    const Vec3 a = mesh.positions[mesh.indices[3 * t]];
-    const Vec3 b = mesh.positions[mesh.indices[3 * t + 1]];
-    const Vec3 c = mesh.positions[mesh.indices[3 * t + 2]];
-    const float area = 0.5f * Length(Cross(b - a, c - a));
+    const float area = TriangleArea(mesh, t);
     mesh.triangleAreas.Append(area);
     total += area;
   }

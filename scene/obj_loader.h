@@ -36,6 +36,9 @@ void LoadObjMesh(const std::string& path, const Transform& toWorld, MeshDesc& me
 void ParseObjMesh(std::string_view text, const std::string& name, const Transform& toWorld, MeshDesc& mesh,
                   std::vector<std::string>& warnings);
 
+/// The area of triangle `t` of `mesh` (world space).
+float TriangleArea(const MeshDesc& mesh, size_t t);
+
 /// Recomputes triangleAreas (normalised, one entry per triangle) and surfaceArea from the
 /// world-space positions and indices.
 void ComputeTriangleAreas(MeshDesc& mesh);

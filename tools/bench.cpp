@@ -86,7 +86,7 @@ void BenchIntersect(benchmark::State& state, std::string path, TraceApi api, Ray
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
-  state.counters["Mrays/s"] = benchmark::Counter(double(n) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["rays"] = benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BenchCameraRays(benchmark::State& state, std::string path) {
@@ -175,8 +175,8 @@ void BenchFrame(benchmark::State& state, std::string path, std::string integrato
     paths = double(r.samples);
     rays = double(r.closestRays + r.shadowRays);
   }
-  state.counters["Mpaths/s"] = benchmark::Counter(paths * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["Mrays/s"] = benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["paths"] = benchmark::Counter(paths, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["rays"] = benchmark::Counter(rays, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // The Embree calls of a captured frame, each batch on a fresh copy of its rays (the copies not
@@ -215,7 +215,7 @@ void BenchFrameEmbree(benchmark::State& state, std::string path, std::string int
   Replay replay(Capture(path, integrator));
   double count = 0;
   for (auto _ : state) state.SetIterationTime(replay.Run(&count));
-  state.counters["Mrays/s"] = benchmark::Counter(count * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["rays"] = benchmark::Counter(count, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 double Median(std::vector<double> v) {
@@ -385,28 +385,64 @@ class OverheadReporter : public benchmark::ConsoleReporter {
   std::map<std::string, std::vector<double>> paired_;  ///< "integrator/scene": each repetition's ratio
 };
 
+constexpr const char* kUsage = R"(usage: bench [SCENE.xml ...] [--dialect NAME] [--benchmark_filter=REGEX] [Google Benchmark flags]
+Microbenchmarks of the renderer, one thread, on queues captured from real renders of the scenes
+given (default: data/bench/embree_cornell.xml, data/scenes/cbox/cbox.xml and, when ../shared
+is there, Nori's veach_mis and table_mis). Families, each once per scene:
+  stage/<stage>@<bounce>/<scene>     one stage of the scene's plan on the queues it read in a
+                                     1-spp render (items/s)
+  frame/<integrator>/<scene>         a whole 1-spp frame, path_mats, path_ems, path_mis (paths/s, rays/s)
+  embree/<integrator>/<scene>        only that frame's Embree calls, replayed (rays/s)
+  paired/<integrator>/<scene>        frame and replay back to back (frame_ms, embree_ms, overhead)
+  sampler/<integrator>/<scene>       a frame with each sampler back to back (sobol's cost)
+  intersect_<camera|bounce|shadow|bounce_occluded>/<stream|packet16|single>/<scene>
+                                     intersection on captured 512x512 queues (rays/s)
+  camera_rays/<scene>                camera ray generation
+and once in all:
+  math/<exp|log|sin|cos|sincos>/<exact|highway|approx>   the kernels' maths (evals/s)
+  rng/<uniform4|sobol>/outputs:<1|4>                     the samplers on lanes (keys/s)
+A closing table gives each frame's time over its Embree time. --dialect NAME reads the scenes as
+that edition of Nori's format (as render --dialect). --benchmark_filter=REGEX selects
+benchmarks by name (one that matches none is an error); --benchmark_list_tests=true lists them;
+--benchmark_repetitions=N, --benchmark_min_time=S and the other --benchmark_* flags are Google
+Benchmark's (listed below).
+Exit status: 0 done, 2 bad usage (unknown option, unreadable scene, a filter matching nothing).
+)";
+
+// Exit status of a usage error.
+constexpr int kExitUsage = 2;
+
 }  // namespace
 }  // namespace wf
 
 int main(int argc, char** argv) {
-  // Scene paths are the arguments that are not --benchmark flags.
+  // Scene paths are the arguments that are not options; options are --help or Google
+  // Benchmark's --benchmark_* flags.
   std::vector<std::string> scenes;
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(wf::kUsage, stdout);
+      benchmark::PrintDefaultHelp();
+      return 0;
+    }
     if (arg == "--dialect" || arg.rfind("--dialect=", 0) == 0) {
       // Ours, not Google Benchmark's: the edition of Nori the scenes are read as.
       const std::string v = arg == "--dialect" ? (i + 1 < argc ? argv[++i] : "") : arg.substr(10);
       const std::optional<wf::Dialect> d = wf::DialectFromName(v);
       if (!d) {
         std::fprintf(stderr, "bench: --dialect: expected %s, got '%s'\n", wf::DialectChoices().c_str(), v.c_str());
-        return 2;
+        return wf::kExitUsage;
       }
       wf::SetBenchDialect(*d);
-    } else if (arg.rfind("--", 0) == 0) {
+    } else if (arg.rfind("--benchmark_", 0) == 0) {
       rest.push_back(argv[i]);
+    } else if (arg.rfind("-", 0) == 0) {
+      std::fprintf(stderr, "bench: unknown option '%s' (see --help)\n", arg.c_str());
+      return wf::kExitUsage;
     } else {
-      scenes.push_back(argv[i]);
+      scenes.push_back(arg);
     }
   }
   if (scenes.empty()) {
@@ -426,17 +462,23 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   // Per-core figures: the bench itself never runs Embree on more than one thread.
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  // Flags first: a misspelt one is reported before the scenes' capture takes its seconds.
+  int n = int(rest.size());
+  benchmark::Initialize(&n, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(n, rest.data())) return wf::kExitUsage;
   try {
     wf::RegisterAll(scenes);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench: error: %s\n", e.what());
-    return 2;
+    return wf::kExitUsage;
   }
-  int n = int(rest.size());
-  benchmark::Initialize(&n, rest.data());
   wf::OverheadReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const size_t ran = benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.PrintOverheads();
   benchmark::Shutdown();
+  if (ran == 0) {
+    std::fprintf(stderr, "bench: no benchmark matches --benchmark_filter (see --help for the families)\n");
+    return wf::kExitUsage;
+  }
   return 0;
 }

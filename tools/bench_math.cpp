@@ -1,6 +1,6 @@
 // bench's math/<fn>/<mode> benchmarks: exp, log, sin, cos and sincos of core/simd_math-inl.h in
 // each SimdMath mode, on full vectors of the best target (16 lanes with AVX-512), over inputs
-// from the call sites' domains. Counter: millions of evaluations per second, so the README can
+// from the call sites' domains. Counter `evals`: evaluations per second, so the README can
 // say what each mode costs per call (the render-time cost is tools/speed_math.sh's table).
 //
 // Registered by a static initializer: this file is compiled into the bench executable itself
@@ -53,8 +53,8 @@ void BenchMath(benchmark::State& state, MathFn fn, SimdMath mode) {
     benchmark::DoNotOptimize(a.data());
     benchmark::ClobberMemory();
   }
-  state.counters["Mevals/s"] =
-      benchmark::Counter(double(kInputs) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["evals"] =
+      benchmark::Counter(double(kInputs), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 bool RegisterMathBenchmarks() {

@@ -1,7 +1,7 @@
 // bench's rng/ benchmarks over 4096 keys, the random numbers every BSDF, light and camera kernel
 // draws: rng/uniform4 is Uniform4Batch (Philox4x32-10 on 16 lanes, the independent sampler),
-// rng/sobol SampleBatch of the sobol sampler (both pairs of a group, or one value). Counter:
-// millions of keys (one or four uniforms each) per second. Registered by a static initializer,
+// rng/sobol SampleBatch of the sobol sampler (both pairs of a group, or one value). Counter `keys`:
+// keys (one or four uniforms each) per second. Registered by a static initializer,
 // as bench_math.cpp.
 #include <benchmark/benchmark.h>
 
@@ -38,7 +38,7 @@ void BenchUniform4(benchmark::State& state, int outputs) {
     benchmark::DoNotOptimize(out[0].data());
     benchmark::ClobberMemory();
   }
-  state.counters["Mkeys/s"] = benchmark::Counter(double(kKeys) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["keys"] = benchmark::Counter(double(kKeys), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // The same keys through the sobol sampler (group 7 is within its table).
@@ -55,7 +55,7 @@ void BenchSobol(benchmark::State& state, int outputs) {
     benchmark::DoNotOptimize(out[0].data());
     benchmark::ClobberMemory();
   }
-  state.counters["Mkeys/s"] = benchmark::Counter(double(kKeys) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["keys"] = benchmark::Counter(double(kKeys), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 bool RegisterRngBenchmarks() {

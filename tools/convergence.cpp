@@ -12,7 +12,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,7 @@
 #include "scene/scene_loader.h"
 #include "tools/dialect_option.h"
 #include "tools/bitmap_font.h"
+#include "tools/cli_checks.h"
 #include "tools/convergence_run.h"
 #include "tools/svg_plot.h"
 
@@ -54,11 +57,12 @@ double ParseBudget(const std::string& s) {
   return v * scale;
 }
 
-// "WxH" -> width, height; throws wf::Error on anything else.
+// "WxH" -> width, height (checked when parsed: wf::cli::Resolution).
 void ParseResolution(const std::string& s, int& w, int& h) {
-  char x = 0, tail = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &tail) != 3 || (x != 'x' && x != 'X') || w <= 0 || h <= 0)
-    throw wf::Error(fmt::format("--resolution: expected WxH with positive integers, got '{}'", s));
+  const auto size = wf::cli::ParseResolution(s);
+  if (!size) throw wf::Error(fmt::format("--resolution: '{}' is not WxH", s));
+  w = size->first;
+  h = size->second;
 }
 
 // Fails before any rendering when the outputs could not be written afterwards.
@@ -284,7 +288,7 @@ int main(int argc, char** argv) {
       "NAME-equal-time.png (the images at the time all integrators reached, and the reference).\n"
       "Exit status: 0 done, 2 bad usage or input (missing reference, size mismatch, unknown integrator), 1 failure."};
   Options o;
-  app.add_option("scene", o.scene, "scene file (Nori XML); its integrator is replaced")->required()->check(CLI::ExistingFile);
+  app.add_option("scene", o.scene, "scene file (Nori XML); its integrator is replaced")->required()->check(wf::cli::ExistingFile());
   app.add_option("--reference", o.reference, "reference image (.exr, or .png with --clamp), at the render's size")
       ->required();
   app.add_option("--samplers", o.samplers,
@@ -297,24 +301,23 @@ int main(int argc, char** argv) {
   app.add_option("--reference-halves", o.halves,
                  "two independent half renders merged into the reference (A,B): plots and subtracts its noise")
       ->delimiter(',')->expected(2);
-  app.add_option("--resolution", o.resolution, "render at WxH (the reference's size), keeping the field of view");
+  app.add_option("--resolution", o.resolution, "render at WxH (the reference's size), keeping the field of view")
+      ->check(wf::cli::Resolution());
   app.add_option("--output-dir", o.outputDir, "where the CSV, SVG and PNG go (created if missing)")->capture_default_str();
   app.add_option("--name", o.name, "output file name stem (default: convergence-<scene stem>)");
-  app.add_option("--seed", o.seed, "random seed");
+  app.add_option("--seed", o.seed, "random seed")
+      ->check(wf::cli::IntegerIn<uint64_t>(0, std::numeric_limits<uint64_t>::max()));
   wf::AddDialectOption(app, &o.dialect);
   app.add_option("--metric", o.metric, "error plotted and summarised: relmse, rmse or mape")
       ->check(CLI::IsMember({"relmse", "rmse", "mape"}))->capture_default_str();
   app.add_option("--clock", o.clock, "time by wall clock, or by the process's CPU time (steady on a shared machine)")
       ->check(CLI::IsMember({"wall", "cpu"}))->capture_default_str();
-  app.add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", o.threads, "worker threads; 0, the default, uses all cores")
+      ->check(wf::cli::IntegerIn<int>(0, 1024));
   app.add_flag("--clamp", o.clamp, "compare both images clamped to [0, 1] (for 8-bit references)");
   app.add_flag("--linear-time", o.linearTime, "linear time axis (default: log)");
   app.add_flag("-q,--quiet", o.quiet, "no line per step on stderr");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // --help is 0; every usage error is 2
-  }
+  if (const std::optional<int> status = wf::cli::Parse(app, argc, argv, "convergence")) return *status;
   try {
     return Run(o);
   } catch (const wf::Error& e) {

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "core/image_metrics.h"
 #include "core/partial_header.h"
 #include "core/pixel_statistics.h"
+#include "tools/cli_checks.h"
 
 namespace {
 
@@ -29,7 +31,8 @@ struct Options {
   std::vector<std::string> images;
   // metrics
   std::string metric = "rmse";
-  double threshold = -1;
+  double threshold = 0;
+  bool thresholdGiven = false;
   bool clamp = false;
   std::string sideBySide;
   int shrink = 1, blur = 0;
@@ -171,7 +174,7 @@ int RunMetrics(const Options& o) {
   const double value = values.at(o.metric);
   // PSNR falls as the error grows: it fails below the threshold, the others above it. Written
   // as "not within" so that a NaN metric (a NaN pixel) fails too.
-  const bool failed = o.threshold >= 0 && (o.metric == "psnr" ? !(value >= o.threshold) : !(value <= o.threshold));
+  const bool failed = o.thresholdGiven && (o.metric == "psnr" ? !(value >= o.threshold) : !(value <= o.threshold));
   if (failed) {
     std::printf("FAIL: %s %.6g %s %.6g\n", o.metric.c_str(), value, o.metric == "psnr" ? "<" : ">", o.threshold);
     return 1;
@@ -322,19 +325,22 @@ void AddOptions(CLI::App& app, Options& o) {
   auto* m = app.add_option_group("metrics", "imgdiff TEST REFERENCE");
   m->add_option("--metric", o.metric, "metric compared with --threshold: mse rmse relmse mape max psnr")
       ->check(CLI::IsMember({"mse", "rmse", "relmse", "mape", "max", "psnr"}));
-  m->add_option("--threshold", o.threshold, "exit 1 when the metric exceeds this (psnr: falls below it)");
+  m->add_option("--threshold", o.threshold, "exit 1 when the metric exceeds this (psnr: falls below it)")
+      ->check(wf::cli::Finite());
   m->add_flag("--clamp", o.clamp, "clamp both images to [0, 1] first (for 8-bit references)");
-  m->add_option("--side-by-side", o.sideBySide, "write a PNG: test | reference | 4x |difference|");
+  m->add_option("--side-by-side", o.sideBySide, "write a PNG: test | reference | 4x |difference|")
+      ->check(wf::cli::OutputWithExtension(".png"));
   m->add_option("--shrink", o.shrink, "box-filter the side-by-side PNG down by this factor")
-      ->check(CLI::PositiveNumber);
+      ->check(wf::cli::IntegerIn<int>(1, 4096));
   m->add_option("--blur", o.blur, "also print the mean |difference| after KxK box filtering")
-      ->check(CLI::PositiveNumber);
+      ->check(wf::cli::IntegerIn<int>(1, 4096));
   m->add_option("--heatmap-error", o.heatmapError, "heatmap quantity: relative |t-r|/(|r|+0.01) or absolute |t-r|")
       ->check(CLI::IsMember({"relative", "absolute"}));
   m->add_option("--heatmap-max", o.heatmapMax, "top of the heatmap scale (default: the 99th percentile)")
-      ->check(CLI::PositiveNumber);
+      ->check(wf::cli::RealAbove(0));
   m->add_flag("--heatmap-log", o.heatmapLog, "log10 scale over three decades below the top");
-  app.add_option("--heatmap", o.heatmap, "write a false-colour PNG: per-pixel error, or per-cell |z| (statistical)");
+  app.add_option("--heatmap", o.heatmap, "write a false-colour PNG: per-pixel error, or per-cell |z| (statistical)")
+      ->check(wf::cli::OutputWithExtension(".png"));
   app.add_option("--colormap", o.colormap, "heatmap colormap: viridis or inferno")
       ->check(CLI::IsMember({"viridis", "inferno"}));
   auto* s = app.add_option_group("statistical",
@@ -346,17 +352,20 @@ void AddOptions(CLI::App& app, Options& o) {
   s->add_option("--reference-variance", o.referenceVariance,
                 "per-pixel variance added to the test's: the noise of one render like the test (--write-variance)");
   s->add_option("--test-variance", o.testVariance, "per-pixel variance of the single test image (default 0)");
-  s->add_option("--block", o.block, "test KxK block means (with --against; default 8)")->check(CLI::PositiveNumber);
+  s->add_option("--block", o.block, "test KxK block means (with --against; default 8)")
+      ->check(wf::cli::IntegerIn<int>(1, 4096));
   s->add_option("--pool", o.pool, "pool each block's variance with its neighbours within R blocks (default 1; 0: off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wf::cli::IntegerIn<int>(0, 64));
   s->add_flag("--luminance", o.luminance, "test Rec. 709 luminance instead of r, g and b");
   s->add_option("--alpha", o.alpha, "chance that a correct image fails, Sidak-split over the cells (default 0.01)")
-      ->check(CLI::Range(1e-12, 0.5));
+      ->check(wf::cli::RealIn(1e-12, 0.5));
   s->add_option("--pass-fraction", o.passFraction, "fraction of cells that must pass (default 0.99)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(wf::cli::RealIn(0, 1));
   auto* w = app.add_option_group("moments", "imgdiff R1 R2.. --write-mean M.exr --write-variance V.exr");
-  w->add_option("--write-mean", o.writeMean, "write the per-pixel mean of the renders (EXR)");
-  w->add_option("--write-variance", o.writeVariance, "write the per-pixel variance of one render (EXR)");
+  w->add_option("--write-mean", o.writeMean, "write the per-pixel mean of the renders (EXR)")
+      ->check(wf::cli::OutputWithExtension(".exr"));
+  w->add_option("--write-variance", o.writeVariance, "write the per-pixel variance of one render (EXR)")
+      ->check(wf::cli::OutputWithExtension(".exr"));
 }
 
 }  // namespace
@@ -373,12 +382,14 @@ int main(int argc, char** argv) {
       "  imgdiff r-*.exr --write-mean m.exr --write-variance v.exr\n"
       "  imgdiff test.exr --reference-mean m.exr --reference-variance v.exr\n"
       "Exit status: 0 pass, 1 the check failed, 2 bad usage or input.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> status = wf::cli::Parse(app, argc, argv, "imgdiff")) return *status;
   o.blockGiven = app.count("--block") > 0;
+  o.thresholdGiven = app.count("--threshold") > 0;
+  if (o.thresholdGiven && o.metric != "psnr" && o.threshold < 0) {
+    std::fprintf(stderr, "imgdiff: --threshold: must be >= 0 for %s (only a psnr threshold may be negative), got %g\n",
+                 o.metric.c_str(), o.threshold);
+    return wf::cli::kExitUsage;
+  }
   try {
     const bool moments = !o.writeMean.empty() || !o.writeVariance.empty();
     const bool statistical = !o.against.empty() || !o.referenceMean.empty() || !o.referenceVariance.empty();

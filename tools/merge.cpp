@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "core/image_merge.h"
 #include "core/partial_header.h"
 #include "core/sample_record.h"
+#include "tools/cli_checks.h"
 #include "tools/exr_compression_option.h"
 
 namespace fs = std::filesystem;
@@ -86,18 +88,20 @@ void CheckParts(const std::vector<Part>& parts, const std::string& output, bool 
 
 int main(int argc, char** argv) {
   CLI::App app{"Merge partial renders (render --crop / --pass, stopped renders, earlier merges) into one image, "
-               "weighted by their filter weights. An existing partial --output is added to."};
+               "weighted by their filter weights. An existing partial --output is added to.\n"
+               "Exit status: 0 merged, 1 the parts cannot be read or merged or the output not written, 2 bad usage."};
   std::vector<std::string> inputs;
   std::string output;
   bool allowGaps = false, allowIncomplete = false;
-  app.add_option("parts", inputs, "partial EXRs written by render or merge")->required()->check(CLI::ExistingFile);
+  app.add_option("parts", inputs, "partial EXRs written by render or merge")->required()->check(wf::cli::ExistingFile());
   app.add_option("--output", output, "merged EXR (a PNG preview goes beside it); if it exists, the parts are added to it")
-      ->required();
+      ->required()
+      ->check(wf::cli::OutputWithExtension(".exr", "the PNG preview is written beside it"));
   app.add_flag("--allow-gaps", allowGaps, "accept pixels that no part covers (left black)");
   app.add_flag("--allow-incomplete", allowIncomplete, "accept parts that were stopped before their end");
   wf::ExrCompression compression = wf::ExrCompression::kZip;
   wf::AddExrCompressionOption(app, &compression, "the merged EXR");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> status = wf::cli::Parse(app, argc, argv, "merge")) return *status;
   try {
     AddExistingOutput(output, inputs);
     std::vector<Part> parts;

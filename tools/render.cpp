@@ -12,21 +12,26 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "core/error.h"
 #include "core/image.h"
 #include "core/simd_math.h"
+#include "kernels/render_memory.h"
 #include "kernels/renderer.h"
 #include "scene/scene_hash.h"
 #include "scene/scene_loader.h"
+#include "scene/scene_warnings.h"
 #include "tools/batch_inputs.h"
 #include "tools/batch_report.h"
+#include "tools/cli_checks.h"
 #include "tools/dialect_option.h"
 #include "tools/exr_compression_option.h"
 #include "tools/progress.h"
@@ -80,14 +85,14 @@ struct BatchItem {
   wf::ResumePoint resume;              ///< --resume: what its output holds already
   std::string exr;
   wf::BatchRow row;
+  bool warned = false;  ///< its warnings were printed (by the checking pass)
 };
 
-// "WxH" -> width, height; throws wf::Error on anything else.
+// "WxH" -> width, height (checked when parsed: wf::cli::Resolution).
 void ParseResolution(const std::string& s, int& w, int& h) {
-  char x = 0;
-  char tail = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &tail) != 3 || (x != 'x' && x != 'X') || w <= 0 || h <= 0)
-    throw wf::Error(fmt::format("--resolution: expected WxH with positive integers, got '{}'", s));
+  const auto size = wf::cli::ParseResolution(s);
+  if (!size) throw wf::Error(fmt::format("--resolution: '{}' is not WxH", s));
+  std::tie(w, h) = *size;
 }
 
 // "i/n" -> 1 <= i <= n; throws wf::Error on anything else.
@@ -107,6 +112,14 @@ void CheckWritableDirectory(const std::string& file) {
     throw wf::Error(fmt::format("cannot write '{}': directory '{}' does not exist", file, dir.string()));
   if (access(dir.c_str(), W_OK) != 0)
     throw wf::Error(fmt::format("cannot write '{}': directory '{}' is not writable", file, dir.string()));
+}
+
+// --output-dir, created if missing; throws wf::Error with the reason in one line.
+void CreateOutputDirectory(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw wf::Error(fmt::format("--output-dir: cannot create '{}': {}", dir, ec.message()));
+  if (!fs::is_directory(dir, ec)) throw wf::Error(fmt::format("--output-dir: '{}' is not a directory", dir));
 }
 
 // The output EXR of an entry: --output, else under --output-dir, else beside the scene (as Nori).
@@ -185,7 +198,11 @@ void LoadItem(BatchItem& item, const Options& o) {
     item.scene = std::move(*file.scene);
     wf::ApplyDialect(*item.scene, o.dialect);
     if (o.integratorDesc) item.scene->integrator = *o.integratorDesc;
-    for (const std::string& w : item.scene->warnings) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
+    if (!o.quiet && !item.warned) {  // once per scene, though a scene may be loaded twice
+      for (const std::string& w : item.scene->warnings) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
+      for (const std::string& w : wf::SceneWarnings(*item.scene)) std::fprintf(stderr, "render: warning: %s\n", w.c_str());
+    }
+    item.warned = true;
   } catch (const wf::Error& e) {
     Fail(item, e.what());  // scene errors read "file:line:col: problem"
   } catch (const std::exception& e) {
@@ -212,6 +229,13 @@ std::vector<BatchItem> PrepareBatch(const Options& o) {
     if (!item.scene) continue;
     item.settings = SceneSettings(*item.scene, o, base);
     wf::CheckPassAndCrop(*item.scene, item.settings, o.pass, o.passCount, entry.scene);
+    try {
+      wf::CheckRenderFits(*item.scene, item.settings);  // a film or queues beyond memory fail now, not later
+    } catch (const wf::Error& e) {
+      item.scene.reset();
+      Fail(item, fmt::format("{}: {}", entry.scene, e.what()));
+      continue;
+    }
     const wf::RenderExtent extent = wf::ComputeRenderExtent(*item.scene, item.settings);
     item.header = wf::MakeRenderHeader(*item.scene, item.settings, extent, wf::SceneContentHash(*item.scene));
     item.row.integrator = item.scene->integrator.type;
@@ -331,7 +355,7 @@ void RenderItem(BatchItem& item, size_t index, const Options& o, wf::BatchProgre
   item.scene.reset();
   std::unique_ptr<wf::RenderOutput> output;
   try {
-    if (!o.outputDir.empty()) fs::create_directories(fs::path(item.exr).parent_path());
+    if (!o.outputDir.empty()) CreateOutputDirectory(fs::path(item.exr).parent_path().string());
     CheckWritableDirectory(item.exr);
     output = MakeOutput(item, o);
   } catch (const std::exception& e) {
@@ -379,22 +403,28 @@ void AddOptions(CLI::App& app, Options& o) {
                  "scene files (Nori XML), directories (every *.xml below, sorted; <test> files skipped) "
                  "or scene lists (@FILE or FILE.txt: one path per line, relative to the list, # comments)")
       ->required();
-  app.add_option("--spp", o.spp, "samples per pixel (default: the scene's sampler)")->check(CLI::PositiveNumber);
-  app.add_option("--threads", o.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  app.add_option("--seed", o.seed, "random seed (same seed, same image)");
+  using wf::cli::IntegerIn;
+  app.add_option("--spp", o.spp, "samples per pixel (default: the scene's sampler)")
+      ->check(IntegerIn<int>(1, std::numeric_limits<int>::max()));
+  app.add_option("--threads", o.threads, "worker threads; 0, the default, uses all cores")
+      ->check(IntegerIn<int>(0, 1024));
+  app.add_option("--seed", o.seed, "random seed (same seed, same image)")
+      ->check(IntegerIn<uint64_t>(0, std::numeric_limits<uint64_t>::max()));
   app.add_option("--sampler", o.sampler, "path sampler instead of the scene's: independent or sobol")
       ->check(CLI::IsMember({"independent", "sobol"}));
-  app.add_option("--output", o.output, "output EXR path (one scene only); the PNG goes beside it");
+  app.add_option("--output", o.output, "output EXR path (one scene only); the PNG preview goes beside it")
+      ->check(wf::cli::OutputWithExtension(".exr", "the PNG preview is written beside it"));
   app.add_option("--output-dir", o.outputDir,
                  "write each scene's EXR and PNG here (created if missing), named after the scene; "
                  "scenes found in a directory keep their path below it");
-  app.add_option("--resolution", o.resolution, "override the camera's WxH, keeping its field of view");
+  app.add_option("--resolution", o.resolution, "override the camera's WxH, keeping its field of view")
+      ->check(wf::cli::Resolution());
   app.add_option("--integrator", o.integrator, "render with this integrator (its default properties) instead of the scene's");
   wf::AddDialectOption(app, &o.dialect);
   app.add_option("--wavefront", o.wavefront, "samples per wavefront: traced, then splatted together")
-      ->check(CLI::PositiveNumber);
+      ->check(IntegerIn<size_t>(1, size_t(1) << 30));
   app.add_option("--stream", o.stream, "paths one thread carries through all bounces at a time (bounds memory)")
-      ->check(CLI::PositiveNumber);
+      ->check(IntegerIn<size_t>(1, size_t(1) << 30));
   app.add_option("--accel-quality", o.accelQuality, "Embree BVH build quality: low, medium, high")
       ->check(CLI::IsMember({"low", "medium", "high"}));
   app.add_flag("--robust", o.robust, "Embree's robust traversal (watertight; slower)");
@@ -402,7 +432,7 @@ void AddOptions(CLI::App& app, Options& o) {
   wf::AddExrCompressionOption(app, &o.exrCompression, "the EXR");
   app.add_option("--fixed-offset", o.fixedOffset,
                  "offset rays leaving surfaces by this fixed distance instead of the error bound (Nori: 1e-4)")
-      ->check(CLI::PositiveNumber);
+      ->check(wf::cli::RealAbove(0));
   // The process-wide maths mode (core/simd_math.h), set at parse time: before any render starts.
   app.add_option_function<std::string>(
          "--math", [](const std::string& v) { wf::SimdMath m = wf::SimdMath::kHighway; wf::ParseSimdMath(v, &m); wf::SetSimdMath(m); },
@@ -414,11 +444,11 @@ void AddOptions(CLI::App& app, Options& o) {
   app.add_option("--crop", o.crop, "render only pixels [x0,x1) x [y0,y1) (for merge)")->expected(4);
   app.add_option("--pass", o.pass, "render the i-th of n equal sample ranges, 1-based: i/n (for merge)");
   app.add_option("--time-limit", o.timeLimit, "seconds per scene: stop cleanly when reached, keeping the samples done")
-      ->check(CLI::PositiveNumber);
+      ->check(wf::cli::RealAbove(0));
   app.add_option("--checkpoint", o.checkpoint,
                  "rewrite the EXR every S seconds during the render (atomically, a partial with its weights "
                  "and sample record), so a kill loses at most S seconds; --resume continues it")
-      ->check(CLI::PositiveNumber);
+      ->check(wf::cli::RealAbove(0));
   app.add_flag("--resume", o.resume,
                "continue the partial EXR an earlier run of this same render left (stopped, killed, "
                "checkpointed): render only the samples it lacks; no EXR yet: render from scratch");
@@ -427,7 +457,7 @@ void AddOptions(CLI::App& app, Options& o) {
   app.add_flag("--packets", o.packets, "trace with rtcIntersect16 packets instead of the stream API");
   app.add_flag("--stage-times", o.stageTimes,
                "after each scene, print each stage's wall time summed over the threads, and its share");
-  app.add_flag("-q,--quiet", o.quiet, "no progress display");
+  app.add_flag("-q,--quiet", o.quiet, "no progress display and no warnings (errors are still printed)");
 }
 
 // Renders (or, with --plan, describes) the prepared batch; returns the exit status.
@@ -493,13 +523,7 @@ int main(int argc, char** argv) {
                "128 + N stopped by signal N (130 SIGINT, 138 SIGUSR1, 143 SIGTERM)."};
   Options o;
   AddOptions(app, o);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::fprintf(stderr, "render: %s (see --help)\n", e.what());
-    return kExitUsage;
-  }
+  if (const std::optional<int> status = wf::cli::Parse(app, argc, argv, "render")) return *status;
   wf::InstallStopSignals();
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads > 0)
@@ -508,7 +532,8 @@ int main(int argc, char** argv) {
   wf::SetImageWriteThreads(gWriteThreads);
   std::vector<BatchItem> items;
   try {
-    if (!o.outputDir.empty()) fs::create_directories(o.outputDir);  // a report may go in it
+    if (!o.outputDir.empty()) CreateOutputDirectory(o.outputDir);  // a report may go in it
+    if (!o.output.empty()) CheckWritableDirectory(o.output);
     if (!o.report.empty()) {
       wf::ReportFormatFor(o.report);
       CheckWritableDirectory(o.report);

@@ -76,8 +76,8 @@ echo "## bench math/<fn>/<mode>: 4096 inputs on full vectors, 1 thread (M evalua
 csv=$(cat "$work/math-bench.csv")
 echo "$csv" | awk -F, '
   /^"math\// { gsub(/"/, "", $1); split($1, p, "/"); col = 0
-               for (i = 1; i <= NF; ++i) if (h[i] == "\"Mevals/s\"") col = i
-               v[p[2], p[3]] = $col; if (!(p[2] in seen)) { seen[p[2]] = 1; order[++n] = p[2] } }
+               for (i = 1; i <= NF; ++i) if (h[i] == "\"evals\"") col = i
+               v[p[2], p[3]] = $col / 1e6; if (!(p[2] in seen)) { seen[p[2]] = 1; order[++n] = p[2] } }
   /^name,/ { for (i = 1; i <= NF; ++i) h[i] = $i }
   END { printf "%-8s %12s %12s %12s %10s %10s\n", "fn", "exact", "highway", "approx", "exact/hwy", "approx/hwy"
         for (k = 1; k <= n; ++k) { f = order[k]

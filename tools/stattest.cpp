@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "core/error.h"
 #include "kernels/sample_statistics.h"
 #include "scene/scene_loader.h"
+#include "tools/cli_checks.h"
 #include "tools/dialect_option.h"
 #include "tools/stat_runner.h"
 
@@ -46,23 +48,25 @@ void PrintReferences(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Run Nori statistical test files (chi2test, ttest) against the renderer's BSDFs."};
+  CLI::App app{"Run Nori statistical test files (chi2test, ttest) against the renderer's BSDFs.\n"
+               "Exit status: 0 every case passed, 1 a case failed, 2 a malformed file or bad usage."};
   std::vector<std::string> files;
   bool computeReferences = false;
   uint64_t seed = 1;
   wf::Dialect dialect = wf::Dialect::kNori;
   app.add_option("files", files, "test files (Nori XML, root <test>)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(wf::cli::ExistingFile());
   app.add_flag("--compute-references", computeReferences,
                "print the exact references of BSDF-mode ttests by quadrature instead of testing");
-  app.add_option("--seed", seed, "base seed of the random numbers (fixed by default)");
+  app.add_option("--seed", seed, "base seed of the random numbers (fixed by default)")
+      ->check(wf::cli::IntegerIn<uint64_t>(0, std::numeric_limits<uint64_t>::max()));
   wf::AddDialectOption(app, &dialect);
   std::string sampler = "independent";
   app.add_option("--sampler", sampler, "sample points: independent (Philox) or sobol (scrambled replicates)")
       ->check(CLI::IsMember({"independent", "sobol"}))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> status = wf::cli::Parse(app, argc, argv, "stattest")) return *status;
 
   try {
     if (computeReferences) {

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,7 @@
 #include "core/image.h"
 #include "core/bsdf.h"
 #include "core/warp.h"
+#include "tools/cli_checks.h"
 #include "tools/stat_runner.h"
 #include "tools/warptest_plot.h"
 
@@ -42,6 +45,10 @@ struct WarpEntry {
   float (*pdf)(const Vec3& v, float param);
   int bsdfType = -1;  // a BSDF row: its BsdfType; -1 for a plain warp
 };
+
+// The roughness range --param accepts: below 1e-4 the lobe is far narrower than any histogram
+// cell (the hard-case tests reach 1e-4), and alpha squared underflows long before 0.
+constexpr double kMinAlpha = 1e-4, kMaxAlpha = 10;
 
 Vec2 Next2(SequenceRng& rng) {
   const float a = rng.Next();
@@ -207,46 +214,48 @@ std::string Upper(std::string s) {
 int Run(int argc, char** argv) {
   CLI::App app{"Chi-square test of a sample warp against its pdf; optional PNG of the histograms"};
   std::string warpName, pngPath, scaleName = "linear";
-  float param = NAN;
+  float param = 0;
   uint64_t samples = 1'000'000, seed = 1;
   int resolution = 0, pointCount = 4000;
   std::string cosMinText;
   app.add_option("warp", warpName, "one of: " + WarpNames())->required();
-  app.add_option("--param", param, "warp parameter (beckmann: alpha, default 0.1)");
+  using wf::cli::IntegerIn;
+  app.add_option("--param", param,
+                 fmt::format("the roughness alpha of beckmann, microfacet and roughdielectric, {} to {} "
+                             "(default 0.1)", kMinAlpha, kMaxAlpha))
+      ->check(wf::cli::RealIn(kMinAlpha, kMaxAlpha));
   app.add_option("--samples", samples, "number of samples (default 1000000)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--seed", seed, "rng seed (default 1)");
+      ->check(IntegerIn<uint64_t>(1, 10'000'000'000));
+  app.add_option("--seed", seed, "rng seed (default 1)")
+      ->check(IntegerIn<uint64_t>(0, std::numeric_limits<uint64_t>::max()));
   app.add_option("--res", resolution,
                  "bins of cos(theta) (phi gets twice as many) or per axis of the plane; default 10")
-      ->check(CLI::Range(1, 1000));
+      ->check(IntegerIn<int>(1, 1000));
   app.add_option("--cos-min", cosMinText,
                  "sphere: histogram only cos(theta) in [X, 1], the rest in one cell; X in "
                  "[-1, 0.999999] or 'auto' (zoom on a narrow lobe)");
   float kd = 0.5f, intIOR = 1.5046f, extIOR = 1.000277f, thetaI = 30.0f;
-  app.add_option("--kd", kd, "BSDF rows: diffuse albedo / microfacet kd (grey, default 0.5)")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--int-ior", intIOR, "BSDF rows: interior IOR (default 1.5046)")->check(CLI::PositiveNumber);
-  app.add_option("--ext-ior", extIOR, "BSDF rows: exterior IOR (default 1.000277)")->check(CLI::PositiveNumber);
+  app.add_option("--kd", kd, "BSDF rows: diffuse albedo / microfacet kd (grey, default 0.5)")
+      ->check(wf::cli::RealIn(0, 1));
+  app.add_option("--int-ior", intIOR, "BSDF rows: interior IOR (default 1.5046)")->check(wf::cli::RealIn(0.01, 100));
+  app.add_option("--ext-ior", extIOR, "BSDF rows: exterior IOR (default 1.000277)")->check(wf::cli::RealIn(0.01, 100));
   app.add_option("--theta-i", thetaI, "BSDF rows: incident angle in degrees, > 90 from inside (default 30)")
-      ->check(CLI::Range(0.0, 180.0));
-  app.add_option("--png", pngPath, "write observed / expected / residual histograms here");
+      ->check(wf::cli::RealIn(0, 180));
+  app.add_option("--png", pngPath, "write observed / expected / residual histograms here")
+      ->check(wf::cli::OutputWithExtension(".png"));
   app.add_option("--scale", scaleName, "PNG colour scale of the counts: linear, sqrt or log")
       ->check(CLI::IsMember({"linear", "sqrt", "log"}));
   app.add_option("--points", pointCount, "points drawn in the PNG (default 4000)")
-      ->check(CLI::Range(0, 1000000));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::fprintf(stderr, "warptest: %s (see --help)\n", e.what());
-    return 2;
-  }
+      ->check(IntegerIn<int>(0, 1000000));
+  if (const std::optional<int> status = cli::Parse(app, argc, argv, "warptest")) return *status;
+  const bool paramGiven = app.count("--param") > 0;
   const WarpEntry* warp = FindWarp(warpName);
   if (!warp) {
     std::fprintf(stderr, "warptest: unknown warp '%s' (known: %s)\n", warpName.c_str(),
                  WarpNames().c_str());
     return 2;
   }
-  if (!warp->hasParam && !std::isnan(param)) {
+  if (!warp->hasParam && paramGiven) {
     std::fprintf(stderr, "warptest: warp '%s' takes no --param\n", warp->name);
     return 2;
   }
@@ -254,11 +263,7 @@ int Run(int argc, char** argv) {
     std::fprintf(stderr, "warptest: --cos-min applies to directional warps only\n");
     return 2;
   }
-  if (std::isnan(param)) param = warp->defaultParam;
-  if (!std::isfinite(param) || param < 0) {
-    std::fprintf(stderr, "warptest: --param must be a finite non-negative number\n");
-    return 2;
-  }
+  if (!paramGiven) param = warp->defaultParam;
   // The BSDF rows' type, material and incident direction (the --cos-min pilot samples them too).
   if (warp->bsdfType >= 0) Bsdf().desc.type = BsdfType(warp->bsdfType);
   Bsdf().desc.colour = Color3(kd);

@@ -1,0 +1,35 @@
+// Fuzz harness: the EXR readers imgdiff, merge and convergence use (ReadImage, ReadExrWeights,
+// ReadExrAttributes) on a file's bytes in memory, through the same header check and decoder as
+// files (core/image_exr_input.h).
+
+#include <string_view>
+
+#include "core/memory_budget.h"
+#include "core/image.h"
+#include "fuzz/fuzz_checks.h"
+
+namespace {
+
+// A decoded image is never empty.
+void CheckImage(const wf::Image& image) {
+  wf::fuzz::Expect(image.Width() > 0 && image.Height() > 0, "an empty image was returned");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  wf::SetMemoryLimit(wf::fuzz::kFuzzMemoryLimit);
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  using wf::fuzz::RunLoader;
+  RunLoader([&] { CheckImage(wf::ReadImageBytes(bytes, wf::ImageFormat::kExr, "fuzz.exr")); });
+  RunLoader([&] { wf::ReadExrAttributesBytes(bytes, "fuzz.exr"); });
+  RunLoader([&] {
+    const std::vector<float> w = wf::ReadExrWeightsBytes(bytes, "fuzz.exr");
+    wf::fuzz::Expect(!w.empty(), "an empty weight channel was returned");
+  });
+  return 0;
+}
