@@ -371,8 +371,12 @@ Image DecodePng(PngSource& source, const std::string& path) {
     // The rows and the float image, checked before they are allocated (a few bytes of header
     // may declare a million by a million pixels).
     const uint64_t pixelCount = uint64_t(pixels.width) * uint64_t(pixels.height);
-    CheckFitsInMemory(fmt::format("reading '{}' ({}x{})", path, pixels.width, pixels.height),
-                      uint64_t(pixels.rowBytes) * uint64_t(pixels.height) + pixelCount * 12);
+    try {
+      CheckFitsInMemory(fmt::format("the {}x{} image", pixels.width, pixels.height),
+                        uint64_t(pixels.rowBytes) * uint64_t(pixels.height) + pixelCount * 12);
+    } catch (const Error& e) {
+      throw ReadError(path, e.what());
+    }
     pixels.bytes.resize(pixels.rowBytes * size_t(pixels.height));
     pixels.rows.resize(size_t(pixels.height));
     for (int y = 0; y < pixels.height; ++y) pixels.rows[size_t(y)] = pixels.bytes.data() + size_t(y) * pixels.rowBytes;

@@ -86,3 +86,6 @@ wf_add_test(NAME path_termination_test SOURCES path_termination_test.cpp LIBS ke
 wf_add_test(NAME eth_dialect_test SOURCES eth_dialect_test.cpp LIBS kernels LABEL stat)
 wf_add_test(NAME light_choice_test SOURCES light_choice_test.cpp LIBS kernels LABEL fast)
 wf_add_test(NAME sphere_test SOURCES sphere_test.cpp LIBS kernels LABEL stat)
+add_test(NAME tools_scripts_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools_scripts_cli_test.sh ${CMAKE_SOURCE_DIR}/tools)
+set_tests_properties(tools_scripts_cli_test PROPERTIES LABELS fast TIMEOUT 30)
+wf_add_test(NAME bounded_inputs_test SOURCES bounded_inputs_test.cpp LIBS kernels LABEL fast)

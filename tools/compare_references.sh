@@ -7,7 +7,13 @@
 # (ours vs Nori) / (ours vs ours) near 1 (both pairs hold two independent noisy images).
 # Usage: tools/compare_references.sh [out-dir [scene-name ...]]   (needs ../shared/nori and build/)
 # scene names: table_ems table_mats veach_ems veach_mats logo-diffuse motto-diffuse (default all)
+# Exit status: 0 done, 2 bad usage.
 set -euo pipefail
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+bad_usage() { { echo "compare_references.sh: $*"; usage; } >&2; exit 2; }
+case "${1:-}" in -h|--help) usage; exit 0 ;; -*) bad_usage "unknown option $1" ;; esac
+names=" table_ems table_mats veach_ems veach_mats logo-diffuse motto-diffuse "
+for n in "${@:2}"; do [[ "$names" == *" $n "* ]] || bad_usage "unknown scene name '$n'"; done
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 nori=${NORI_DIR:-$here/../shared/nori}
 out=${1:-$here/out/references}

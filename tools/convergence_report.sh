@@ -2,7 +2,8 @@
 # Accuracy versus time on Nori's three pa5 scenes (cbox, veach_mi, table): renders a reference
 # of each at a reduced resolution with path_mis (two independent halves, merged, so that the
 # reference's own noise is known), runs `convergence` with path_mats, path_ems and path_mis, and
-# copies the plots and the equal-time images to data/readme/.
+# copies the plots and the equal-time images to data/readme/. Exit status: 0 done, 2 bad usage
+# or a missing build or scene folder.
 #
 # Usage: tools/convergence_report.sh [BUILD_DIR]      (default BUILD_DIR: build)
 # Environment: BUDGET (per integrator, default 40s), CLOCK (cpu or wall, default cpu: the
@@ -12,6 +13,11 @@
 # References are kept in WORK and reused when present: delete them after a change that is
 # meant to change the images.
 set -euo pipefail
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+bad_usage() { { echo "convergence_report.sh: $*"; usage; } >&2; exit 2; }
+case "${1:-}" in -h|--help) usage; exit 0 ;; -*) bad_usage "unknown option $1" ;; esac
+(($# <= 1)) || bad_usage "at most one argument, the build dir"
+[ -d "${1:-.}" ] || bad_usage "no build directory '$1'"
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$(cd "${1:-$here/build}" && pwd)
 nori=${NORI:-$here/../shared/nori}

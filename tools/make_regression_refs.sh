@@ -2,7 +2,13 @@
 # Renders the small references of our own scenes (data/references/*.exr) that the regression
 # test compares against: low resolution, many samples, fixed seed. Rerun after a change that is
 # meant to change the images, and commit the new references with it.
+# Usage: tools/make_regression_refs.sh   (no arguments; needs build/tools/render)
+# Environment: SPP (4096). Exit status: 0 done, 2 bad usage.
 set -euo pipefail
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+bad_usage() { { echo "make_regression_refs.sh: $*"; usage; } >&2; exit 2; }
+case "${1:-}" in -h|--help) usage; exit 0 ;; -*) bad_usage "unknown option $1" ;; esac
+(($# == 0)) || bad_usage "takes no arguments"
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 spp=${SPP:-4096}
 mkdir -p "$here/data/references"

@@ -2,8 +2,13 @@
 # The three path tracers on Nori's cbox, veach and table scenes at each scene's own sample
 # count: render time and error against Nori's reference (veach/table: the EXR of path_ems,
 # which every unbiased estimator converges to; cbox: Nori's 8-bit PNG, compared clamped).
-# Usage: tools/path_tracer_report.sh [out-dir]
+# Usage: tools/path_tracer_report.sh [out-dir]   (needs ../shared/nori and build/)
+# Exit status: 0 done, 2 bad usage.
 set -euo pipefail
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+bad_usage() { { echo "path_tracer_report.sh: $*"; usage; } >&2; exit 2; }
+case "${1:-}" in -h|--help) usage; exit 0 ;; -*) bad_usage "unknown option $1" ;; esac
+(($# <= 1)) || bad_usage "at most one argument, the output directory"
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 nori=${NORI_DIR:-$here/../shared/nori}
 out=${1:-$here/out/path_tracers}

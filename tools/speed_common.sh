@@ -1,6 +1,14 @@
 # Helpers the speed scripts share (sourced by tools/speed_report.sh, speed_math.sh,
 # speed_lean.sh). Expects $build (a build dir with tools/render and tools/imgdiff) and, for the
 # knob scenes, $nori, $work and $ref_spp.
+# Usage: source "$here/tools/speed_common.sh" (run on its own it only answers --help).
+
+if [[ "${BASH_SOURCE[0]}" == "$0" ]]; then
+  speed_common_usage() { sed -n '1,/^$/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+  case "${1:-}" in -h|--help) speed_common_usage; exit 0 ;; esac
+  { echo "speed_common.sh: a library the speed scripts source, not a command"; speed_common_usage; } >&2
+  exit 2
+fi
 
 # Arithmetic on floats (awk: no dependency beyond the base system).
 calc() { awk "BEGIN { print $1 }"; }

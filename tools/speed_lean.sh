@@ -19,8 +19,9 @@
 # Exit status: 0 within the tolerance, 1 not within, 2 bad usage or a build / run failure.
 set -euo pipefail
 usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
-case "${1:-}" in -h|--help) usage; exit 0 ;; -*) echo "speed_lean.sh: unknown option $1 (see --help)" >&2; exit 2 ;; esac
-(($# <= 1)) || { echo "speed_lean.sh: at most one argument, the full build dir (see --help)" >&2; exit 2; }
+bad_usage() { { echo "speed_lean.sh: $*"; usage; } >&2; exit 2; }
+case "${1:-}" in -h|--help) usage; exit 0 ;; -*) bad_usage "unknown option $1" ;; esac
+(($# <= 1)) || bad_usage "at most one argument, the full build dir"
 fail() { echo "speed_lean.sh: $*" >&2; exit 2; }
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -13,7 +13,10 @@
 #   REPEATS (3), BENCH_MIN_TIME (0.5 s per microbenchmark).
 # Exit status: 0 done, 2 bad usage or missing build/scenes.
 set -euo pipefail
-if [[ ${1:-} == -h || ${1:-} == --help ]]; then sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0; fi
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+bad_usage() { { echo "speed_math.sh: $*"; usage; } >&2; exit 2; }
+case "${1:-}" in -h|--help) usage; exit 0 ;; -*) bad_usage "unknown option $1" ;; esac
+(($# <= 1)) || bad_usage "at most one argument, the build dir"
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$(cd "${1:-$here/build}" 2>/dev/null && pwd) || { echo "speed_math: no build directory '${1:-$here/build}'" >&2; exit 2; }
 nori=${NORI:-$here/../shared/nori}

@@ -13,7 +13,14 @@
 # Usage: tools/speed_report.sh [BUILD_DIR] [SECTION...]   (default: build, all sections)
 # Environment: NORI (../shared/nori), WORK (references and temporaries, /tmp/speed-report),
 #   REF_SPP (knob references, 4096), KNOB_SPP (64), TUTORIAL_ROUNDS (5), OVERHEAD_REPS (5).
+# Exit status: 0 done, 2 bad usage (an unknown option or section, no such build directory).
 set -euo pipefail
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+bad_usage() { { echo "speed_report.sh: $*"; usage; } >&2; exit 2; }
+case "${1:-}" in -h|--help) usage; exit 0 ;; -*) bad_usage "unknown option $1" ;; esac
+all_sections=" tutorial overhead stream triangles knobs math lean "
+for s in "${@:2}"; do [[ "$all_sections" == *" $s "* ]] || bad_usage "unknown section '$s'"; done
+[ -d "${1:-.}" ] || bad_usage "no build directory '$1'"
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$(cd "${1:-$here/build}" && pwd)
 shift || true
