@@ -89,3 +89,6 @@ wf_add_test(NAME sphere_test SOURCES sphere_test.cpp LIBS kernels LABEL stat)
 add_test(NAME tools_scripts_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools_scripts_cli_test.sh ${CMAKE_SOURCE_DIR}/tools)
 set_tests_properties(tools_scripts_cli_test PROPERTIES LABELS fast TIMEOUT 30)
 wf_add_test(NAME bounded_inputs_test SOURCES bounded_inputs_test.cpp LIBS kernels LABEL fast)
+add_test(NAME input_checks_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/input_checks_cli_test.sh
+         $<TARGET_FILE_DIR:render> ${PROJECT_DATA_DIR})
+set_tests_properties(input_checks_cli_test PROPERTIES LABELS fast TIMEOUT 120)
