@@ -188,7 +188,8 @@ HWY_INLINE void GatherPixels(D d, const SourceRing& ring, float* const* slots, c
       const float* wx = ring.Array(slot, SourceRing::kColumns + geo.dmax - geo.dmin) + X0;
       for (int j = -geo.dmax; j <= -geo.dmin; ++j, wx -= stride) {
         for (int v = 0; v < kV; ++v) {
-          const size_t o = size_t(v) * N + size_t(ptrdiff_t(j));
+          // Signed: j is negative, and a pointer plus a wrapped size_t is undefined (UBSan).
+          const ptrdiff_t o = ptrdiff_t(v) * ptrdiff_t(N) + j;
           const V x = load(wx + o), cr = load(red + o), cg = load(green + o), cb = load(blue + o);
           for (int r = 0; r < kRows; ++r) {
             if (!((kMask >> r) & 1u)) continue;

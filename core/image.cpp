@@ -68,7 +68,7 @@ namespace {
 // Library messages may span lines; our errors are one line.
 std::string FirstLine(const char* text) {
   std::string s(text);
-  s = s.substr(0, s.find('\n'));
+  s = s.substr(0, s.find_first_of("\n\r"));
   while (!s.empty() && (s.back() == ' ' || s.back() == '\r')) s.pop_back();
   return s;
 }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "core/error.h"
 #include "core/memory_budget.h"
@@ -50,30 +51,94 @@ class BoundedReader {
       s += c;
     }
   }
-  void Skip(uint64_t n) {
-    if (n > left_) throw Error("an attribute's value runs past the end of the file");
-    in_.seekg(in_.tellg() + n);
-    left_ -= n;
-  }
 
  private:
   Imf::IStream& in_;
   uint64_t left_;
 };
 
+/// Value sizes of OpenEXR 3.1's fixed-size attribute types: the library reads that many bytes
+/// whatever size the file declares, so any other declared size would put its reading out of
+/// step with the file (and with this scan).
+int FixedValueSize(const std::string& type) {
+  static const std::pair<const char*, int> kSizes[] = {
+      {"box2i", 16}, {"box2f", 16},     {"chromaticities", 32}, {"compression", 1}, {"deepImageState", 1},
+      {"double", 8}, {"envmap", 1},     {"float", 4},           {"int", 4},         {"keycode", 28},
+      {"lineOrder", 1}, {"m33f", 36},   {"m33d", 72},           {"m44f", 64},       {"m44d", 128},
+      {"rational", 8}, {"tiledesc", 9}, {"timecode", 8},        {"v2i", 8},         {"v2f", 8},
+      {"v2d", 16},   {"v3i", 12},       {"v3f", 12},            {"v3d", 24}};
+  for (const auto& [name, size] : kSizes)
+    if (type == name) return size;
+  return -1;
+}
+
+/// A name from the file as it may appear in a message: at most 40 bytes, anything but
+/// printable ASCII as '?' (a name may hold any byte, line breaks included).
+std::string Printable(const std::string& name) {
+  std::string s = name.substr(0, 40);
+  for (char& c : s)
+    if (c < 0x20 || c > 0x7e) c = '?';
+  return name.size() > 40 ? s + "..." : s;
+}
+
+int32_t Int32At(const std::string& v, size_t at) {
+  const auto* b = reinterpret_cast<const unsigned char*>(v.data() + at);
+  return int32_t(uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24);
+}
+
+/// Checks that the library, reading a value of `type`, consumes exactly its declared bytes and
+/// allocates no more than they hold: the types whose readers follow lengths inside the value
+/// (a channel list up to its empty name, a preview's width x height, a string vector's lengths).
+void CheckAttributeValue(const std::string& name, const std::string& type, const std::string& v) {
+  const auto bad = [&](const char* why) {
+    throw Error(fmt::format("attribute '{}' ({}) {}", Printable(name), Printable(type), why));
+  };
+  const int fixed = FixedValueSize(type);
+  if (fixed >= 0) {
+    if (v.size() != size_t(fixed)) bad("has the wrong size");
+  } else if (type == "chlist") {
+    size_t i = 0;
+    for (;;) {
+      const size_t end = v.find('\0', i);
+      if (end == std::string::npos || end - i > 255) bad("is not a list of channels");
+      if (end == i) break;  // the empty name ends the list
+      i = end + 1 + 16;     // pixel type, pLinear and 3 reserved bytes, x and y sampling
+      if (i > v.size()) bad("ends inside a channel");
+    }
+    if (i + 1 != v.size()) bad("does not end where its size says");
+  } else if (type == "preview") {
+    if (v.size() < 8) bad("is too short");
+    const uint64_t w = uint32_t(Int32At(v, 0)), h = uint32_t(Int32At(v, 4));
+    const uint64_t pixels = (v.size() - 8) / 4;
+    if ((w != 0 && h > pixels / w) || 8 + 4 * w * h != v.size()) bad("has a size that is not its width x height pixels");
+  } else if (type == "stringvector") {
+    for (size_t i = 0; i < v.size();) {
+      if (v.size() - i < 4) bad("ends inside a string's length");
+      const int32_t n = Int32At(v, i);
+      if (n < 0 || uint64_t(n) > v.size() - i - 4) bad("has a string longer than the attribute");
+      i += 4 + size_t(n);
+    }
+  }
+}
+
 /// Walks the attribute lists of every header (one, or several ended by an empty one in a
-/// multi-part file), checking each name and value size against the bytes left.
+/// multi-part file), checking each name, value size and value against the bytes left, as the
+/// library will read them.
 void ScanHeaders(BoundedReader& r, int version) {
-  const size_t maxName = (version & Imf::LONG_NAMES_FLAG) ? 255 : 31;
   for (int part = 0;; ++part) {
     int attributes = 0;
     for (;; ++attributes) {
-      const std::string name = r.ReadName(maxName, "name");
+      // The library reads names of up to 255 characters whatever the long-names flag says.
+      const std::string name = r.ReadName(255, "name");
       if (name.empty()) break;
-      r.ReadName(maxName, "type name");
+      const std::string type = r.ReadName(255, "type name");
       const int32_t size = r.ReadInt32();
-      if (size < 0) throw Error(fmt::format("attribute '{}' has a negative size", name));
-      r.Skip(uint64_t(size));
+      if (size < 0) throw Error(fmt::format("attribute '{}' has a negative size", Printable(name)));
+      if (uint64_t(size) > r.Left())
+        throw Error(fmt::format("attribute '{}' runs past the end of the file", Printable(name)));
+      std::string value(size_t(size), '\0');
+      r.Read(value.data(), uint64_t(size));
+      CheckAttributeValue(name, type, value);
     }
     if (!Imf::isMultiPart(version)) return;
     if (attributes == 0) {

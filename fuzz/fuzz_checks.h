@@ -13,9 +13,11 @@
 
 namespace wf::fuzz {
 
-/// Memory the harnesses allow a loader (core/memory_budget.h): well below libFuzzer's default
-/// 2 GB RSS limit, so a header that asks for more is refused by our check, not by the fuzzer.
-inline constexpr uint64_t kFuzzMemoryLimit = uint64_t(256) << 20;
+/// Memory the harnesses allow a loader (core/memory_budget.h): far below libFuzzer's 2 GB RSS
+/// limit, so a header that asks for more is refused by our check, not by the fuzzer, and small
+/// enough that a mutated header declaring a large image is refused at once instead of costing
+/// a slow decode (the decoder's paths do not depend on the size).
+inline constexpr uint64_t kFuzzMemoryLimit = uint64_t(64) << 20;
 
 /// Reports a finding and aborts.
 [[noreturn]] inline void Finding(const std::string& what) {

@@ -169,8 +169,9 @@ struct ConstantColumns {
   }
 };
 
+// No copy of an empty queue: its columns may be unallocated, and memcpy from null is undefined.
 #define WF_COPY_COLUMN(type, name) \
-  std::memcpy(dst->name.data(), src.name.data(), RoundUpToLanes(src.size) * sizeof(type));
+  if (src.size > 0) std::memcpy(dst->name.data(), src.name.data(), RoundUpToLanes(src.size) * sizeof(type));
 
 /// Copies src's entries [0, size) (whole lanes) into dst, reserving dst to src's capacity:
 /// snapshots of realistic queues for the bench and the tests.
@@ -194,7 +195,7 @@ inline void CopyQueue(const SampleSlots& src, SampleSlots* dst) {
   for (auto [from, to] : {std::pair{&src.filmX, &dst->filmX}, std::pair{&src.filmY, &dst->filmY},
                           std::pair{&src.radianceR, &dst->radianceR}, std::pair{&src.radianceG, &dst->radianceG},
                           std::pair{&src.radianceB, &dst->radianceB}})
-    std::memcpy(to->data(), from->data(), RoundUpToLanes(src.size) * sizeof(float));
+    if (src.size > 0) std::memcpy(to->data(), from->data(), RoundUpToLanes(src.size) * sizeof(float));
   dst->size = src.size;
 }
 

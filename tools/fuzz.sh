@@ -71,12 +71,14 @@ copy_small "$seeds/exr" 65536 exr "$here/data"
 copy_small "$seeds/png" 131072 png "$here/data" "$nori/references"
 # Small renders: every EXR compression, a partial render (weight channel, wf.* attributes) and
 # the PNG previews.
+seed_render() {  # the sanitizer build's own render: a report here is a finding too
+  "$build/tools/render" -q "$here/data/scenes/cbox/cbox.xml" "$@" >/dev/null ||
+      { echo "fuzz.sh: the seed render (render $*) failed" >&2; exit 1; }
+}
 for c in none rle zips zip piz; do
-  "$build/tools/render" -q "$here/data/scenes/cbox/cbox.xml" --spp 1 --resolution 8x6 --exr-compression "$c" \
-      --output "$seeds/exr/render-$c.exr" >/dev/null
+  seed_render --spp 1 --resolution 8x6 --exr-compression "$c" --output "$seeds/exr/render-$c.exr"
 done
-"$build/tools/render" -q "$here/data/scenes/cbox/cbox.xml" --spp 2 --resolution 16x12 --pass 1/2 \
-    --output "$seeds/exr/render-pass.exr" >/dev/null
+seed_render --spp 2 --resolution 16x12 --pass 1/2 --output "$seeds/exr/render-pass.exr"
 mv "$seeds"/exr/*.png "$seeds/png/"
 
 # ---- Runs: JOBS harnesses at a time, each for SECONDS.
