@@ -10,6 +10,10 @@ function(wf_add_test)
     NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")
   # A per-test timeout keeps a hung case from eating the CI budget.
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+  # The sanitizer build runs only the fast label (tools/ci_sanitizers.sh): the others stay unbuilt.
+  if(WF_SANITIZE AND NOT T_LABEL STREQUAL "fast")
+    set_target_properties(${T_NAME} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
 endfunction()
 
 # Tests are listed here, one line each.

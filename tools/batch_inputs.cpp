@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <system_error>
 
+#include "core/bounded_file.h"
 #include "core/error.h"
 #include "scene/plugin_registry.h"
 
@@ -28,12 +28,11 @@ std::string Trim(const std::string& s) {
 }
 
 std::string ReadList(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error(fmt::format("cannot read scene list '{}'", path));
-  std::ostringstream text;
-  text << f.rdbuf();
-  if (f.bad()) throw Error(fmt::format("cannot read scene list '{}'", path));
-  return text.str();
+  try {
+    return ReadBoundedFile(path, uint64_t(64) << 20);  // a regular file: @/dev/zero is refused, not read forever
+  } catch (const Error& e) {
+    throw Error(fmt::format("cannot read scene list '{}': {}", path, e.what()));
+  }
 }
 
 // A directory's entries, or an error naming who pointed at it when there are none: an empty
