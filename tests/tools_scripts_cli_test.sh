@@ -19,7 +19,7 @@ expect_usage_error() {
   (($(wc -l <"$err") >= 2)) || fail "$(basename "$script") $*: a one-line refusal without the usage"
 }
 count=0
-for script in "$tools"/*.sh "$tools"/quickstart; do
+for script in "$tools"/*.sh "$tools"/quickstart "$tools"/slurm-render; do
   name=$(basename "$script")
   bash "$script" --help >"$out" 2>"$err" || fail "$name --help: exit $?"
   grep -q "$name" "$out" || fail "$name --help: the usage does not name the script"

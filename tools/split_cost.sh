@@ -15,7 +15,10 @@
 #   each split, the medians taken), RENDER_OPTIONS (more options for every render and part,
 #   e.g. "--exr-compression none"), WORK (a temporary folder).
 set -euo pipefail
-case "${1:-}" in -h | --help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+bad_usage() { { echo "split_cost.sh: $*"; usage; } >&2; exit 2; }
+case "${1:-}" in -h | --help) usage; exit 0 ;; -*) bad_usage "unknown option $1" ;; esac
+(($# <= 3)) || bad_usage "at most three arguments"
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$here/build}
 scene=${2:-$here/../shared/nori/scenes/pa5/table/table_mis.xml}
