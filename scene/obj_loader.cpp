@@ -89,6 +89,94 @@ void CheckIndex(int index, size_t count, const char* what, size_t face, const Ob
                             int64_t(index) + 1, count));
 }
 
+/// The line tables, kept only where they describe tinyobjloader's tables (both counted alike;
+/// an empty table names no line).
+ObjLines AlignLines(ObjLines at, const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes) {
+  if (at.positions.size() != attrib.vertices.size() / 3) at.positions.clear();
+  if (at.normals.size() != attrib.normals.size() / 3) at.normals.clear();
+  if (at.uvs.size() != attrib.texcoords.size() / 2) at.uvs.clear();
+  size_t faceCount = 0;
+  for (const tinyobj::shape_t& s : shapes) faceCount += s.mesh.num_face_vertices.size();
+  if (at.faces.size() != faceCount) at.faces.clear();
+  return at;
+}
+
+/// Fills a mesh from tinyobjloader's tables face by face: one vertex per distinct (position,
+/// uv, normal) triple, in world space, each checked as it is made; polygons fan-split.
+class MeshBuilder {
+ public:
+  MeshBuilder(const tinyobj::attrib_t& attrib, const ObjLines& at, const Transform& toWorld, bool normals, bool uvs,
+              MeshDesc& mesh)
+      : attrib_(attrib), at_(at), toWorld_(toWorld), normals_(normals), uvs_(uvs), mesh_(mesh) {
+    mesh.positions.clear();
+    mesh.normals.clear();
+    mesh.uvs.clear();
+    mesh.indices.clear();
+  }
+
+  /// Face `face` (0-based, counted over the whole file) of `count` >= 3 corners.
+  void AddFace(const tinyobj::index_t* corners, size_t count, size_t face) {
+    corners_.clear();
+    for (size_t c = 0; c < count; ++c) corners_.push_back(Vertex(corners[c], face));
+    // Fan split; for a quad this gives Nori's two triangles (0,1,2) and (0,2,3).
+    for (size_t c = 1; c + 1 < corners_.size(); ++c) {
+      mesh_.indices.insert(mesh_.indices.end(), {corners_[0], corners_[c], corners_[c + 1]});
+      faceOfTriangle_.push_back(uint32_t(face));
+    }
+  }
+
+  /// Finite positions can still give areas beyond float range (coordinates near 1e19 and up):
+  /// light sampling divides by them, so such a mesh is refused, naming the first such face.
+  void CheckAreas() const {
+    if (std::isfinite(mesh_.surfaceArea)) return;
+    size_t t = 0;
+    while (t + 1 < mesh_.TriangleCount() && std::isfinite(TriangleArea(mesh_, t))) ++t;
+    const size_t f = faceOfTriangle_[t];
+    throw Error(fmt::format("{}face {}: the {} area overflows a float after the toWorld transform",
+                            LinePrefix(at_.faces, f), f + 1,
+                            std::isfinite(TriangleArea(mesh_, t)) ? "mesh's total" : "face's"));
+  }
+
+ private:
+  uint32_t Vertex(const tinyobj::index_t& i, size_t face) {
+    CheckIndex(i.vertex_index, attrib_.vertices.size() / 3, "position", face, at_);
+    if (normals_) CheckIndex(i.normal_index, attrib_.normals.size() / 3, "normal", face, at_);
+    if (uvs_) CheckIndex(i.texcoord_index, attrib_.texcoords.size() / 2, "texture coordinate", face, at_);
+    const VertexKey key{i.vertex_index, uvs_ ? i.texcoord_index : -1, normals_ ? i.normal_index : -1};
+    const auto [it, inserted] = vertexOf_.try_emplace(key, uint32_t(mesh_.positions.size()));
+    if (!inserted) return it->second;
+    const float* v = &attrib_.vertices[3 * size_t(key.p)];
+    const Vec3 p = toWorld_.ApplyPoint({v[0], v[1], v[2]});
+    if (!IsFinite(p))
+      throw Error(fmt::format("{}position {} ({}, {}, {}) is not finite after the toWorld transform",
+                              LinePrefix(at_.positions, size_t(key.p)), key.p + 1, v[0], v[1], v[2]));
+    mesh_.positions.push_back(p);
+    if (normals_) {
+      const float* n = &attrib_.normals[3 * size_t(key.n)];
+      const Vec3 wn = toWorld_.ApplyNormal({n[0], n[1], n[2]});
+      const float len = Length(wn);
+      if (!(len > 0) || !std::isfinite(len))
+        throw Error(fmt::format("{}normal {} ({}, {}, {}) {}", LinePrefix(at_.normals, size_t(key.n)), key.n + 1, n[0],
+                                n[1], n[2], len > 0 ? "is not finite after the toWorld transform" : "has zero length"));
+      mesh_.normals.push_back(wn / len);
+    }
+    if (uvs_) {
+      const float* t = &attrib_.texcoords[2 * size_t(key.uv)];
+      mesh_.uvs.push_back({t[0], t[1]});
+    }
+    return it->second;
+  }
+
+  const tinyobj::attrib_t& attrib_;
+  const ObjLines& at_;
+  const Transform& toWorld_;
+  const bool normals_, uvs_;
+  MeshDesc& mesh_;
+  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vertexOf_;
+  std::vector<uint32_t> corners_;         // vertex ids of the current polygon
+  std::vector<uint32_t> faceOfTriangle_;  // for errors: the face each triangle comes from
+};
+
 }  // namespace
 
 void LoadObjMesh(const std::string& path, const Transform& toWorld, MeshDesc& mesh,
@@ -108,23 +196,13 @@ void ParseObjMesh(std::string_view text, const std::string& name, const Transfor
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   ReadObj(text, attrib, shapes, warnings);
-  const size_t positionCount = attrib.vertices.size() / 3;
-  const size_t normalCount = attrib.normals.size() / 3;
-  const size_t uvCount = attrib.texcoords.size() / 2;
-  // The line tables describe tinyobjloader's tables only if both counted alike.
-  ObjLines at = lines;
-  if (at.positions.size() != positionCount) at.positions.clear();
-  if (at.normals.size() != normalCount) at.normals.clear();
-  if (at.uvs.size() != uvCount) at.uvs.clear();
-  size_t faceCount = 0;
-  for (const tinyobj::shape_t& s : shapes) faceCount += s.mesh.num_face_vertices.size();
-  if (at.faces.size() != faceCount) at.faces.clear();
+  const ObjLines at = AlignLines(lines, attrib, shapes);
   CheckFinite(attrib.vertices, 3, at.positions, "position");
   CheckFinite(attrib.normals, 3, at.normals, "normal");
   CheckFinite(attrib.texcoords, 2, at.uvs, "texture coordinate");
 
   // An attribute is kept only if every face corner has it (Nori cannot mix either).
-  bool haveNormals = normalCount > 0, haveUvs = uvCount > 0;
+  bool haveNormals = !attrib.normals.empty(), haveUvs = !attrib.texcoords.empty();
   for (const tinyobj::shape_t& s : shapes)
     for (const tinyobj::index_t& i : s.mesh.indices) {
       haveNormals = haveNormals && i.normal_index >= 0;
@@ -132,79 +210,25 @@ void ParseObjMesh(std::string_view text, const std::string& name, const Transfor
     }
 
   mesh.filename = name;
-  mesh.positions.clear();
-  mesh.normals.clear();
-  mesh.uvs.clear();
-  mesh.indices.clear();
-  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vertexOf;
-  std::vector<uint32_t> corners;  // vertex ids of the current polygon
-  std::vector<uint32_t> faceOfTriangle;  // for errors: the face each triangle comes from
+  MeshBuilder builder(attrib, at, toWorld, haveNormals, haveUvs, mesh);
   size_t face = 0;
   for (const tinyobj::shape_t& s : shapes) {
     size_t next = 0;  // first corner of the face in s.mesh.indices
     for (unsigned char cornerCount : s.mesh.num_face_vertices) {
       if (next + cornerCount > s.mesh.indices.size())
         throw Error(LinePrefix(at.faces, face) + "inconsistent face table (a polygon with more than 255 corners?)");
-      if (cornerCount < 3) {
+      if (cornerCount < 3)
         warnings.push_back(LinePrefix(at.faces, face) + "face " + std::to_string(face + 1) +
                            " has fewer than 3 corners; skipped");
-        next += cornerCount;
-        ++face;
-        continue;
-      }
-      corners.clear();
-      for (size_t c = 0; c < cornerCount; ++c) {
-        const tinyobj::index_t& i = s.mesh.indices[next + c];
-        CheckIndex(i.vertex_index, positionCount, "position", face, at);
-        if (haveNormals) CheckIndex(i.normal_index, normalCount, "normal", face, at);
-        if (haveUvs) CheckIndex(i.texcoord_index, uvCount, "texture coordinate", face, at);
-        const VertexKey key{i.vertex_index, haveUvs ? i.texcoord_index : -1, haveNormals ? i.normal_index : -1};
-        auto [it, inserted] = vertexOf.try_emplace(key, uint32_t(mesh.positions.size()));
-        if (inserted) {
-          const float* v = &attrib.vertices[3 * size_t(key.p)];
-          const Vec3 p = toWorld.ApplyPoint({v[0], v[1], v[2]});
-          if (!IsFinite(p))
-            throw Error(fmt::format("{}position {} ({}, {}, {}) is not finite after the toWorld transform",
-                                    LinePrefix(at.positions, size_t(key.p)), key.p + 1, v[0], v[1], v[2]));
-          mesh.positions.push_back(p);
-          if (haveNormals) {
-            const float* n = &attrib.normals[3 * size_t(key.n)];
-            const Vec3 wn = toWorld.ApplyNormal({n[0], n[1], n[2]});
-            const float len = Length(wn);
-            if (!(len > 0) || !std::isfinite(len))
-              throw Error(fmt::format("{}normal {} ({}, {}, {}) {}", LinePrefix(at.normals, size_t(key.n)), key.n + 1,
-                                      n[0], n[1], n[2], len > 0 ? "is not finite after the toWorld transform"
-                                                                : "has zero length"));
-            mesh.normals.push_back(wn / len);
-          }
-          if (haveUvs) {
-            const float* t = &attrib.texcoords[2 * size_t(key.uv)];
-            mesh.uvs.push_back({t[0], t[1]});
-          }
-        }
-        corners.push_back(it->second);
-      }
-      // Fan split; for a quad this gives Nori's two triangles (0,1,2) and (0,2,3).
-      for (size_t c = 1; c + 1 < corners.size(); ++c) {
-        mesh.indices.insert(mesh.indices.end(), {corners[0], corners[c], corners[c + 1]});
-        faceOfTriangle.push_back(uint32_t(face));
-      }
+      else
+        builder.AddFace(&s.mesh.indices[next], cornerCount, face);
       next += cornerCount;
       ++face;
     }
   }
   if (mesh.indices.empty()) throw Error("the file has no faces");
   ComputeTriangleAreas(mesh);
-  // Finite positions can still give areas beyond float range (coordinates near 1e19 and up):
-  // light sampling divides by them, so such a mesh is refused here.
-  if (!std::isfinite(mesh.surfaceArea)) {
-    size_t t = 0;
-    while (t + 1 < mesh.TriangleCount() && std::isfinite(TriangleArea(mesh, t))) ++t;
-    const size_t f = faceOfTriangle[t];
-    throw Error(fmt::format("{}face {}: the {} area overflows a float after the toWorld transform",
-                            LinePrefix(at.faces, f), f + 1,
-                            std::isfinite(TriangleArea(mesh, t)) ? "mesh's total" : "face's"));
-  }
+  builder.CheckAreas();
 }
 
 float TriangleArea(const MeshDesc& mesh, size_t t) {
