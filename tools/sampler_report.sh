@@ -11,7 +11,13 @@
 #   1024 spp here), REF_SPP (samples of each reference half, default 4096), WORK (default
 #   /tmp/sampler-report), NORI (default ../shared/nori beside the project), THREADS.
 # References are kept in WORK and reused when present.
+# Exit status: 0 done, 2 bad usage or a missing build or scene folder.
 set -euo pipefail
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+bad_usage() { { echo "sampler_report.sh: $*"; usage; } >&2; exit 2; }
+case "${1:-}" in -h|--help) usage; exit 0 ;; -*) bad_usage "unknown option $1" ;; esac
+(($# <= 1)) || bad_usage "at most one argument, the build dir"
+[ -d "${1:-.}" ] || bad_usage "no build directory '$1'"
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$(cd "${1:-$here/build}" && pwd)
 nori=${NORI:-$here/../shared/nori}
