@@ -3,6 +3,13 @@
 # kept regression inputs (data/fuzz/<harness>/) and the seed files with it. With WF_FUZZ
 # (clang, tools/fuzz.sh) each harness is also a libFuzzer program, <harness>_fuzzer.
 set(WF_FUZZ_HARNESSES scene_xml obj exr png)
+if(WF_FUZZ)
+  # libFuzzer's coverage instrumentation on the code the harnesses reach (the loaders and what a
+  # loaded scene goes through), not on the tests and tools, which no fuzzer runs.
+  foreach(lib core scene kernels)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()
 foreach(h IN LISTS WF_FUZZ_HARNESSES)
   add_executable(${h}_replay ${h}_fuzz.cpp replay_main.cpp)
   target_link_libraries(${h}_replay PRIVATE kernels project_warnings)
