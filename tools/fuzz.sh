@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the loaders: builds the libFuzzer harnesses of fuzz/ (scene_xml: the XML scene loader
+# Fuzzes the loaders: builds the libFuzzer harnesses of tests/fuzz/ (scene_xml: the XML scene loader
 # on text in memory, meshes from a small folder; obj: the OBJ loader; exr and png: the image
 # readers imgdiff, merge and convergence use) with clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer, makes their seed corpora from data/ and ../shared/nori (read here,
@@ -87,7 +87,7 @@ findings=$build/fuzz-findings
 run_harness() {
   local h=$1 dict=()
   mkdir -p "$corpus/$h" "$findings/$h" "$here/data/fuzz/$h"
-  [ -f "$here/fuzz/$h.dict" ] && dict=(-dict="$here/fuzz/$h.dict")
+  [ -f "$here/tests/fuzz/$h.dict" ] && dict=(-dict="$here/tests/fuzz/$h.dict")
   # -malloc_limit_mb: one allocation above 1 GB is a finding (our checks keep loaders far below).
   "$build/fuzz/${h}_fuzzer" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2560 -malloc_limit_mb=1024 \
       -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/$h/" "${dict[@]}" \

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/memory_budget.h"
-#include "fuzz/fuzz_checks.h"
+#include "tests/fuzz/fuzz_checks.h"
 #include "scene/obj_loader.h"
 
 namespace {

@@ -5,7 +5,7 @@
 
 #include "core/memory_budget.h"
 #include "core/image.h"
-#include "fuzz/fuzz_checks.h"
+#include "tests/fuzz/fuzz_checks.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "core/memory_budget.h"
-#include "fuzz/fuzz_checks.h"
+#include "tests/fuzz/fuzz_checks.h"
 #include "kernels/render_memory.h"
 #include "kernels/renderer.h"
 #include "scene/scene_features.h"
