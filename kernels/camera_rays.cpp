@@ -69,11 +69,15 @@ void CameraChunk(const CameraModel& cam, const WorkRange& work, const Sampler& s
   float* const lensV = q.v.data();
   HWY_ALIGN float u0[kRoom], u1[kRoom];
   // GCC cannot see that the loops above fill [0, n) (every run is at least one pixel long).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
   SampleBatch(sampler, kCameraLayout, pixel, sample, group, n, u0, u1, lens ? lensU + b : nullptr,
               lens ? lensV + b : nullptr);
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
   for (size_t j = n; j < RoundUpToLanes(n); ++j) {  // the last chunk's padding lanes: defined values
     pixel[j] = sample[j] = 0;
     fx[j] = fy[j] = u0[j] = u1[j] = 0.0f;
