@@ -43,6 +43,7 @@ wf_add_test(NAME hard_case_render_test SOURCES hard_case_render_test.cpp LIBS ke
 wf_add_test(NAME bsdf_simd_test SOURCES bsdf_simd_test.cpp LIBS scene LABEL fast)
 wf_add_test(NAME regression_test SOURCES regression_test.cpp LIBS kernels LABEL image)
 wf_add_test(NAME pixel_statistics_test SOURCES pixel_statistics_test.cpp LIBS core LABEL fast)
+wf_add_test(NAME render_provenance_test SOURCES render_provenance_test.cpp LIBS core LABEL fast)
 add_test(NAME imgdiff_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff_cli_test.sh
          $<TARGET_FILE:imgdiff> $<TARGET_FILE:render> ${PROJECT_DATA_DIR})
 set_tests_properties(imgdiff_cli_test PROPERTIES LABELS image TIMEOUT 60)
