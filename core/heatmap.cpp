@@ -29,6 +29,20 @@ constexpr Poly kInferno = {{{0.0002189403691192265, 0.001651004631001012, -0.019
                             {-71.31942824499214, 32.62606426397723, 73.20951985803202},
                             {25.13112622477341, -12.24266895238567, -23.07032500287172}}};
 
+// ColorBrewer's RdBu (Cynthia Brewer, colorbrewer2.org), 11 classes from blue to red, as sRGB
+// bytes, its middle #f7f7f7 made white so that 0 reads as "no difference".
+constexpr std::array<std::array<uint8_t, 3>, 11> kDiverging = {{{5, 48, 97},
+                                                                 {33, 102, 172},
+                                                                 {67, 147, 195},
+                                                                 {146, 197, 222},
+                                                                 {209, 229, 240},
+                                                                 {255, 255, 255},
+                                                                 {253, 219, 199},
+                                                                 {244, 165, 130},
+                                                                 {214, 96, 77},
+                                                                 {178, 24, 43},
+                                                                 {103, 0, 31}}};
+
 // A 3x5 pixel font for the labels: each glyph is five rows of three bits, top row first.
 struct Glyph {
   char c;
@@ -38,7 +52,7 @@ constexpr Glyph kFont[] = {
     {'0', {7, 5, 5, 5, 7}}, {'1', {2, 6, 2, 2, 7}}, {'2', {7, 1, 7, 4, 7}}, {'3', {7, 1, 7, 1, 7}},
     {'4', {5, 5, 7, 1, 1}}, {'5', {7, 4, 7, 1, 7}}, {'6', {7, 4, 7, 5, 7}}, {'7', {7, 1, 1, 2, 2}},
     {'8', {7, 5, 7, 5, 7}}, {'9', {7, 5, 7, 1, 7}}, {'.', {0, 0, 0, 0, 2}}, {'-', {0, 0, 7, 0, 0}},
-    {'+', {0, 2, 7, 2, 0}}, {'e', {2, 5, 7, 4, 3}}, {'>', {4, 2, 1, 2, 4}}, {'i', {2, 0, 2, 2, 2}},
+    {'+', {0, 2, 7, 2, 0}}, {'e', {2, 5, 7, 4, 3}}, {'>', {4, 2, 1, 2, 4}}, {'<', {1, 2, 4, 2, 1}}, {'i', {2, 0, 2, 2, 2}},
     {'n', {0, 6, 5, 5, 5}}, {'f', {3, 4, 6, 4, 4}},
 };
 constexpr int kFontScale = 2;                 // each font pixel is 2x2 output pixels
@@ -70,12 +84,23 @@ std::string Label(double value) { return fmt::format("{:.3g}", value); }
 Colormap ParseColormap(const std::string& name) {
   if (name == "viridis") return Colormap::kViridis;
   if (name == "inferno") return Colormap::kInferno;
-  throw Error(fmt::format("unknown colormap '{}' (viridis or inferno)", name));
+  if (name == "diverging") return Colormap::kDiverging;
+  throw Error(fmt::format("unknown colormap '{}' (viridis, inferno or diverging)", name));
 }
 
-// Horner's rule per channel on the sRGB polynomial, clamped, then decoded to linear.
+// Horner's rule per channel on the sRGB polynomial, clamped, then decoded to linear; the
+// diverging map interpolates its classes linearly in sRGB, as ColorBrewer's maps are made.
 Color3 ColormapColor(Colormap map, double t) {
   t = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
+  if (map == Colormap::kDiverging) {
+    const double u = t * double(kDiverging.size() - 1);
+    const size_t i = std::min(size_t(u), kDiverging.size() - 2);
+    const double f = u - double(i);
+    float rgb[3];
+    for (size_t c = 0; c < 3; ++c)
+      rgb[c] = SrgbToLinear(float(((1 - f) * kDiverging[i][c] + f * kDiverging[i + 1][c]) / 255.0));
+    return {rgb[0], rgb[1], rgb[2]};
+  }
   const Poly& p = map == Colormap::kViridis ? kViridis : kInferno;
   float rgb[3];
   for (int c = 0; c < 3; ++c) {
@@ -110,6 +135,15 @@ HeatmapScale MakeScale(double high, bool logarithmic, int decades) {
     s.low = 0;
     for (int k = 0; k <= 4; ++k) s.ticks.push_back(s.high * k / 4.0);
   }
+  return s;
+}
+
+HeatmapScale MakeSymmetricScale(double limit, double inner) {
+  HeatmapScale s;
+  s.high = limit > 0 && std::isfinite(limit) ? limit : 1.0;
+  s.low = -s.high;
+  inner = inner > 0 && inner < s.high ? inner : s.high / 2;
+  s.ticks = {-s.high, -inner, 0.0, inner, s.high};
   return s;
 }
 
@@ -157,6 +191,7 @@ Image RenderHeatmap(const std::vector<float>& values, int width, int height, con
     const bool top = i + 1 == scale.ticks.size();
     std::string label = Label(scale.ticks[i]);
     if (top && scale.clippedAbove) label.insert(label.begin(), '>');
+    if (i == 0 && scale.clippedBelow) label.insert(label.begin(), '<');
     labels.push_back(label);
     longest = std::max(longest, labels.back().size());
   }

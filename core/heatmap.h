@@ -10,10 +10,12 @@
 namespace wf {
 
 /// Perceptually uniform colormaps from matplotlib: lightness rises monotonically with the value,
-/// so the map reads correctly in grey and for colour-blind viewers.
-enum class Colormap { kViridis, kInferno };
+/// so the map reads correctly in grey and for colour-blind viewers. kDiverging is for signed
+/// values: blue below the middle, white at it, red above, lightness falling with the distance
+/// from the middle on both sides (ColorBrewer's RdBu, reversed, its middle made white).
+enum class Colormap { kViridis, kInferno, kDiverging };
 
-/// Parses "viridis" or "inferno"; throws wf::Error otherwise.
+/// Parses "viridis", "inferno" or "diverging"; throws wf::Error otherwise.
 Colormap ParseColormap(const std::string& name);
 
 /// The colormap at t in [0, 1] (clamped; NaN counts as 0) as *linear* RGB, so that WritePng's
@@ -27,6 +29,7 @@ struct HeatmapScale {
   double low = 0, high = 1;   ///< values at the bottom and top of the bar (high > low)
   bool logarithmic = false;   ///< log10 between low and high (low > 0)
   bool clippedAbove = false;  ///< values above `high` exist: the top label reads ">high"
+  bool clippedBelow = false;  ///< values below `low` exist: the bottom label reads "<low"
   std::vector<double> ticks;  ///< labelled values, low and high included
 
   /// Position of `value` in [0, 1], clamped; NaN stays NaN.
@@ -36,6 +39,10 @@ struct HeatmapScale {
 /// A linear scale [0, high] with ticks at 0, 1/4, 1/2, 3/4 and 1 of it, or a logarithmic one
 /// over [high / 10^decades, high] with a tick per decade. high <= 0 becomes 1.
 HeatmapScale MakeScale(double high, bool logarithmic, int decades = 3);
+
+/// A linear scale [-limit, limit] for signed values (a diverging map's middle at 0), with ticks
+/// at -limit, -inner, 0, inner and limit (inner in (0, limit), e.g. a failing threshold).
+HeatmapScale MakeSymmetricScale(double limit, double inner);
 
 /// The smallest of 1, 2, 2.5 and 5 x 10^k at or above `value` (> 0; else 1): a scale top
 /// whose quarter ticks are short numbers.
@@ -51,7 +58,7 @@ std::vector<float> PixelErrors(const Image& test, const Image& reference, bool r
 
 /// A false-colour image of `values` (row-major, width x height): each value mapped through
 /// `map` by `scale`, each pixel drawn as a magnify x magnify square; NaN is drawn mid-grey (no
-/// colormap holds grey), +inf at the top colour. To the right, a colour bar with a tick and a
+/// colormap holds grey), +inf at the top colour, -inf at the bottom one. To the right, a colour bar with a tick and a
 /// label for each of scale.ticks.
 Image RenderHeatmap(const std::vector<float>& values, int width, int height, const HeatmapScale& scale, Colormap map,
                     int magnify);

@@ -3,12 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <boost/math/distributions/normal.hpp>
-#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 
 #include "core/error.h"
 #include "core/t_test.h"
+#include "core/zero_variance_cells.h"
 
 namespace wf {
 namespace {
@@ -29,43 +28,35 @@ Image Reduce(const Image& image, int block, bool luminance) {
   return luminance ? LuminanceImage(blocks) : blocks;
 }
 
-// Per-value Welford over the images, in double: mean and unbiased sample variance.
-void Moments(const std::vector<Image>& images, Image* mean, Image* variance) {
+// Per-value Welford over the images, in double: mean and unbiased sample variance; with
+// `noise`, also each image's deviation from the mean over sqrt(n (n - 1)).
+void Moments(const std::vector<Image>& images, Image* mean, Image* variance, std::vector<Image>* noise = nullptr) {
   const Image& first = images[0];
+  const size_t n = images.size();
   *mean = Image(first.Width(), first.Height());
   *variance = Image(first.Width(), first.Height());
+  if (noise) noise->assign(n, Image(first.Width(), first.Height()));
+  const double noiseScale = 1.0 / std::sqrt(double(n) * double(n - 1));
   for (size_t i = 0; i < 3 * first.PixelCount(); ++i) {
     double m = 0, m2 = 0;
-    for (size_t k = 0; k < images.size(); ++k) {
+    for (size_t k = 0; k < n; ++k) {
       const double x = images[k].Data()[i], delta = x - m;
       m += delta / double(k + 1);
       m2 += delta * (x - m);
     }
     mean->Data()[i] = float(m);
-    variance->Data()[i] = float(m2 / double(images.size() - 1));
+    variance->Data()[i] = float(m2 / double(n - 1));
+    if (noise)
+      for (size_t k = 0; k < n; ++k) (*noise)[k].Data()[i] = float((double(images[k].Data()[i]) - m) * noiseScale);
   }
 }
 
-// Two-sided p-value of a t statistic with `dof` degrees of freedom (normal beyond 1e6).
-double TwoSidedP(double t, double dof) {
-  const double a = std::fabs(t);
-  if (!(dof < 1e6)) return 2.0 * boost::math::cdf(boost::math::complement(boost::math::normal(), a));
-  return 2.0 * boost::math::cdf(boost::math::complement(boost::math::students_t(dof), a));
-}
-
-// |z| of the normal with the same two-sided p-value (37.5 where p underflows).
-double EquivalentAbsZ(double p) {
-  if (!(p > 1e-300)) return 37.5;
-  if (p >= 1.0) return 0.0;
-  return boost::math::quantile(boost::math::complement(boost::math::normal(), p / 2.0));
-}
-
-// Welch's two-sided p-value for one cell; a side with infinite dof has a known variance.
-double CellPValue(double diff, double vt, double dofT, double vr, double dofR, double reference) {
+// Welch-Satterthwaite degrees of freedom of one cell's t (a side with infinite
+// dof has a known variance). v > 0.
+double WelchDof(double vt, double dofT, double vr, double dofR) {
   const double v = vt + vr;
-  if (!(v > 0)) return std::fabs(diff) <= 1e-6 * std::max(1.0, std::fabs(reference)) ? 1.0 : 0.0;
   const double denom = (dofT < kInfinity ? vt * vt / dofT : 0.0) + (dofR < kInfinity ? vr * vr / dofR : 0.0);
-  return TwoSidedP(diff / std::sqrt(v), denom > 0 ? v * v / denom : kInfinity);
+  return denom > 0 ? v * v / denom : kInfinity;
 }
 
 }  // namespace
@@ -101,12 +92,28 @@ PixelEstimate EstimateFromRenders(const std::vector<Image>& renders, int block, 
   reduced.reserve(renders.size());
   for (const Image& r : renders) reduced.push_back(Reduce(r, block, luminance));
   PixelEstimate e;
-  Moments(reduced, &e.mean, &e.variance);
+  Moments(reduced, &e.mean, &e.variance, &e.noise);
   const float n = float(renders.size());
   for (size_t i = 0; i < 3 * e.variance.PixelCount(); ++i) e.variance.Data()[i] /= n;
   e.dof = double(renders.size() - 1);
   e.luminance = luminance;
   return e;
+}
+
+PixelEstimate ScaledNoise(const PixelEstimate& estimate, double factor) {
+  PixelEstimate e = estimate;
+  const float v = float(std::max(0.0, factor)), sd = std::sqrt(v);
+  for (size_t i = 0; i < 3 * e.variance.PixelCount(); ++i) e.variance.Data()[i] *= v;
+  for (Image& im : e.noise)
+    for (size_t i = 0; i < 3 * im.PixelCount(); ++i) im.Data()[i] *= sd;
+  return e;
+}
+
+PixelEstimate WithReferenceNoise(const PixelEstimate& test, double testSamples, double referenceSamples) {
+  if (!(testSamples > 0) || !(referenceSamples > 0))
+    throw Error(fmt::format("a noisy reference needs positive sample counts, got test {} and reference {}",
+                            testSamples, referenceSamples));
+  return ScaledNoise(test, 1.0 + testSamples / referenceSamples);
 }
 
 Image RenderVariance(const std::vector<Image>& renders) {
@@ -119,15 +126,15 @@ Image RenderVariance(const std::vector<Image>& renders) {
 PixelEstimate ExactEstimate(const Image& image, int block, bool luminance) {
   Image mean = Reduce(image, block, luminance);
   Image variance(mean.Width(), mean.Height());
-  return {std::move(mean), std::move(variance), kInfinity, luminance};
+  return {std::move(mean), std::move(variance), kInfinity, luminance, {}};
 }
 
 PixelEstimate EstimateFromVariance(const Image& mean, const Image& variance, double dof, bool luminance) {
   if (mean.Width() != variance.Width() || mean.Height() != variance.Height())
     throw Error(fmt::format("the variance image is {}x{} but its mean is {}x{}", variance.Width(), variance.Height(),
                             mean.Width(), mean.Height()));
-  if (!luminance) return {mean, variance, dof, false};
-  PixelEstimate e{LuminanceImage(mean), Image(mean.Width(), mean.Height()), dof, true};
+  if (!luminance) return {mean, variance, dof, false, {}};
+  PixelEstimate e{LuminanceImage(mean), Image(mean.Width(), mean.Height()), dof, true, {}};
   for (int y = 0; y < mean.Height(); ++y)
     for (int x = 0; x < mean.Width(); ++x) {
       const Color3 v = variance.At(x, y);
@@ -138,67 +145,88 @@ PixelEstimate EstimateFromVariance(const Image& mean, const Image& variance, dou
   return e;
 }
 
+bool SimilarBrightness(double a, double b) {
+  a = std::fabs(a), b = std::fabs(b);
+  return a <= kSimilarBrightness * b && b <= kSimilarBrightness * a;
+}
+
 PixelEstimate PoolVariance(const PixelEstimate& estimate, int radius) {
   if (radius <= 0) return estimate;
-  // Mean over the window clipped at the borders, per channel; the cell keeps its own if larger.
+  // Mean over the similar cells of the window clipped at the borders, per channel; the cell
+  // keeps its own if larger. The cell itself always counts, so the mean is defined.
   PixelEstimate e = estimate;
-  const Image& v = estimate.variance;
+  const Image &v = estimate.variance, &m = estimate.mean;
   for (int y = 0; y < v.Height(); ++y)
     for (int x = 0; x < v.Width(); ++x) {
       double sum[3] = {0, 0, 0};
-      int count = 0;
+      int count[3] = {0, 0, 0};
       for (int j = std::max(0, y - radius); j <= std::min(v.Height() - 1, y + radius); ++j)
-        for (int i = std::max(0, x - radius); i <= std::min(v.Width() - 1, x + radius); ++i, ++count)
-          for (int c = 0; c < 3; ++c) sum[c] += v.At(i, j)[c];
+        for (int i = std::max(0, x - radius); i <= std::min(v.Width() - 1, x + radius); ++i)
+          for (int c = 0; c < 3; ++c)
+            if (SimilarBrightness(m.At(i, j)[c], m.At(x, y)[c])) sum[c] += v.At(i, j)[c], ++count[c];
       const Color3 own = v.At(x, y);
       e.variance.Set(x, y,
-                     Color3(std::max(own.r, float(sum[0] / count)), std::max(own.g, float(sum[1] / count)),
-                            std::max(own.b, float(sum[2] / count))));
+                     Color3(std::max(own.r, float(sum[0] / count[0])), std::max(own.g, float(sum[1] / count[1])),
+                            std::max(own.b, float(sum[2] / count[2]))));
     }
   return e;
 }
 
-PixelTestResult PerPixelTest(const PixelEstimate& test, const PixelEstimate& reference,
-                             const PixelTestOptions& options) {
+void CheckComparable(const PixelEstimate& test, const PixelEstimate& reference) {
   const Image &mt = test.mean, &mr = reference.mean;
-  if (mt.Width() != mr.Width() || mt.Height() != mr.Height() || test.variance.Width() != mt.Width() ||
-      test.variance.Height() != mt.Height() || reference.variance.Width() != mr.Width() ||
-      reference.variance.Height() != mr.Height())
+  const auto sameSize = [&](const Image& im) { return im.Width() == mt.Width() && im.Height() == mt.Height(); };
+  bool ok = sameSize(mr) && sameSize(test.variance) && sameSize(reference.variance);
+  for (const auto* e : {&test, &reference})
+    for (const Image& im : e->noise) ok = ok && sameSize(im);
+  if (!ok)
     throw Error(fmt::format("estimates differ in size: test {}x{}, reference {}x{}", mt.Width(), mt.Height(),
                             mr.Width(), mr.Height()));
   if (test.luminance != reference.luminance) throw Error("one estimate holds luminance, the other colour");
+}
+
+PixelTestResult PerPixelTest(const PixelEstimate& test, const PixelEstimate& reference,
+                             const PixelTestOptions& options, const std::vector<uint8_t>* zeroVariance) {
+  CheckComparable(test, reference);
+  std::vector<uint8_t> own;
+  if (!zeroVariance) own = FindZeroVarianceCells(test, reference).mask, zeroVariance = &own;
+  const Image &mt = test.mean, &mr = reference.mean;
   // Luminance estimates hold the same value in r, g and b: one cell per pixel, not three.
   const int channels = test.luminance ? 1 : 3;
   PixelTestResult r;
   r.width = mt.Width();
   r.height = mt.Height();
-  r.cells = int(mt.PixelCount()) * channels;
-  r.cellSignificance = SidakSignificance(options.alpha, r.cells);
-  r.criticalZ = EquivalentAbsZ(r.cellSignificance);
-  r.absZ.assign(mt.PixelCount(), 0.0f);
-  // Per cell: Welch's p-value, its normal-equivalent z with the sign of test - reference, and
-  // the tallies. A non-finite mean or variance (a NaN pixel) fails its cell with |z| infinite.
-  double zSum = 0;
+  for (size_t j = 0; j < zeroVariance->size(); ++j) r.zeroVariance += (*zeroVariance)[j] != 0;
+  r.cells = int(mt.PixelCount()) * channels - r.zeroVariance;
+  r.cellSignificance = SidakSignificance(options.alpha, std::max(1, r.cells));
+  r.criticalZ = TwoSidedCriticalZ(r.cellSignificance);
+  r.z.assign(mt.PixelCount(), 0.0f);
+  // Per cell: Welch's t, its normal-equivalent z with the sign of test - reference, and the
+  // tallies. A non-finite mean or variance (a NaN pixel) fails its cell, which has no z.
+  double worst = -1;
   for (size_t i = 0; i < mt.PixelCount(); ++i)
     for (int c = 0; c < channels; ++c) {
       const size_t j = 3 * i + size_t(c);
+      if ((*zeroVariance)[j]) continue;
       const double diff = double(mt.Data()[j]) - double(mr.Data()[j]);
       const double vt = std::max(0.0f, test.variance.Data()[j]), vr = std::max(0.0f, reference.variance.Data()[j]);
-      const bool finite = std::isfinite(diff) && std::isfinite(vt + vr);
-      const double p = finite ? CellPValue(diff, vt, test.dof, vr, reference.dof, mr.Data()[j]) : 0.0;
-      const double z = finite ? EquivalentAbsZ(p) : kInfinity;
-      zSum += diff < 0 ? -z : z;
-      if (z > r.absZ[i]) r.absZ[i] = float(z);
-      if (z > std::fabs(r.worstZ) || (i == 0 && c == 0)) {
-        r.worstZ = diff < 0 ? -z : z;
+      if (!std::isfinite(diff) || !std::isfinite(vt + vr) || !(vt + vr > 0)) {
+        ++r.nonFinite;
+        r.z[i] = NAN;
+        continue;
+      }
+      const double absZ = NormalEquivalentZ(diff / std::sqrt(vt + vr), WelchDof(vt, test.dof, vr, reference.dof));
+      const double z = diff < 0 ? -absZ : absZ;
+      if (!std::isnan(r.z[i]) && absZ > std::fabs(r.z[i])) r.z[i] = float(z);
+      if (absZ > worst) {
+        worst = absZ;
+        r.worstZ = z;
         r.worstX = int(i % size_t(r.width));
         r.worstY = int(i / size_t(r.width));
       }
-      if (p >= r.cellSignificance) ++r.passed;
+      if (absZ <= r.criticalZ) ++r.passed;
     }
-  r.passFraction = r.cells ? double(r.passed) / double(r.cells) : 1.0;
+  r.passFraction = r.cells > 0 ? double(r.passed) / double(r.cells) : 1.0;
   r.pass = r.passFraction >= options.passFraction;
-  r.meanZ = r.cells ? zSum / double(r.cells) : 0.0;
   return r;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 #include <fmt/format.h>
 
@@ -13,6 +14,25 @@ double SidakSignificance(double alpha, int testCount) {
   if (testCount <= 1) return alpha;
   // -expm1(log1p(-alpha) / n) is 1 - (1 - alpha)^(1/n) without cancellation for small alpha.
   return -std::expm1(std::log1p(-alpha) / double(testCount));
+}
+
+double TwoSidedTPValue(double t, double dof) {
+  const double a = std::fabs(t);
+  if (!(dof < 1e6)) return 2.0 * boost::math::cdf(boost::math::complement(boost::math::normal(), a));
+  return 2.0 * boost::math::cdf(boost::math::complement(boost::math::students_t(dof), a));
+}
+
+double NormalEquivalentZ(double t, double dof) {
+  const double a = std::fabs(t);
+  if (!(dof < 1e6)) return a;
+  const double p = TwoSidedTPValue(a, dof);
+  if (!(p > 1e-300)) return a;
+  if (p >= 1.0) return 0.0;
+  return TwoSidedCriticalZ(p);
+}
+
+double TwoSidedCriticalZ(double p) {
+  return boost::math::quantile(boost::math::complement(boost::math::normal(), p / 2.0));
 }
 
 TTestResult StudentTTest(const RunningStats& stats, double reference, double significance) {

@@ -12,6 +12,18 @@ namespace wf {
 /// implementation with probability `alpha`: 1 - (1 - alpha)^(1/n) (Sidak).
 double SidakSignificance(double alpha, int testCount);
 
+/// Two-sided p-value of a t statistic with `dof` degrees of freedom (the normal's from 1e6
+/// degrees of freedom, and for infinite ones: a known variance).
+double TwoSidedTPValue(double t, double dof);
+
+/// |z| of the normal with the same two-sided p-value as `t` with `dof` degrees of freedom, so
+/// that statistics of any degrees of freedom read on one scale: |t| itself for a known variance
+/// (dof >= 1e6); |t| also where the p-value underflows (|t| beyond ~1e20 at 1 dof).
+double NormalEquivalentZ(double t, double dof);
+
+/// |z| at which a two-sided normal test has significance level `p`.
+double TwoSidedCriticalZ(double p);
+
 /// Running mean and variance of a stream of samples (Welford's update, in double, so that
 /// millions of float samples do not lose the variance to cancellation).
 class RunningStats {

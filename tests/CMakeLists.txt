@@ -41,7 +41,14 @@ wf_add_test(NAME sampler_render_test SOURCES sampler_render_test.cpp LIBS kernel
 wf_add_test(NAME integrator_ttest_test SOURCES integrator_ttest_test.cpp LIBS kernels LABEL stat)
 wf_add_test(NAME hard_case_render_test SOURCES hard_case_render_test.cpp LIBS kernels LABEL image)
 wf_add_test(NAME bsdf_simd_test SOURCES bsdf_simd_test.cpp LIBS scene LABEL fast)
-wf_add_test(NAME regression_test SOURCES regression_test.cpp LIBS kernels LABEL image)
+# One ctest for the whole program: its cases share the renders (a process renders each scene and
+# seed once), which per-case discovery would repeat in every case's process.
+add_executable(regression_test regression_test.cpp)
+target_link_libraries(regression_test PRIVATE regression_suite GTest::gtest GTest::gtest_main project_warnings)
+target_compile_definitions(regression_test PRIVATE
+  NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")
+add_test(NAME regression_test COMMAND regression_test)
+set_tests_properties(regression_test PROPERTIES LABELS image TIMEOUT 300)
 wf_add_test(NAME pixel_statistics_test SOURCES pixel_statistics_test.cpp LIBS core LABEL fast)
 wf_add_test(NAME render_provenance_test SOURCES render_provenance_test.cpp LIBS core LABEL fast)
 add_test(NAME imgdiff_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff_cli_test.sh
@@ -55,7 +62,7 @@ wf_add_test(NAME ray_offset_test SOURCES ray_offset_test.cpp LIBS kernels LABEL 
 wf_add_test(NAME resolve_hits_test SOURCES resolve_hits_test.cpp LIBS kernels LABEL fast)
 wf_add_test(NAME svg_plot_test SOURCES svg_plot_test.cpp LIBS svg_plot LABEL fast)
 add_test(NAME convergence_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/convergence_cli_test.sh
-         $<TARGET_FILE:convergence> ${PROJECT_DATA_DIR})
+         $<TARGET_FILE:convergence> ${PROJECT_DATA_DIR} $<TARGET_FILE:render>)
 set_tests_properties(convergence_cli_test PROPERTIES LABELS image TIMEOUT 60)
 wf_add_test(NAME batch_report_test SOURCES batch_report_test.cpp LIBS render_batch tool_support LABEL fast)
 add_test(NAME render_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # imgdiff end to end on tiny renders (EXR and their PNG previews): identical images exit 0, a size
 # mismatch exits 2 naming both files and sizes, a passed threshold exits 1, --heatmap writes a PNG,
-# the statistical modes pass two seeds of one scene and fail two different scenes, and
-# --write-mean/--write-variance feed the mean-and-variance form.
+# the statistical modes pass two seeds of one scene and fail two different scenes (reporting
+# each check and which decided), a noisy reference is accepted as such with --reference-spp,
+# renders that share random numbers are warned about, and --write-mean/--write-variance feed
+# the mean-and-variance form.
 # Usage: imgdiff_cli_test.sh IMGDIFF_BINARY RENDER_BINARY PROJECT_DATA_DIR
 set -uo pipefail
 bin=$1
@@ -36,6 +38,7 @@ for i in 1 2 3 4 5 6 7 8; do
   done
   run_render "$spheres" --resolution 24x24 --spp 256 --seed 3 --pass $i/8 --output "$tmp/spheres-$i.exr"
 done
+run_render "$cbox" --resolution 24x24 --spp 32 --seed 9 --output "$tmp/ref32.exr"
 box1=("$tmp"/box1-?.exr)
 box2=("$tmp"/box2-?.exr)
 spheres8=("$tmp"/spheres-?.exr)
@@ -43,7 +46,7 @@ spheres8=("$tmp"/spheres-?.exr)
 # --- Help and bad usage.
 expect 0 "--help" -- --help
 for opt in --metric --threshold --heatmap --against --reference-mean --reference-variance --block --pass-fraction \
-           --alpha --write-mean --write-variance; do
+           --alpha --reference-spp --write-mean --write-variance; do
   grep -q -- "$opt" "$tmp/out" || fail "--help does not describe $opt"
 done
 expect 2 "unknown option" -- "$tmp/a.exr" "$tmp/b.exr" --no-such-option
@@ -77,13 +80,35 @@ expect 2 "heatmap into a missing directory" -- "$tmp/a.exr" "$tmp/b.exr" --heatm
 # --- Statistical, two groups: two seeds of one scene pass, two scenes fail (with a heatmap).
 expect 0 "two seeds of the box" -- "${box1[@]}" --against "${box2[@]}" --block 4
 grep -q "^PASS" "$tmp/out" || fail "no PASS line: $(cat "$tmp/out")"
+for check in "^per cell: passed" "^whole image: z = " "^windows: " "^zero variance: "; do
+  grep -q "$check" "$tmp/out" || fail "no line '$check': $(cat "$tmp/out")"
+done
+[ ! -s "$tmp/err" ] || fail "independent renders warned about: $(cat "$tmp/err")"
 expect 1 "box against box with spheres" -- "${box1[@]}" --against "${spheres8[@]}" --block 4 --heatmap "$tmp/z.png"
-grep -q "^FAIL" "$tmp/out" || fail "no FAIL line: $(cat "$tmp/out")"
+grep -Eq "^FAIL: .*(per cell|whole image|windows)" "$tmp/out" || fail "the FAIL line names no check: $(cat "$tmp/out")"
 is_png "$tmp/z.png" || fail "the statistical --heatmap did not write a PNG"
+grep -q "heatmap: signed z per block" "$tmp/out" || fail "heatmap line: $(cat "$tmp/out")"
 expect 0 "one render against a group" -- "$tmp/box2-1.exr" --against "${box1[@]}" --block 4
 expect 1 "the spheres against an exact box reference" -- "${spheres8[@]}" --against "$tmp/a.exr" --block 4
 expect 2 "no variance anywhere" -- "$tmp/a.exr" --against "$tmp/b.exr"
 expect 2 "group size mismatch" -- "${box1[@]}" --against "$tmp/wide.exr"
+
+# --- A noisy reference: 8 passes of 32 spp against one 32-spp render, declared as such.
+expect 0 "a 32-spp reference declared noisy" -- "${box1[@]}" --against "$tmp/ref32.exr" --block 4 --reference-spp 32
+grep -q "one reference render of 32 spp" "$tmp/out" || fail "the noisy reference is not described: $(cat "$tmp/out")"
+expect 2 "--reference-spp against a group" -- "${box1[@]}" --against "${box2[@]}" --reference-spp 32
+expect 2 "--reference-spp with tests that record no samples" -- "$tmp"/box1-[12].png --against "$tmp/ref32.exr" \
+  --reference-spp 32
+grep -q "box1-1.png.*records none" "$tmp/err" || fail "missing sample count message: $(cat "$tmp/err")"
+
+# --- Renders sharing random numbers: a group against itself is warned about (stderr), a render
+# of the same seed and samples as a pass too.
+expect 0 "a group against itself" -- "${box1[@]}" --against "${box1[@]}" --block 4
+grep -q "warning: .*box1-1.exr and .*box1-1.exr share seed 1" "$tmp/err" || fail "no warning: $(cat "$tmp/err")"
+grep -q "assumes independent renders" "$tmp/err" || fail "no advice: $(cat "$tmp/err")"
+"$bin" "${box1[@]}" --against "$tmp/a.exr" --block 4 > "$tmp/out" 2> "$tmp/err"  # verdict aside
+grep -q "box1-1.exr and .*a.exr share seed 1 (samples \[0, 32), samples \[0, 16)" "$tmp/err" ||
+  fail "no warning for a shared reference: $(cat "$tmp/err")"
 
 # --- Moments, then the mean-and-variance form (per pixel).
 expect 0 "write mean and variance" -- "${box1[@]}" --write-mean "$tmp/mean.exr" --write-variance "$tmp/var.exr"

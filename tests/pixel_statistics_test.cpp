@@ -9,6 +9,9 @@
 
 #include "core/error.h"
 #include "core/heatmap.h"
+#include "core/image_comparison.h"
+#include "core/image_wide_test.h"
+#include "core/zero_variance_cells.h"
 
 namespace wf {
 namespace {
@@ -83,15 +86,15 @@ TEST(PixelStatistics, BadRenderSetsAreRejected) {
 
 TEST(PixelStatistics, ZOfAKnownVarianceAndOfAStudentT) {
   // Known variance 1, difference 1: z = 1.
-  const PixelEstimate test{Filled(1, 1, 1.0f), Filled(1, 1, 1.0f), INFINITY, false};
+  const PixelEstimate test{Filled(1, 1, 1.0f), Filled(1, 1, 1.0f), INFINITY, false, {}};
   PixelTestResult r = PerPixelTest(test, ExactEstimate(Filled(1, 1, 0.0f)), {});
-  EXPECT_NEAR(r.absZ[0], 1.0, 1e-5);
-  EXPECT_NEAR(r.meanZ, 1.0, 1e-5);
+  EXPECT_NEAR(r.z[0], 1.0, 1e-5);
+  EXPECT_EQ(r.zeroVariance, 0);
   // t = 2 with 4 degrees of freedom: two-sided p = 0.116117, the normal quantile of which is 1.5718.
-  const PixelEstimate t4{Filled(1, 1, 2.0f), Filled(1, 1, 1.0f), 4.0, false};
+  const PixelEstimate t4{Filled(1, 1, 2.0f), Filled(1, 1, 1.0f), 4.0, false, {}};
   r = PerPixelTest(t4, ExactEstimate(Filled(1, 1, 0.0f)), {});
-  EXPECT_NEAR(r.absZ[0], 1.5718, 2e-3);
-  EXPECT_NEAR(r.worstZ, r.absZ[0], 1e-5);
+  EXPECT_NEAR(r.z[0], 1.5718, 2e-3);
+  EXPECT_NEAR(r.worstZ, r.z[0], 1e-5);
   // A brighter reference gives a negative signed z.
   r = PerPixelTest(test, ExactEstimate(Filled(1, 1, 3.0f)), {});
   EXPECT_NEAR(r.worstZ, -2.0, 1e-5);
@@ -99,38 +102,69 @@ TEST(PixelStatistics, ZOfAKnownVarianceAndOfAStudentT) {
 
 TEST(PixelStatistics, WelchDegreesOfFreedomComeFromBothSides) {
   // Equal variances v with dof 4 each: Welch-Satterthwaite gives 8, so t = 2 has p = 0.0805.
-  const PixelEstimate a{Filled(1, 1, 2.0f), Filled(1, 1, 0.5f), 4.0, false};
-  const PixelEstimate b{Filled(1, 1, 0.0f), Filled(1, 1, 0.5f), 4.0, false};
+  const PixelEstimate a{Filled(1, 1, 2.0f), Filled(1, 1, 0.5f), 4.0, false, {}};
+  const PixelEstimate b{Filled(1, 1, 0.0f), Filled(1, 1, 0.5f), 4.0, false, {}};
   const PixelTestResult r = PerPixelTest(a, b, {});
-  EXPECT_NEAR(r.absZ[0], 1.7478, 3e-3);  // normal quantile of p/2 = 0.04025
+  EXPECT_NEAR(r.z[0], 1.7478, 3e-3);  // normal quantile of p/2 = 0.04025
 }
 
 TEST(PixelStatistics, SidakLevelAndPassFraction) {
   const int n = 10 * 10 * 3;
-  const PixelTestResult r =
-      PerPixelTest(ExactEstimate(Filled(10, 10, 1)), ExactEstimate(Filled(10, 10, 1)), {0.01, 0.99});
+  const PixelEstimate known{Filled(10, 10, 1), Filled(10, 10, 0.01f), INFINITY, false, {}};
+  const PixelTestResult r = PerPixelTest(known, ExactEstimate(Filled(10, 10, 1)), {0.01, 0.99});
   EXPECT_EQ(r.cells, n);
   EXPECT_NEAR(r.cellSignificance, 1 - std::pow(0.99, 1.0 / n), 1e-12);
   EXPECT_EQ(r.passed, n);
   EXPECT_TRUE(r.pass);
 }
 
-TEST(PixelStatistics, ZeroVarianceComparesExactly) {
+// Exact values on both sides: no cell is t-tested (a z of a rounding difference over a zero
+// variance would be infinite); the rounding check passes float-level differences and fails a
+// real one with its own message.
+TEST(PixelStatistics, ZeroVarianceCellsAreJudgedByTheRoundingBound) {
   Image other = Filled(4, 4, 1);
   other.Set(2, 3, Color3(1.0f, 1.5f, 1.0f));
-  const PixelTestResult r = PerPixelTest(ExactEstimate(Filled(4, 4, 1)), ExactEstimate(other), {0.01, 0.99});
-  EXPECT_EQ(r.passed, 4 * 4 * 3 - 1);
-  EXPECT_FALSE(r.pass);  // 47/48 < 99%
-  EXPECT_EQ(r.worstX, 2);
-  EXPECT_EQ(r.worstY, 3);
+  other.Set(0, 0, Color3(float(1 + 2e-6), float(1 - 8e-6), 1.0f));  // float rounding of a constant
+  const ImageComparison c = CompareEstimates(ExactEstimate(Filled(4, 4, 1)), ExactEstimate(other), {0.01, 0.99, 1, 1});
+  EXPECT_EQ(c.cells.cells, 0);
+  EXPECT_EQ(c.zeroVariance.count, 4 * 4 * 3);
+  EXPECT_EQ(c.zeroVariance.failed, 1);
+  EXPECT_EQ(c.zeroVariance.worstX, 2);
+  EXPECT_EQ(c.zeroVariance.worstY, 3);
+  EXPECT_EQ(c.zeroVariance.worstChannel, 1);
+  EXPECT_NEAR(c.zeroVariance.worstRelative, 0.5 / 1.5, 1e-6);
+  EXPECT_FALSE(c.pass);
+  ASSERT_EQ(c.failed.size(), 1u);
+  EXPECT_NE(c.failed[0].find("zero-variance pixel (2, 3) g differs by"), std::string::npos) << c.failed[0];
+  EXPECT_FALSE(c.imageWide.available);
+  // Drawn at 8x: the differing cell grey (no z), the others white (0).
+  const Image heat = ComparisonHeatmap(c, 1, 4, 4);
+  EXPECT_NEAR(heat.At(8 + 2 * 8 + 1, 8 + 3 * 8 + 1).g, SrgbToLinear(0.5f), 1e-6);
+  EXPECT_FLOAT_EQ(heat.At(8 + 1 * 8 + 1, 8 + 1 * 8 + 1).g, 1.0f);
+  // 1e-5 relative is the bound; twice that fails.
+  EXPECT_TRUE(CompareEstimates(ExactEstimate(Filled(2, 2, 3)), ExactEstimate(Filled(2, 2, float(3 * (1 + 0.9e-5)))),
+                               {})
+                  .pass);
+  EXPECT_FALSE(CompareEstimates(ExactEstimate(Filled(2, 2, 3)), ExactEstimate(Filled(2, 2, float(3 * (1 + 2e-5)))),
+                                {})
+                   .pass);
+  EXPECT_TRUE(CompareEstimates(ExactEstimate(Filled(2, 2, 0)), ExactEstimate(Filled(2, 2, 0)), {}).pass);
 }
 
-TEST(PixelStatistics, NonFiniteValuesFail) {
-  std::vector<Image> renders = NormalRenders(4, 8, 8, 1.0f, 0.1f, 3);
-  renders[2].Set(5, 1, Color3(NAN, 1.0f, 1.0f));
-  const PixelTestResult r = PerPixelTest(EstimateFromRenders(renders), ExactEstimate(Filled(8, 8, 1)), {0.01, 0.99});
-  EXPECT_TRUE(std::isinf(r.absZ[1 * 8 + 5]));
-  EXPECT_LT(r.passed, r.cells);
+// A cell whose renders differ by a few ulps has a variance, but far below rounding: it is a
+// zero-variance cell, not a z of 37.
+TEST(PixelStatistics, NearZeroVarianceIsZeroVariance) {
+  std::vector<Image> renders;
+  for (int k = 0; k < 8; ++k) renders.push_back(Filled(2, 2, std::nextafter(1.234f, k % 2 ? 2.0f : 0.0f)));
+  const PixelEstimate e = EstimateFromRenders(renders);
+  EXPECT_GT(e.variance.At(0, 0).r, 0.0f);
+  const ImageComparison same = CompareEstimates(e, ExactEstimate(Filled(2, 2, float(1.234 * (1 + 2e-6)))), {});
+  EXPECT_TRUE(same.pass);
+  EXPECT_EQ(same.zeroVariance.count, 12);
+  const ImageComparison brighter = CompareEstimates(e, ExactEstimate(Filled(2, 2, 1.234f * 1.02f)), {});
+  EXPECT_FALSE(brighter.pass);
+  EXPECT_EQ(brighter.zeroVariance.failed, 12);
+  EXPECT_NEAR(brighter.zeroVariance.worstRelative, 0.02 / 1.02, 1e-5);
 }
 
 // Normal noise: a correct mean passes and the plain per-cell rejection rate is the nominal 5%;
@@ -142,16 +176,14 @@ TEST(PixelStatistics, CalibratedOnNormalNoiseAndSeesAShift) {
   const PixelTestResult r = PerPixelTest(EstimateFromRenders(renders), ExactEstimate(Filled(w, h, 1.0f)), {0.01, 0.99});
   EXPECT_TRUE(r.pass) << r.passed << " of " << r.cells;
   int over = 0;
-  for (float z : r.absZ) over += z > 1.959964f;
-  // absZ is the largest of three channels: P(max |z| > 1.96) = 1 - 0.95^3 = 14.3%, over 1024 cells
+  for (float z : r.z) over += std::fabs(z) > 1.959964f;
+  // z is the largest of three channels: P(max |z| > 1.96) = 1 - 0.95^3 = 14.3%, over 1024 cells
   // with a binomial standard deviation of 1.1%.
   EXPECT_NEAR(over / double(w * h), 0.1426, 0.045);
-  EXPECT_NEAR(r.meanZ, 0.0, 0.1);
   const float shift = 6.0f * 0.2f / std::sqrt(float(n));
   const PixelTestResult s =
       PerPixelTest(EstimateFromRenders(renders), ExactEstimate(Filled(w, h, 1.0f - shift)), {0.01, 0.99});
   EXPECT_FALSE(s.pass);
-  EXPECT_GT(s.meanZ, 4.0);
 }
 
 TEST(PixelStatistics, TwoGroupsOfTheSameNoisePass) {
@@ -160,7 +192,7 @@ TEST(PixelStatistics, TwoGroupsOfTheSameNoisePass) {
 }
 
 TEST(PixelStatistics, PoolVarianceRaisesCellsToTheirNeighbourhoodMean) {
-  PixelEstimate e{Filled(3, 3, 0), Filled(3, 3, 1), 7.0, false};
+  PixelEstimate e{Filled(3, 3, 0), Filled(3, 3, 1), 7.0, false, {}};
   e.variance.Set(1, 1, Color3(10.0f));
   const PixelEstimate p = PoolVariance(e, 1);
   EXPECT_FLOAT_EQ(p.variance.At(1, 1).r, 10.0f);            // its own is larger than the mean 2
@@ -188,6 +220,142 @@ TEST(PixelStatistics, ExpandBlocksCoversTheImage) {
   EXPECT_EQ(px[3 * 5 + 4], 4);
 }
 
+// n renders of a w x h image of mean `mean` whose noise is correlated the way a render's is:
+// one normal field per render, blurred by a 3x3 box (neighbouring pixels share "samples", as
+// the reconstruction filter makes them), the same field in r, g and b (scaled 1, 0.8, 0.5: the
+// channels fully correlated, as for a grey surface). sigma is the field's per-pixel deviation
+// before the blur.
+std::vector<Image> FilteredRenders(int n, const Image& mean, float sigma, std::mt19937* rng) {
+  const int w = mean.Width(), h = mean.Height();
+  std::normal_distribution<float> normal(0.0f, sigma);
+  std::vector<Image> renders;
+  std::vector<float> field(size_t(w) * size_t(h));
+  for (int k = 0; k < n; ++k) {
+    for (float& f : field) f = normal(*rng);
+    Image im(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        float sum = 0;
+        int count = 0;
+        for (int j = std::max(0, y - 1); j <= std::min(h - 1, y + 1); ++j)
+          for (int i = std::max(0, x - 1); i <= std::min(w - 1, x + 1); ++i, ++count)
+            sum += field[size_t(j) * size_t(w) + size_t(i)];
+        const float e = sum / float(count);
+        const Color3 m = mean.At(x, y);
+        im.Set(x, y, Color3(m.r + e, m.g + 0.8f * e, m.b + 0.5f * e));
+      }
+    renders.push_back(im);
+  }
+  return renders;
+}
+
+TEST(ImageWideTest, WindowsTileTheGridAtHalfSteps) {
+  const std::vector<CellRect> w = ImageWindows(8, 8);
+  // 2x2 at steps of 1 (7 x 7), 4x4 at steps of 2 (3 x 3); the whole grid is not a window.
+  EXPECT_EQ(w.size(), 49u + 9u);
+  const auto has = [&](CellRect r) {
+    return std::any_of(w.begin(), w.end(), [&](const CellRect& q) { return !(q < r) && !(r < q); });
+  };
+  EXPECT_TRUE(has({0, 0, 2, 2}));
+  EXPECT_TRUE(has({6, 6, 8, 8}));
+  EXPECT_TRUE(has({4, 2, 8, 6}));
+  EXPECT_FALSE(has({0, 0, 8, 8}));
+  // An odd grid: the last window of a row is flush with the border; a grid narrower than a
+  // window gets full-width strips.
+  const std::vector<CellRect> odd = ImageWindows(5, 3);
+  EXPECT_TRUE(std::any_of(odd.begin(), odd.end(), [](const CellRect& r) { return r.x0 == 1 && r.x1 == 5; }));
+  EXPECT_TRUE(std::any_of(odd.begin(), odd.end(), [](const CellRect& r) { return r.y0 == 0 && r.y1 == 3; }));
+  EXPECT_EQ(NoiseReach(8), 1);
+  EXPECT_EQ(NoiseReach(4), 1);
+  EXPECT_EQ(NoiseReach(3), 2);
+  EXPECT_EQ(NoiseReach(1), 4);
+}
+
+// Calibration on images with a render's correlations: over 300 correct groups, the whole-image
+// z has mean 0 and standard deviation 1, and each check fails about as often as its level
+// (alpha = 0.01 over three checks). Without the covariances of r, g and b (fully correlated
+// here) and of neighbouring blocks (the blur), the whole-image z would spread ~2x wider.
+TEST(ImageWideTest, CalibratedOnCorrelatedNoise) {
+  std::mt19937 rng(2024);
+  const Image truth = Filled(32, 32, 1.0f);
+  const ComparisonOptions options{0.01, 0.99, 1, 4};
+  const int trials = 300;
+  int failed = 0, whole = 0, windows = 0;
+  double sum = 0, squares = 0;
+  for (int t = 0; t < trials; ++t) {
+    const ImageComparison c =
+        CompareEstimates(EstimateFromRenders(FilteredRenders(16, truth, 0.3f, &rng), 4), ExactEstimate(truth, 4), options);
+    ASSERT_TRUE(c.imageWide.available);
+    failed += !c.pass;
+    whole += !c.imageWide.wholePass;
+    windows += !c.imageWide.windowsPass;
+    sum += c.imageWide.whole.z;
+    squares += c.imageWide.whole.z * c.imageWide.whole.z;
+  }
+  const double mean = sum / trials, sd = std::sqrt(squares / trials - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 0.15);  // 2.6 standard errors
+  EXPECT_NEAR(sd, 1.0, 0.12);
+  // Expected 3 failures in 300 at alpha 0.01; 9 or more has probability 0.4%.
+  EXPECT_LE(failed, 8) << "whole image " << whole << ", windows " << windows;
+}
+
+// Power on known shifts. With FilteredRenders' noise (sigma 0.3, 16 renders) a 4x4 block's mean
+// has a standard error of 0.0146 in r (0.3 * 28 / 144 / 4: the box spreads each value over a
+// 6x6 footprint with weights 1 2 3 3 2 1 per axis), and neighbouring blocks correlate by 4/28.
+// A patch of 4x4 blocks (a quarter of the image) brighter by 2.1 standard errors per block and
+// channel is far below any block's threshold (|z| > 4.3), but its 4x4 window sums to z ~ 6.9
+// (48 terms, r, g, b fully correlated, neighbours 0.14; less the pooling's margin); a uniform brightening of 0.82
+// standard errors per block sums to z ~ 5.1 over the whole image (limit 2.93). Each must be
+// caught in at least 95% of 100 groups, and the per-cell test alone must miss nearly all.
+TEST(ImageWideTest, CatchesThinChangesThatNoCellCatches) {
+  std::mt19937 rng(77);
+  const ComparisonOptions options{0.01, 0.99, 1, 4};
+  const Image truth = Filled(32, 32, 1.0f);
+  Image patch = truth, uniform = truth;
+  const float se = 0.3f * 28 / 144 / 4;  // standard error of a block's r
+  for (int y = 8; y < 24; ++y)
+    for (int x = 16; x < 32; ++x) patch.Set(x, y, Color3(1.0f) + 2.1f * se * Color3(1.0f, 0.8f, 0.5f));
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) uniform.Set(x, y, Color3(1.0f) + 0.82f * se * Color3(1.0f, 0.8f, 0.5f));
+  struct Tally {
+    int caught = 0, byCells = 0;
+  } p, u;
+  for (int t = 0; t < 100; ++t) {
+    for (auto [mean, tally] : {std::pair{&patch, &p}, std::pair{&uniform, &u}}) {
+      const ImageComparison c = CompareEstimates(EstimateFromRenders(FilteredRenders(16, *mean, 0.3f, &rng), 4),
+                                                 ExactEstimate(truth, 4), options);
+      tally->caught += !c.pass;
+      tally->byCells += !c.cells.pass;
+    }
+  }
+  EXPECT_GE(p.caught, 95) << "patch caught by the per-cell test " << p.byCells;
+  EXPECT_GE(u.caught, 95) << "uniform caught by the per-cell test " << u.byCells;
+  EXPECT_LE(p.byCells, 5);
+  EXPECT_EQ(u.byCells, 0);
+}
+
+// A noisy reference: its variance, from its sample count, is added to the test's.
+TEST(ImageWideTest, ReferenceNoiseScalesTheTestVariance) {
+  std::mt19937 rng(5);
+  const PixelEstimate e = EstimateFromRenders(FilteredRenders(4, Filled(8, 8, 1), 0.3f, &rng), 4);
+  const PixelEstimate n = WithReferenceNoise(e, 64, 256);
+  EXPECT_NEAR(n.variance.At(1, 1).g, 1.25f * e.variance.At(1, 1).g, 1e-6);
+  EXPECT_NEAR(n.noise[2].At(1, 0).b, std::sqrt(1.25f) * e.noise[2].At(1, 0).b, 1e-6);
+  float sum = 0;
+  for (const Image& im : e.noise) sum += im.At(1, 1).r * im.At(1, 1).r;
+  EXPECT_NEAR(sum, e.variance.At(1, 1).r, 1e-6);  // the noise images' squares are the variance
+  EXPECT_THROW(WithReferenceNoise(e, 64, 0), Error);
+}
+
+TEST(ImageWideTest, NeedsCovariances) {
+  const PixelEstimate variance = EstimateFromVariance(Filled(4, 4, 1), Filled(4, 4, 0.1f), INFINITY, false);
+  const ImageComparison c = CompareEstimates(variance, ExactEstimate(Filled(4, 4, 1)), {});
+  EXPECT_FALSE(c.imageWide.available);
+  EXPECT_EQ(c.statisticalChecks, 1);
+  EXPECT_DOUBLE_EQ(c.checkAlpha, 0.01);  // the per-cell test gets the whole alpha
+  EXPECT_TRUE(c.pass);
+}
+
 // matplotlib's end and middle colours (sRGB bytes; the polynomial fits are off by up to 4 at the
 // ends), and lightness rising monotonically along the map.
 TEST(Heatmap, ColormapsMatchMatplotlibAndRiseInLightness) {
@@ -213,6 +381,25 @@ TEST(Heatmap, ColormapsMatchMatplotlibAndRiseInLightness) {
     }
   }
   EXPECT_THROW(ParseColormap("jet"), Error);
+}
+
+// Signed values: blue below 0, white at 0, red above; lightness falls away from 0 on both sides.
+TEST(Heatmap, DivergingMapIsWhiteAtZeroBlueBelowRedAbove) {
+  const Colormap d = ParseColormap("diverging");
+  const Color3 mid = ColormapColor(d, 0.5), low = ColormapColor(d, 0.1), high = ColormapColor(d, 0.9);
+  EXPECT_FLOAT_EQ(mid.r, 1.0f);
+  EXPECT_FLOAT_EQ(mid.g, 1.0f);
+  EXPECT_FLOAT_EQ(mid.b, 1.0f);
+  EXPECT_GT(low.b, 2 * low.r);
+  EXPECT_GT(high.r, 2 * high.b);
+  for (int i = 1; i <= 50; ++i) {
+    EXPECT_LT(Luminance(ColormapColor(d, 0.5 + i / 100.0)), Luminance(ColormapColor(d, 0.5 + (i - 1) / 100.0)));
+    EXPECT_LT(Luminance(ColormapColor(d, 0.5 - i / 100.0)), Luminance(ColormapColor(d, 0.5 - (i - 1) / 100.0)));
+  }
+  const HeatmapScale s = MakeSymmetricScale(8, 4);
+  EXPECT_DOUBLE_EQ(s.Position(0), 0.5);
+  EXPECT_DOUBLE_EQ(s.Position(-8), 0.0);
+  EXPECT_EQ(s.ticks, (std::vector<double>{-8, -4, 0, 4, 8}));
 }
 
 TEST(Heatmap, ScalesQuantilesAndLayout) {

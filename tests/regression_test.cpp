@@ -1,99 +1,69 @@
-// Regression image diffs: our scenes (data/scenes) rendered at a low sample count against their
+// Regression image diffs: our scenes (data/scenes) rendered at the suite's budget against their
 // stored 4096-spp references (data/references, tools/make_regression_refs.sh), judged by the
-// statistical test of core/pixel_statistics.h.
+// statistical comparison of core/image_comparison.h at tools/regression_suite.h's settings.
 //
-// Each scene is rendered as kPasses = 16 independent passes of 4 samples: disjoint sample ranges
-// of one 64-spp render, so the cost of that render, and 16 independent images whose spread
-// measures the noise. Their 8x8 block means give a mean and a variance per block (15 degrees of
-// freedom); the reference counts as exact (its variance is 64/4096 of that of our mean,
-// neglected). Every block and channel is t-tested at a Sidak-corrected level (alpha 0.01 over
-// the image) and 99% of the cells must pass. The block variance is pooled with the 3x3
-// neighbouring blocks (PoolVariance): 64 samples miss the rare caustic paths of the glass
-// scenes, and without the pooling cbox-spheres and glass-grid fail on each of seeds 1-8.
-// Measured with it over seeds 1-8, both against the references and seed against seed: no false
-// failure; a uniform brightening is caught from 2.8-3.4% (cbox), 4.4-8.0% (cbox-spheres),
-// 0.7-0.9% (veach), 5.2-9.0% (glass-grid), 2.0-2.8% (microfacet-tori).
+// Each scene is rendered as 32 passes of 16 samples: disjoint sample ranges of one 512-spp
+// render, so the cost of that render, and 32 independent images whose spread measures the noise.
+// Their 8x8 block means give a mean, a variance (31 degrees of freedom) and the covariances of
+// neighbouring blocks and channels; the reference counts as one render of 4096 spp (its noise,
+// 1/8 of the passes' together, is added). Four checks: per block (Welch, Sidak, 99% must
+// pass), the whole image and windows of blocks (combined z), zero-variance cells (rounding).
+// calibrate_imgdiff measures their false alarms and power on these scenes (docs/accuracy.md).
 //
 // Under the sobol sampler the passes of one render are parts of one scrambled sequence, not
-// independent samples of the pixel mean (their spread is not their mean's error), so the 16
-// renders are then 4-spp renders with seeds of their own (independent scramblings); every scene
-// passes that way too.
+// independent samples of the pixel mean (their spread is not their mean's error), so the 32
+// renders are then 16-spp renders with seeds of their own (independent scramblings); every
+// scene passes that way too.
 //
 // On failure the test writes <name>-ours.exr, <name>-reference.exr and <name>-heatmap.png
-// (|z| per block) into its working directory and prints their paths.
+// (signed z per block) into its working directory and prints their paths.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <tuple>
 
-#include "core/heatmap.h"
+#include "core/error.h"
 #include "core/image.h"
+#include "core/image_comparison.h"
 #include "core/pixel_statistics.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
 #include "tests/test_paths.h"
+#include "tools/regression_suite.h"
 
 namespace wf {
 namespace {
 
-constexpr int kPasses = 16, kSppPerPass = 4, kBlock = 8, kPool = 1;
-constexpr bool kLuminance = false;
-constexpr PixelTestOptions kTest{0.01, 0.99};
+const RegressionSettings kSuite;
 
-struct Case {
-  std::string scene, name;  ///< path under data/scenes, and the reference's name
-  int width = 0, height = 0;
-};
+std::vector<RegressionCase> Cases() { return ReadRegressionCases(test::DataDir()); }
 
-std::vector<Case> Cases() {
-  std::vector<Case> cases;
-  std::ifstream in(test::DataDir() + "/references/scenes.txt");
-  std::string scene, res;
-  while (in >> scene >> res) {
-    Case c{scene, std::filesystem::path(scene).stem().string()};
-    std::sscanf(res.c_str(), "%dx%d", &c.width, &c.height);
-    cases.push_back(c);
-  }
-  return cases;
+const SceneDesc& Scene(const RegressionCase& c) {
+  static std::map<std::string, SceneDesc> cache;
+  auto it = cache.find(c.scene);
+  if (it == cache.end()) it = cache.emplace(c.scene, LoadScene(test::DataDir() + "/scenes/" + c.scene)).first;
+  return it->second;
 }
 
-// The kPasses independent renders of one scene and seed, rendered once per test program:
-// passes of one render under the independent sampler, renders of their own seeds under sobol.
-const std::vector<Image>& Passes(const Case& c, uint64_t seed, SamplerType sampler = SamplerType::kIndependent) {
+// The independent renders of one scene and seed, rendered once per test program.
+const std::vector<Image>& Passes(const RegressionCase& c, uint64_t seed, SamplerType sampler = SamplerType::kIndependent) {
   static std::map<std::tuple<std::string, uint64_t, SamplerType>, std::vector<Image>> cache;
   std::vector<Image>& passes = cache[{c.scene, seed, sampler}];
-  if (passes.empty()) {
-    const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/" + c.scene);
-    const bool replicates = sampler == SamplerType::kSobol;
-    for (int i = 0; i < kPasses; ++i) {
-      RenderSettings s;
-      s.width = c.width;
-      s.height = c.height;
-      s.sampler = sampler;
-      s.spp = replicates ? kSppPerPass : kPasses * kSppPerPass;
-      s.sampleBegin = replicates ? 0 : uint32_t(i * kSppPerPass);
-      s.sampleEnd = replicates ? 0 : uint32_t((i + 1) * kSppPerPass);
-      s.seed = replicates ? seed * kPasses + uint64_t(i) : seed;
-      passes.push_back(RenderScene(scene, s).image);
-    }
-  }
+  RegressionSettings settings = kSuite;
+  settings.sampler = sampler;
+  if (passes.empty()) passes = RenderPasses(Scene(c), c, seed, settings);
   return passes;
 }
 
-const Image& Reference(const Case& c) {
+const Image& Reference(const RegressionCase& c) {
   static std::map<std::string, Image> cache;
   Image& ref = cache[c.name];
   if (ref.Empty()) ref = ReadImage(test::DataDir() + "/references/" + c.name + ".exr");
   return ref;
-}
-
-PixelEstimate Estimate(const std::vector<Image>& passes) {
-  return PoolVariance(EstimateFromRenders(passes, kBlock, kLuminance), kPool);
 }
 
 std::vector<Image> Transformed(std::vector<Image> passes, const std::function<void(Image*)>& change) {
@@ -102,70 +72,73 @@ std::vector<Image> Transformed(std::vector<Image> passes, const std::function<vo
 }
 
 // Writes what a failing comparison needs to be looked at, and says where it went.
-void WriteFailureImages(const Case& c, const std::vector<Image>& passes, const Image& ref, const PixelTestResult& r) {
+void WriteFailureImages(const RegressionCase& c, const std::vector<Image>& passes, const ImageComparison& r) {
   const std::string dir = std::filesystem::current_path().string() + "/";
   const std::string ours = dir + c.name + "-ours.exr", reference = dir + c.name + "-reference.exr",
                     heatmap = dir + c.name + "-heatmap.png";
   WriteExr(ours, EstimateFromRenders(passes).mean);
-  WriteExr(reference, ref);
-  HeatmapScale scale;
-  scale.high = 2 * r.criticalZ;
-  scale.ticks = {0, r.criticalZ, 2 * r.criticalZ};
-  const std::vector<float> z = ExpandBlocks(r.absZ, kBlock, ref.Width(), ref.Height());
-  WritePng(heatmap,
-           RenderHeatmap(z, ref.Width(), ref.Height(), scale, Colormap::kViridis, HeatmapMagnification(ref.Height())));
-  std::printf("  wrote %s\n  wrote %s\n  wrote %s (|z| per %dx%d block; failing above the middle tick)\n", ours.c_str(),
-              reference.c_str(), heatmap.c_str(), kBlock, kBlock);
+  WriteExr(reference, Reference(c));
+  WritePng(heatmap, ComparisonHeatmap(r, kSuite.block, c.width, c.height));
+  std::printf("  wrote %s\n  wrote %s\n  wrote %s (signed z per %dx%d block: blue darker, red brighter)\n",
+              ours.c_str(), reference.c_str(), heatmap.c_str(), kSuite.block, kSuite.block);
 }
 
-PixelTestResult AgainstReference(const Case& c, const std::vector<Image>& passes) {
-  return PerPixelTest(Estimate(passes), ExactEstimate(Reference(c), kBlock, kLuminance), kTest);
-}
-
-std::string Summary(const PixelTestResult& r) {
-  return fmt::format("{} of {} cells pass ({:.1f}%), mean z {:+.2f}, worst block ({}, {}) z {:+.2f}", r.passed, r.cells,
-                     100.0 * r.passFraction, r.meanZ, r.worstX, r.worstY, r.worstZ);
+ImageComparison AgainstReference(const RegressionCase& c, const std::vector<Image>& passes) {
+  return CompareWithReference(passes, Reference(c), kSuite);
 }
 
 TEST(Regression, OurScenesMatchTheirReferences) {
-  const std::vector<Case> cases = Cases();
+  const std::vector<RegressionCase> cases = Cases();
   ASSERT_EQ(cases.size(), 5u);
-  for (const Case& c : cases) {
+  for (const RegressionCase& c : cases) {
     SCOPED_TRACE(c.scene);
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<Image>& passes = Passes(c, 1);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const PixelTestResult r = AgainstReference(c, passes);
-    std::printf("%-32s %s (%.1f s)\n", c.scene.c_str(), Summary(r).c_str(), seconds);
-    EXPECT_TRUE(r.pass) << Summary(r);
-    if (!r.pass) WriteFailureImages(c, passes, Reference(c), r);
+    const ImageComparison r = AgainstReference(c, passes);
+    std::printf("%-32s %s (%.1f s)\n", c.scene.c_str(), ComparisonSummary(r).c_str(), seconds);
+    EXPECT_TRUE(r.pass) << ComparisonSummary(r);
+    EXPECT_TRUE(r.imageWide.available);
+    if (!r.pass) WriteFailureImages(c, passes, r);
   }
 }
 
 // The sobol sampler's renders (as independent replicates) match the same references.
 TEST(Regression, SobolReplicatesMatchTheReferences) {
-  for (const Case& c : Cases()) {
+  for (const RegressionCase& c : Cases()) {
     SCOPED_TRACE(c.scene);
-    const PixelTestResult r = AgainstReference(c, Passes(c, 1, SamplerType::kSobol));
-    std::printf("%-32s sobol: %s\n", c.scene.c_str(), Summary(r).c_str());
-    EXPECT_TRUE(r.pass) << Summary(r);
+    const ImageComparison r = AgainstReference(c, Passes(c, 1, SamplerType::kSobol));
+    std::printf("%-32s sobol: %s\n", c.scene.c_str(), ComparisonSummary(r).c_str());
+    EXPECT_TRUE(r.pass) << ComparisonSummary(r);
   }
 }
 
-// The test is symmetric between two groups of our own renders: Welch's t-test per block.
+// The comparison is symmetric between two groups of our own renders.
 TEST(Regression, TwoSeedsOfTheSameScenePass) {
-  for (const Case& c : Cases()) {
+  for (const RegressionCase& c : Cases()) {
     SCOPED_TRACE(c.scene);
-    const PixelTestResult r = PerPixelTest(Estimate(Passes(c, 1)), Estimate(Passes(c, 2)), kTest);
-    std::printf("%-32s seed 1 vs 2: %s\n", c.scene.c_str(), Summary(r).c_str());
-    EXPECT_TRUE(r.pass) << Summary(r);
+    const ImageComparison r = CompareGroups(Passes(c, 1), Passes(c, 2), kSuite);
+    std::printf("%-32s seed 1 vs 2: %s\n", c.scene.c_str(), ComparisonSummary(r).c_str());
+    EXPECT_TRUE(r.pass) << ComparisonSummary(r);
   }
 }
 
-// The smallest uniform brightening the test catches on each scene (by bisection on the same
-// renders); a 5% change must be caught on the diffuse Cornell box.
+// A reference that differs from ours only by float rounding (a constant scaled by 1 + 2e-6, as
+// Nori's float film differs from our double one on directly seen lights) passes.
+TEST(Regression, ARoundingDifferenceOfTheReferencePasses) {
+  for (const RegressionCase& c : Cases()) {
+    SCOPED_TRACE(c.scene);
+    Image ref = Reference(c);
+    for (size_t i = 0; i < 3 * ref.PixelCount(); ++i) ref.Data()[i] *= float(1 + 2e-6);
+    const ImageComparison r = CompareWithReference(Passes(c, 1), ref, kSuite);
+    EXPECT_TRUE(r.pass) << ComparisonSummary(r);
+  }
+}
+
+// The smallest uniform brightening the comparison catches on each scene (by bisection on the
+// same renders); a 2% brighter image must be caught on every scene.
 TEST(Regression, DetectsABrighterImage) {
-  for (const Case& c : Cases()) {
+  for (const RegressionCase& c : Cases()) {
     SCOPED_TRACE(c.scene);
     const std::vector<Image>& passes = Passes(c, 1);
     const auto fails = [&](double scale) {
@@ -176,17 +149,14 @@ TEST(Regression, DetectsABrighterImage) {
                                               }))
                   .pass;
     };
-    double lo = 1.0, hi = 1.5;
-    ASSERT_TRUE(fails(hi)) << "a 50% brighter image passes";
+    double lo = 1.0, hi = 1.1;
+    ASSERT_TRUE(fails(hi)) << "a 10% brighter image passes";
     for (int i = 0; i < 12; ++i) {
       const double mid = 0.5 * (lo + hi);
       (fails(mid) ? hi : lo) = mid;
     }
-    std::printf("%-32s caught from %.1f%% brighter\n", c.scene.c_str(), 100.0 * (hi - 1.0));
-    if (c.name == "cbox") {
-      EXPECT_TRUE(fails(1.05)) << "5% brighter Cornell box passes";
-    }
-    EXPECT_LT(hi, 1.12) << "a uniform change of 12% goes unnoticed";
+    std::printf("%-32s caught from %.2f%% brighter\n", c.scene.c_str(), 100.0 * (hi - 1.0));
+    EXPECT_TRUE(fails(1.02)) << "a 2% brighter image passes";
   }
 }
 
@@ -195,8 +165,8 @@ TEST(Regression, DetectsABrighterImage) {
 std::pair<int, int> LitWindow(const Image& ref) {
   double best = -1;
   std::pair<int, int> at{0, 0};
-  for (int y0 = 0; y0 + 16 <= ref.Height(); y0 += kBlock)
-    for (int x0 = 0; x0 + 16 <= ref.Width(); x0 += kBlock) {
+  for (int y0 = 0; y0 + 16 <= ref.Height(); y0 += kSuite.block)
+    for (int x0 = 0; x0 + 16 <= ref.Width(); x0 += kSuite.block) {
       double sum = 0, peak = 0;
       for (int y = y0; y < y0 + 16; ++y)
         for (int x = x0; x < x0 + 16; ++x) {
@@ -208,19 +178,105 @@ std::pair<int, int> LitWindow(const Image& ref) {
   return at;
 }
 
-// A 16x16 patch at half brightness (a lost light path, a darker material) must fail.
+// A 16x16 patch at half brightness (a lost light path, a darker material) must fail, and the
+// per-block test alone must see it.
 TEST(Regression, DetectsADarkPatch) {
-  for (const Case& c : Cases()) {
+  for (const RegressionCase& c : Cases()) {
     SCOPED_TRACE(c.scene);
     const auto [x0, y0] = LitWindow(Reference(c));
-    const PixelTestResult r = AgainstReference(c, Transformed(Passes(c, 1), [&, x0 = x0, y0 = y0](Image* im) {
+    const ImageComparison r = AgainstReference(c, Transformed(Passes(c, 1), [&, x0 = x0, y0 = y0](Image* im) {
                                                  for (int y = y0; y < y0 + 16; ++y)
                                                    for (int x = x0; x < x0 + 16; ++x)
                                                      im->Set(x, y, im->At(x, y) * 0.5f);
                                                }));
-    std::printf("%-32s half-dark 16x16 patch at (%d, %d): %s\n", c.scene.c_str(), x0, y0, Summary(r).c_str());
-    EXPECT_FALSE(r.pass) << "a patch at half brightness goes unnoticed";
+    std::printf("%-32s half-dark 16x16 patch at (%d, %d): %s\n", c.scene.c_str(), x0, y0, ComparisonSummary(r).c_str());
+    EXPECT_FALSE(r.pass);
+    EXPECT_FALSE(r.cells.pass);
   }
+}
+
+// The passes of a changed scene (seed 1, as the unchanged passes above: the difference is the
+// change, its noise largely shared), and the fraction of pixels the change moves by more than
+// half its size.
+struct ChangedPasses {
+  std::vector<Image> passes;
+  double coverage = 0;
+};
+
+ChangedPasses RenderChanged(const RegressionCase& c, const SceneChange& change, double relative) {
+  ChangedPasses out{RenderPasses(ApplyChange(Scene(c), change, relative), c, 1, kSuite), 0};
+  const Image a = EstimateFromRenders(Passes(c, 1)).mean, b = EstimateFromRenders(out.passes).mean;
+  size_t moved = 0;
+  for (int y = 0; y < a.Height(); ++y)
+    for (int x = 0; x < a.Width(); ++x)
+      moved += Luminance(b.At(x, y)) > (1 + 0.5 * relative) * Luminance(a.At(x, y));
+  out.coverage = double(moved) / double(a.PixelCount());
+  return out;
+}
+
+const SceneChange& FindChange(const std::string& scene, const std::string& kind) {
+  static const std::vector<SceneChange> changes = ReadSceneChanges(test::DataDir());
+  for (const SceneChange& ch : changes)
+    if (ch.scene == scene && ch.kind == kind) return ch;
+  throw Error(fmt::format("changes.txt has no {} change of {}", kind, scene));
+}
+
+// One material's albedo 2% higher where that material covers a tenth of the image (the Cornell
+// box's short block) must fail: no single block sees it, the windows around the block do.
+TEST(Regression, DetectsATwoPercentAlbedoChangeOverATenthOfTheImage) {
+  const RegressionCase c = Cases()[0];
+  ASSERT_EQ(c.name, "cbox");
+  const SceneChange& change = FindChange(c.scene, "albedo");
+  const ChangedPasses changed = RenderChanged(c, change, 0.02);
+  const ImageComparison r = AgainstReference(c, changed.passes);
+  std::printf("%-32s %s +2%% (%.1f%% of the pixels): %s\n", c.scene.c_str(), change.what.c_str(),
+              100 * changed.coverage, ComparisonSummary(r).c_str());
+  EXPECT_NEAR(changed.coverage, 0.1, 0.03);
+  EXPECT_FALSE(r.pass);
+}
+
+// A light's radiance 2% higher must fail on every scene.
+TEST(Regression, DetectsATwoPercentLightChange) {
+  for (const RegressionCase& c : Cases()) {
+    SCOPED_TRACE(c.scene);
+    const SceneChange& change = FindChange(c.scene, "radiance");
+    const ImageComparison r = AgainstReference(c, RenderChanged(c, change, 0.02).passes);
+    std::printf("%-32s %s +2%%: %s\n", c.scene.c_str(), change.what.c_str(), ComparisonSummary(r).c_str());
+    EXPECT_FALSE(r.pass);
+  }
+}
+
+// Blocks entirely on a directly seen light have no variance: every sample returns its
+// radiance. A crop of veach at full size around its largest light, 8 passes of 1 spp against a
+// 16-spp render of another seed: the light's blocks are judged by the rounding bound, a
+// difference of 2e-6 passes, one of 1e-3 fails as a zero-variance cell (where a z-test would
+// divide by zero).
+TEST(Regression, ZeroVarianceCellsOnALight) {
+  const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/veach/veach.xml");
+  const auto render = [&](uint64_t seed, uint32_t begin, uint32_t end) {
+    RenderSettings s;
+    s.cropX0 = 152, s.cropY0 = 16, s.cropX1 = 184, s.cropY1 = 48;  // the radius-0.9 light
+    s.spp = int(end), s.sampleBegin = begin, s.sampleEnd = end, s.seed = seed;
+    return RenderScene(scene, s).image;
+  };
+  std::vector<Image> passes;
+  for (uint32_t i = 0; i < 8; ++i) passes.push_back(render(1, i, i + 1));
+  const Image ref = render(2, 0, 16);
+  const PixelEstimate test = WithReferenceNoise(EstimateFromRenders(passes, kSuite.block), 8, 16);
+  const auto compare = [&](float scale) {
+    Image r = ref;
+    for (size_t i = 0; i < 3 * r.PixelCount(); ++i)
+      if (r.Data()[i] > 1.0f) r.Data()[i] *= scale;
+    return CompareEstimates(test, ExactEstimate(r, kSuite.block), kSuite.Comparison());
+  };
+  const ImageComparison same = compare(float(1 + 2e-6)), off = compare(1.001f);
+  std::printf("veach light crop: %s\n  x 1.001: %s\n", ComparisonSummary(same).c_str(), ComparisonSummary(off).c_str());
+  EXPECT_TRUE(same.pass) << ComparisonSummary(same);
+  EXPECT_GE(same.zeroVariance.count, 4 * 3);
+  EXPECT_GE(off.zeroVariance.failed, 4 * 3);
+  ASSERT_FALSE(off.failed.empty());
+  EXPECT_NE(off.failed.back().find("zero-variance block"), std::string::npos) << off.failed.back();
+  EXPECT_TRUE(std::isfinite(off.cells.worstZ));
 }
 
 }  // namespace

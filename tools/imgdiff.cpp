@@ -1,6 +1,7 @@
 // imgdiff: compares images (EXR or PNG). Three modes, chosen by the options given:
 //   metrics      imgdiff TEST REF            MSE, RMSE, relMSE, MAPE, max, PSNR; --heatmap
-//   statistical  imgdiff T1 T2.. --against R1 [R2..]        per-block Welch t-test of renders
+//   statistical  imgdiff T1 T2.. --against R1 [R2..]        per-block Welch t-tests and combined
+//                                                           z of renders (core/image_comparison.h)
 //                imgdiff T --reference-mean M --reference-variance V   per-pixel z-test
 //   moments      imgdiff R1 R2.. --write-mean M --write-variance V
 // Exit status: 0 pass, 1 the check failed (threshold, statistical test), 2 bad usage or input.
@@ -20,9 +21,11 @@
 #include "core/error.h"
 #include "core/heatmap.h"
 #include "core/image.h"
+#include "core/image_comparison.h"
 #include "core/image_metrics.h"
 #include "core/partial_header.h"
 #include "core/pixel_statistics.h"
+#include "core/render_provenance.h"
 #include "tools/cli_checks.h"
 
 namespace {
@@ -44,6 +47,7 @@ struct Options {
   std::vector<std::string> against;
   std::string referenceMean, referenceVariance, testVariance;
   int block = 8, pool = 1;
+  double referenceSpp = 0;
   bool blockGiven = false, luminance = false;
   double alpha = 0.01, passFraction = 0.99;
   // moments
@@ -201,9 +205,23 @@ struct StatisticalInputs {
   std::string what;
 };
 
+// Samples per pixel of all the test renders together, from their wf.samples attributes.
+double TestSamples(const std::vector<std::string>& paths) {
+  double total = 0;
+  for (const std::string& p : paths) {
+    const uint32_t spp = wf::ReadRenderProvenance(p).SamplesPerPixel();
+    if (spp == 0)
+      throw wf::Error(fmt::format("--reference-spp needs the test renders' sample counts, and {} records none "
+                                  "(render's EXRs carry wf.samples)",
+                                  p));
+    total += spp;
+  }
+  return total;
+}
+
 // Groups of independent renders, reduced to blocks. A lone reference is taken as exact (a
-// converged render); a lone test image as one more render like the references, so its
-// variance is theirs per render: s^2 (1 + 1/n) in all.
+// converged render), or as one render of --reference-spp samples; a lone test image as one more
+// render like the references, so its variance is theirs per render: s^2 (1 + 1/n) in all.
 void ReadGroups(const Options& o, const std::vector<wf::Image>& tests, StatisticalInputs* in) {
   in->block = o.block;
   std::vector<std::string> all = o.images;
@@ -213,23 +231,33 @@ void ReadGroups(const Options& o, const std::vector<wf::Image>& tests, Statistic
   if (tests.size() < 2 && refs.size() < 2)
     throw wf::Error(
         "a statistical test needs a variance: give at least two independent test renders, or two references");
+  if (o.referenceSpp > 0 && (refs.size() != 1 || tests.size() < 2))
+    throw wf::Error("--reference-spp describes one reference render, against at least two test renders");
   const auto estimate = [&](const std::vector<wf::Image>& group) {
-    return group.size() > 1 ? wf::PoolVariance(wf::EstimateFromRenders(group, in->block, o.luminance), o.pool)
+    return group.size() > 1 ? wf::EstimateFromRenders(group, in->block, o.luminance)
                             : wf::ExactEstimate(group[0], in->block, o.luminance);
   };
   in->test = estimate(tests);
   in->reference = estimate(refs);
   if (tests.size() == 1) {
-    const float scale = float(refs.size() + 1);
-    for (size_t i = 0; i < 3 * in->test.variance.PixelCount(); ++i)
-      in->test.variance.Data()[i] = scale * in->reference.variance.Data()[i];
-    in->test.dof = in->reference.dof;
+    // The test image is one more render like the references: their noise per render is its own.
+    wf::PixelEstimate one = wf::ScaledNoise(in->reference, double(refs.size() + 1));
+    one.mean = in->test.mean;
+    in->test = std::move(one);
     in->reference.variance.Fill(wf::Color3(0.0f));
+    in->reference.noise.clear();
     in->reference.dof = INFINITY;
   }
+  std::string reference = refs.size() > 1 ? fmt::format("{} reference renders", refs.size())
+                                          : std::string("one exact reference");
+  if (o.referenceSpp > 0) {
+    const double testSamples = TestSamples(o.images);
+    in->test = wf::WithReferenceNoise(in->test, testSamples, o.referenceSpp);
+    reference = fmt::format("one reference render of {:g} spp (its variance {:.3g} of the test mean's)",
+                            o.referenceSpp, testSamples / o.referenceSpp);
+  }
   in->what = fmt::format("{} test render{} against {}, {}x{} blocks, {}, {}", tests.size(), tests.size() > 1 ? "s" : "",
-                         refs.size() > 1 ? fmt::format("{} reference renders", refs.size()) : "one exact reference",
-                         in->block, in->block, o.luminance ? "luminance" : "r, g, b",
+                         reference, in->block, in->block, o.luminance ? "luminance" : "r, g, b",
                          o.pool > 0 ? fmt::format("variance pooled over {0}x{0} blocks", 2 * o.pool + 1)
                                     : std::string("variance not pooled"));
 }
@@ -272,36 +300,50 @@ StatisticalInputs ReadStatisticalInputs(const Options& o) {
   return in;
 }
 
+// Warns (stderr) when the renders' headers say that two of them share random numbers: within
+// a group its variance shrinks, across the groups the difference does; either way the test
+// means nothing.
+void WarnDependentRenders(const Options& o) {
+  const auto read = [](const std::vector<std::string>& paths) {
+    std::vector<wf::RenderProvenance> p;
+    for (const std::string& path : paths) p.push_back(wf::ReadRenderProvenance(path));
+    return p;
+  };
+  const auto tests = read(o.images), refs = read(o.against);
+  std::vector<std::string> problems = wf::DependentWithinGroup(tests);
+  for (std::string& s : wf::DependentWithinGroup(refs)) problems.push_back(std::move(s));
+  for (std::string& s : wf::DependentAcrossGroups(tests, refs)) problems.push_back(std::move(s));
+  constexpr size_t kShown = 4;
+  for (size_t i = 0; i < std::min(kShown, problems.size()); ++i)
+    std::fprintf(stderr, "imgdiff: warning: %s\n", problems[i].c_str());
+  if (problems.size() > kShown)
+    std::fprintf(stderr, "imgdiff: warning: and %zu more pairs like these\n", problems.size() - kShown);
+  if (!problems.empty())
+    std::fprintf(stderr, "imgdiff: warning: the statistical test assumes independent renders: give each render its "
+                         "own --seed, or disjoint --pass ranges of one\n");
+}
+
 int RunStatistical(const Options& o) {
   if (!o.against.empty() && !o.referenceMean.empty())
     throw wf::Error("give either --against or --reference-mean, not both");
   if (o.referenceMean.empty() != o.referenceVariance.empty())
     throw wf::Error("--reference-mean and --reference-variance go together");
+  if (o.referenceSpp > 0 && o.against.empty()) throw wf::Error("--reference-spp goes with --against");
+  WarnDependentRenders(o);
   const StatisticalInputs in = ReadStatisticalInputs(o);
-  const wf::PixelTestResult r = wf::PerPixelTest(in.test, in.reference, {o.alpha, o.passFraction});
-  const char* cell = in.block > 1 ? "block" : "pixel";
+  const wf::ImageComparison c = wf::CompareEstimates(in.test, in.reference, {o.alpha, o.passFraction, o.pool, in.block});
   std::printf("statistical test: %s\n", in.what.c_str());
-  std::printf("%d cells, each at %.3g (|z| > %.2f: Sidak for %.3g overall)\n", r.cells, r.cellSignificance, r.criticalZ,
-              o.alpha);
-  std::printf("passed %d of %d (%.2f%%), required %.2f%%\n", r.passed, r.cells, 100.0 * r.passFraction,
-              100.0 * o.passFraction);
-  std::printf("mean z %+.3f; worst %s (%d, %d): z = %+.2f\n", r.meanZ, cell, r.worstX, r.worstY, r.worstZ);
+  const std::vector<std::string> lines = wf::DescribeComparison(c, in.block);
+  for (size_t i = 0; i + 1 < lines.size(); ++i) std::printf("%s\n", lines[i].c_str());
   if (!o.heatmap.empty()) {
-    // |z| per cell, drawn over the image's pixels; the middle tick is the failing threshold.
-    const int w = in.width, h = in.height;
-    const std::vector<float> z = wf::ExpandBlocks(r.absZ, in.block, w, h);
-    wf::HeatmapScale scale;
-    scale.low = 0;
-    scale.high = 2 * r.criticalZ;
-    scale.ticks = {0, r.criticalZ, 2 * r.criticalZ};
-    scale.clippedAbove = std::any_of(z.begin(), z.end(), [&](float v) { return v > scale.high; });
-    wf::WritePng(o.heatmap,
-                 wf::RenderHeatmap(z, w, h, scale, wf::ParseColormap(o.colormap), wf::HeatmapMagnification(h)));
-    std::printf("heatmap: |z| per %s, linear 0 .. %.3g (the failing threshold %.3g in the middle), %s -> %s\n", cell,
-                scale.high, r.criticalZ, o.colormap.c_str(), o.heatmap.c_str());
+    wf::WritePng(o.heatmap, wf::ComparisonHeatmap(c, in.block, in.width, in.height));
+    std::printf("heatmap: signed z per %s (blue: test darker, red: brighter), linear -%.3g .. +%.3g (the per-cell "
+                "threshold at +-%.3g; grey: no z), -> %s\n",
+                in.block > 1 ? "block" : "pixel", 2 * c.cells.criticalZ, 2 * c.cells.criticalZ, c.cells.criticalZ,
+                o.heatmap.c_str());
   }
-  std::printf("%s\n", r.pass ? "PASS" : "FAIL");
-  return r.pass ? 0 : 1;
+  std::printf("%s\n", lines.back().c_str());
+  return c.pass ? 0 : 1;
 }
 
 int RunMoments(const Options& o) {
@@ -339,9 +381,10 @@ void AddOptions(CLI::App& app, Options& o) {
   m->add_option("--heatmap-max", o.heatmapMax, "top of the heatmap scale (default: the 99th percentile)")
       ->check(wf::cli::RealAbove(0));
   m->add_flag("--heatmap-log", o.heatmapLog, "log10 scale over three decades below the top");
-  app.add_option("--heatmap", o.heatmap, "write a false-colour PNG: per-pixel error, or per-cell |z| (statistical)")
+  app.add_option("--heatmap", o.heatmap,
+                 "write a false-colour PNG: per-pixel error, or per-cell signed z (statistical, diverging map)")
       ->check(wf::cli::OutputWithExtension(".png"));
-  app.add_option("--colormap", o.colormap, "heatmap colormap: viridis or inferno")
+  app.add_option("--colormap", o.colormap, "error heatmap colormap: viridis or inferno")
       ->check(CLI::IsMember({"viridis", "inferno"}));
   auto* s = app.add_option_group("statistical",
                                  "imgdiff T1 T2.. --against R1 [R2..] | T --reference-mean M --reference-variance V");
@@ -357,7 +400,10 @@ void AddOptions(CLI::App& app, Options& o) {
   s->add_option("--pool", o.pool, "pool each block's variance with its neighbours within R blocks (default 1; 0: off)")
       ->check(wf::cli::IntegerIn<int>(0, 64));
   s->add_flag("--luminance", o.luminance, "test Rec. 709 luminance instead of r, g and b");
-  s->add_option("--alpha", o.alpha, "chance that a correct image fails, Sidak-split over the cells (default 0.01)")
+  s->add_option("--reference-spp", o.referenceSpp,
+                "the one --against image is a noisy render of this many spp (same integrator as the tests)")
+      ->check(wf::cli::RealAbove(0));
+  s->add_option("--alpha", o.alpha, "chance that a correct image fails, over all checks (default 0.01)")
       ->check(wf::cli::RealIn(1e-12, 0.5));
   s->add_option("--pass-fraction", o.passFraction, "fraction of cells that must pass (default 0.99)")
       ->check(wf::cli::RealIn(0, 1));
@@ -379,6 +425,7 @@ int main(int argc, char** argv) {
       "  imgdiff test.exr ref.exr --metric relmse --threshold 0.01 --heatmap err.png\n"
       "  imgdiff pass-*.exr --against ref.exr --block 8        (render --pass i/n gives the passes)\n"
       "  imgdiff seed1-*.exr --against seed2-*.exr\n"
+      "  imgdiff pass-*.exr --against nori.exr --reference-spp 256   (a noisy reference)\n"
       "  imgdiff r-*.exr --write-mean m.exr --write-variance v.exr\n"
       "  imgdiff test.exr --reference-mean m.exr --reference-variance v.exr\n"
       "Exit status: 0 pass, 1 the check failed, 2 bad usage or input.");
