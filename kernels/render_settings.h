@@ -14,6 +14,11 @@
 
 namespace wf {
 
+/// The seed `render` uses unless given one. Tools that compare against renders keep their own
+/// defaults away from it (convergence), so that a default run never reuses a reference's
+/// random numbers.
+inline constexpr uint64_t kRenderDefaultSeed = 0;
+
 /// Overrides and engine knobs for one render. Zero means "the scene's value".
 struct RenderSettings {
   int spp = 0;
@@ -25,7 +30,7 @@ struct RenderSettings {
   /// Samples of the canonical order (kernels/work_range.h) to leave out at its start, because
   /// an earlier, stopped run rendered them (render --resume): this render takes the rest.
   uint64_t firstSample = 0;
-  uint64_t seed = 0;
+  uint64_t seed = kRenderDefaultSeed;
   /// The path sampler, overriding the scene's <sampler> type when set.
   std::optional<SamplerType> sampler;
   /// Samples per wavefront: each is traced to the end, then splatted in canonical order; its

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # convergence end to end on a tiny render: CSV rows whose errors fall as time grows, the SVG
-# plot and the equal-time PNG written, and exit status 2 with a one-line error for bad input.
-# Usage: convergence_cli_test.sh CONVERGENCE_BINARY PROJECT_DATA_DIR
+# plot and the equal-time PNG written, a reference of the run's own seed refused (its header
+# says so), and exit status 2 with a one-line error for bad input.
+# Usage: convergence_cli_test.sh CONVERGENCE_BINARY PROJECT_DATA_DIR RENDER_BINARY
 set -uo pipefail
 bin=$1
 data=$2
+render=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -54,6 +56,21 @@ for s in independent sobol; do
   grep -q "^path_mis,.*,$s\$" "$tmp/out/samplers.csv" || fail "--samplers: no $s rows"
 done
 grep -q "path_mis/sobol" "$tmp/samplers.txt" || fail "--samplers: summary lacks path_mis/sobol"
+# A reference rendered at render's default seed: convergence's default seed differs, so it runs;
+# asked for the reference's own seed it refuses (exit 2) unless told otherwise.
+"$render" -q "$scene" --resolution 16x16 --spp 64 --output "$tmp/ref0.exr" > /dev/null || fail "render exited $?"
+"$bin" "$scene" --reference "$tmp/ref0.exr" --resolution 16x16 --budget 0.3s --integrators path_mis -q \
+    --output-dir "$tmp/seed" > /dev/null 2> "$tmp/err.txt" || fail "default seed against render's default: $(cat "$tmp/err.txt")"
+"$bin" "$scene" --reference "$tmp/ref0.exr" --resolution 16x16 --budget 0.3s --integrators path_mis -q --seed 0 \
+    --output-dir "$tmp/seed" > /dev/null 2> "$tmp/err.txt"
+[ $? -eq 2 ] || fail "a reference of the run's seed was accepted"
+grep -q "ref0.exr was rendered with seed 0 (samples \[0, 64)), this run's" "$tmp/err.txt" ||
+  fail "shared seed message: $(cat "$tmp/err.txt")"
+[ "$(wc -l < "$tmp/err.txt")" = 1 ] || fail "the shared seed takes more than one line: $(cat "$tmp/err.txt")"
+"$bin" "$scene" --reference "$tmp/ref0.exr" --resolution 16x16 --budget 0.3s --integrators path_mis -q --seed 0 \
+    --allow-correlated-reference --output-dir "$tmp/seed" > /dev/null 2> "$tmp/err.txt" ||
+  fail "--allow-correlated-reference refused: $(cat "$tmp/err.txt")"
+grep -q "warning: .*ref0.exr was rendered with seed 0" "$tmp/err.txt" || fail "no warning: $(cat "$tmp/err.txt")"
 
 # Bad input: exit 2, one line on stderr naming the problem.
 expect_bad() {

@@ -21,6 +21,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "core/render_provenance.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
 #include "tools/dialect_option.h"
@@ -36,10 +37,10 @@ struct Options {
   std::vector<std::string> integrators = {"path_mats", "path_ems", "path_mis"};
   std::vector<std::string> samplers;  ///< empty: the scene's own
   std::vector<std::string> halves;  ///< two half renders of the reference, for its noise floor
-  uint64_t seed = 0;
+  uint64_t seed = wf::kConvergenceDefaultSeed;
   int threads = 0;
   std::string clock = "wall";
-  bool clamp = false, linearTime = false, quiet = false;
+  bool clamp = false, linearTime = false, quiet = false, allowCorrelated = false;
   wf::Dialect dialect = wf::Dialect::kNori;
 };
 
@@ -228,6 +229,27 @@ wf::ImageMetrics::Values HalvesFloor(const Options& o, const wf::Image& referenc
   return wf::ReferenceNoiseFloor(a, b, o.clamp);
 }
 
+// Refuses a reference (or a half of it) that shares this run's random numbers: the run renders
+// samples [0, n) with o.seed, and a render of the same seed over any of them would make the
+// error fall towards the reference's rounding instead of measuring convergence.
+void CheckIndependentReference(const Options& o) {
+  wf::RenderProvenance run;
+  run.path = "this run";
+  run.seed = o.seed;
+  std::vector<std::string> files = {o.reference};
+  files.insert(files.end(), o.halves.begin(), o.halves.end());
+  for (const std::string& file : files) {
+    const wf::RenderProvenance ref = wf::ReadRenderProvenance(file);
+    if (wf::SharedRandomNumbers(ref, run).empty()) continue;
+    const std::string what = fmt::format(
+        "{} was rendered with seed {}{}, this run's: the run (samples from 0 up) would reuse its random numbers",
+        file, o.seed,
+        ref.samples ? fmt::format(" (samples [{}, {}))", ref.samples->first, ref.samples->second) : std::string());
+    if (!o.allowCorrelated) throw wf::Error(what + "; pass another --seed (or --allow-correlated-reference)");
+    std::fprintf(stderr, "convergence: warning: %s\n", what.c_str());
+  }
+}
+
 int Run(const Options& o) {
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads > 0)
@@ -246,6 +268,7 @@ int Run(const Options& o) {
   if (!o.resolution.empty()) ParseResolution(o.resolution, cs.width, cs.height);
   if (!std::filesystem::is_regular_file(o.reference))
     throw wf::Error(fmt::format("--reference: '{}' does not exist", o.reference));
+  CheckIndependentReference(o);
   const wf::Image reference = wf::ReadImage(o.reference);
   wf::SceneDesc scene = wf::LoadScene(o.scene);
   wf::ApplyDialect(scene, o.dialect);
@@ -305,8 +328,10 @@ int main(int argc, char** argv) {
       ->check(wf::cli::Resolution());
   app.add_option("--output-dir", o.outputDir, "where the CSV, SVG and PNG go (created if missing)")->capture_default_str();
   app.add_option("--name", o.name, "output file name stem (default: convergence-<scene stem>)");
-  app.add_option("--seed", o.seed, "random seed")
-      ->check(wf::cli::IntegerIn<uint64_t>(0, std::numeric_limits<uint64_t>::max()));
+  app.add_option("--seed", o.seed, "random seed (the default is never render's)")
+      ->check(wf::cli::IntegerIn<uint64_t>(0, std::numeric_limits<uint64_t>::max()))->capture_default_str();
+  app.add_flag("--allow-correlated-reference", o.allowCorrelated,
+               "run even when the reference's header records this run's seed (its errors then mean little)");
   wf::AddDialectOption(app, &o.dialect);
   app.add_option("--metric", o.metric, "error plotted and summarised: relmse, rmse or mape")
       ->check(CLI::IsMember({"relmse", "rmse", "mape"}))->capture_default_str();

@@ -10,6 +10,7 @@
 
 #include "core/image.h"
 #include "core/image_metrics.h"
+#include "kernels/renderer.h"
 #include "scene/scene_desc.h"
 
 namespace wf {
@@ -40,12 +41,18 @@ struct ConvergenceCurve {
   }
 };
 
+/// convergence's default seed: never render's (a reference rendered with render's default and
+/// a convergence run with its own would share every random number, and the error would fall to
+/// the reference's rounding).
+inline constexpr uint64_t kConvergenceDefaultSeed = 0x636f6e76;  // "conv"
+static_assert(kConvergenceDefaultSeed != kRenderDefaultSeed);
+
 /// How to run one curve.
 struct ConvergenceSettings {
   double budgetSeconds = 60;  ///< stop when the next pass would not fit (a last shorter pass may)
   ConvergenceClock clock = ConvergenceClock::kWall;
   int width = 0, height = 0;  ///< resolution override (0: the scene's)
-  uint64_t seed = 0;
+  uint64_t seed = kConvergenceDefaultSeed;
   bool clamp = false;         ///< compare both images clamped to [0, 1] (8-bit references)
   /// The path samplers to run each integrator with (empty: the scene's own).
   std::vector<SamplerType> samplers;

@@ -59,7 +59,7 @@ constexpr size_t kKeepLoadedBytes = size_t(512) << 20;
 struct Options {
   std::vector<std::string> inputs;
   int spp = 0, threads = 0;
-  uint64_t seed = 0;
+  uint64_t seed = wf::kRenderDefaultSeed;
   size_t wavefront = wf::RenderSettings().wavefrontSize, stream = wf::RenderSettings().streamSize;
   std::string accelQuality = "high";
   wf::ExrCompression exrCompression = wf::ExrCompression::kZip;
