@@ -116,8 +116,8 @@ std::string ComparisonSummary(const ImageComparison& c) {
                      c.imageWide.whole.z, c.imageWide.wholeCriticalZ, c.imageWide.windows, c.imageWide.worstWindow.z,
                      c.imageWide.windowCriticalZ);
   s += fmt::format("; zero-variance {} ({} differ)", c.zeroVariance.count, c.zeroVariance.failed);
-  s += c.pass ? "; PASS" : "; FAIL";
-  for (const std::string& f : c.failed) s += ": " + f;
+  s += c.pass ? "; PASS" : "; FAIL: ";
+  for (size_t i = 0; i < c.failed.size(); ++i) s += (i ? " / " : "") + c.failed[i];
   return s;
 }
 

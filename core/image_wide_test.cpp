@@ -10,26 +10,6 @@
 namespace wf {
 namespace {
 
-// Summed-area table of a width x height grid: the sum over any rectangle in four look-ups.
-class Integral {
- public:
-  Integral() = default;
-  Integral(const std::vector<double>& v, int w, int h) : w_(w), s_(size_t(w + 1) * size_t(h + 1), 0.0) {
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        s_[At(x + 1, y + 1)] = v[size_t(y) * size_t(w) + size_t(x)] + s_[At(x, y + 1)] + s_[At(x + 1, y)] - s_[At(x, y)];
-  }
-  double Sum(int x0, int y0, int x1, int y1) const {
-    if (x1 <= x0 || y1 <= y0) return 0.0;
-    return s_[At(x1, y1)] - s_[At(x0, y1)] - s_[At(x1, y0)] + s_[At(x0, y0)];
-  }
-
- private:
-  size_t At(int x, int y) const { return size_t(y) * size_t(w_ + 1) + size_t(x); }
-  int w_ = 0;
-  std::vector<double> s_;
-};
-
 // One side's noise, weighted and summed over each cell's channels: U[k][cell].
 std::vector<std::vector<double>> WeightedCellNoise(const PixelEstimate& e, const std::vector<double>& w,
                                                    int channels) {
@@ -74,27 +54,56 @@ std::vector<double> RingVariance(const std::vector<double>& v, const std::vector
   return ring;
 }
 
-// Everything a rectangle's sum needs, as summed-area tables over the cells.
-struct SumTables {
-  Integral signal, variance, count;
-  Integral dofTerms;  // sum over cells of (a_i^side)^2 / dof_side
-  std::vector<Integral> pairs;
-  std::vector<std::pair<int, int>> offsets;
+// One side's variance terms per cell: its own (channels and pooled diagonal) and its
+// covariances with the cells after it, with that side's degrees of freedom.
+struct SideTerms {
+  double dof = INFINITY;
+  std::vector<double> own;
+  std::vector<std::vector<double>> pairs;  // per forward offset, per cell
+};
 
+// Everything a rectangle's sum needs, per cell.
+struct CellTerms {
+  int w = 0, h = 0;
+  std::vector<double> signal, count;
+  std::vector<std::pair<int, int>> offsets;
+  std::vector<SideTerms> sides;
+
+  // S_W, V_W (both cells of a pair inside the rectangle, each pair standing for Cov(i, j) and
+  // Cov(j, i)) and Satterthwaite's dof from each cell's row sum a_i within the rectangle: V_W is
+  // the sum of the a_i, each a variance estimate of its side's degrees of freedom.
   CellSum Evaluate(const CellRect& r) const {
     CellSum s;
     s.rect = r;
-    s.cells = int(std::lround(count.Sum(r.x0, r.y0, r.x1, r.y1)));
-    double v = variance.Sum(r.x0, r.y0, r.x1, r.y1);
-    // Both cells of a pair inside the rectangle; each pair stands for Cov(i, j) and Cov(j, i).
-    for (size_t o = 0; o < offsets.size(); ++o) {
-      const auto [dx, dy] = offsets[o];
-      v += 2 * pairs[o].Sum(std::max(r.x0, r.x0 - dx), r.y0, std::min(r.x1, r.x1 - dx), r.y1 - dy);
+    double signalSum = 0, cells = 0, v = 0, terms = 0;
+    const int rw = r.Width();
+    const auto at = [&](int x, int y) { return size_t(y) * size_t(w) + size_t(x); };
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) signalSum += signal[at(x, y)], cells += count[at(x, y)];
+    std::vector<double> row(size_t(rw) * size_t(r.Height()));
+    for (const SideTerms& side : sides) {
+      std::fill(row.begin(), row.end(), 0.0);
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) {
+          const size_t k = size_t(y - r.y0) * size_t(rw) + size_t(x - r.x0);
+          row[k] += side.own[at(x, y)];
+          for (size_t o = 0; o < offsets.size(); ++o) {
+            const int nx = x + offsets[o].first, ny = y + offsets[o].second;
+            if (nx < r.x0 || nx >= r.x1 || ny >= r.y1) continue;
+            const double q = side.pairs[o][at(x, y)];
+            row[k] += q;
+            row[size_t(ny - r.y0) * size_t(rw) + size_t(nx - r.x0)] += q;
+          }
+        }
+      for (double a : row) {
+        v += a;
+        if (side.dof < INFINITY) terms += a * a / side.dof;
+      }
     }
+    s.cells = int(std::lround(cells));
     if (!(v > 0) || s.cells == 0) return s;
-    const double terms = dofTerms.Sum(r.x0, r.y0, r.x1, r.y1);
     s.dof = terms > 0 ? v * v / terms : INFINITY;
-    const double t = signal.Sum(r.x0, r.y0, r.x1, r.y1) / std::sqrt(v);
+    const double t = signalSum / std::sqrt(v);
     s.z = std::copysign(NormalEquivalentZ(t, s.dof), t);
     return s;
   }
@@ -114,13 +123,13 @@ std::string Unavailable(const PixelEstimate& test, const PixelEstimate& referenc
   return "";
 }
 
-SumTables BuildTables(const PixelEstimate& test, const PixelEstimate& reference,
-                      const std::vector<uint8_t>& zeroVariance, const ImageWideOptions& options) {
+CellTerms BuildTerms(const PixelEstimate& test, const PixelEstimate& reference,
+                     const std::vector<uint8_t>& zeroVariance, const ImageWideOptions& options) {
   const int w = test.mean.Width(), h = test.mean.Height(), channels = test.luminance ? 1 : 3;
   const size_t cells = test.mean.PixelCount();
   const PixelEstimate pooledT = PoolVariance(test, options.poolRadius);
   const PixelEstimate pooledR = PoolVariance(reference, options.poolRadius);
-  // Per cell and channel: difference, raw and pooled variance, and whether it is summed.
+  // Per cell and channel: difference, raw and pooled variance, mean, and whether it is summed.
   std::vector<double> d(3 * cells, 0.0), v(3 * cells, 0.0), pooled(3 * cells, 0.0), mean(3 * cells, 0.0);
   std::vector<uint8_t> valid(3 * cells, 0);
   for (size_t i = 0; i < cells; ++i)
@@ -137,33 +146,34 @@ SumTables BuildTables(const PixelEstimate& test, const PixelEstimate& reference,
   for (size_t j = 0; j < weight.size(); ++j)
     if (valid[j] && ring[j] > 0) weight[j] = 1.0 / std::sqrt(ring[j]);
 
-  SumTables t;
+  CellTerms t;
+  t.w = w, t.h = h;
   t.offsets = ForwardOffsets(options.reach);
-  std::vector<double> signal(cells, 0.0), count(cells, 0.0), own(cells, 0.0), dofTerms(cells, 0.0);
-  std::vector<std::vector<double>> pairs(t.offsets.size(), std::vector<double>(cells, 0.0));
+  t.signal.assign(cells, 0.0);
+  t.count.assign(cells, 0.0);
   for (size_t i = 0; i < cells; ++i)
     for (int c = 0; c < channels; ++c) {
       const size_t j = 3 * i + size_t(c);
-      signal[i] += weight[j] * d[j];
-      count[i] += weight[j] > 0;
+      t.signal[i] += weight[j] * d[j];
+      t.count[i] += weight[j] > 0;
     }
-  // Per side: each cell's variance term (its own channels, the diagonal raised to the pooled
-  // variance), its covariances with the cells after it, and for Satterthwaite the cell's row
-  // sum a_i (own term plus all its covariances) over the side's degrees of freedom.
+  // Per side: each cell's own term (its channels, the diagonal raised to the pooled variance)
+  // and its covariances with the cells after it.
   for (const auto* side : {&test, &reference}) {
     if (side->noise.empty()) continue;
     const PixelEstimate& pooledSide = side == &test ? pooledT : pooledR;
     const auto u = WeightedCellNoise(*side, weight, channels);
-    std::vector<double> ownSide(cells, 0.0), row(cells, 0.0);
+    SideTerms terms;
+    terms.dof = side->dof;
+    terms.own.assign(cells, 0.0);
+    terms.pairs.assign(t.offsets.size(), std::vector<double>(cells, 0.0));
     for (size_t i = 0; i < cells; ++i) {
-      for (const auto& uk : u) ownSide[i] += uk[i] * uk[i];
+      for (const auto& uk : u) terms.own[i] += uk[i] * uk[i];
       for (int c = 0; c < channels; ++c) {
         const size_t j = 3 * i + size_t(c);
         const double raise = double(pooledSide.variance.Data()[j]) - double(std::max(0.0f, side->variance.Data()[j]));
-        ownSide[i] += weight[j] * weight[j] * std::max(0.0, raise);
+        terms.own[i] += weight[j] * weight[j] * std::max(0.0, raise);
       }
-      row[i] += ownSide[i];
-      own[i] += ownSide[i];
     }
     for (size_t o = 0; o < t.offsets.size(); ++o) {
       const auto [dx, dy] = t.offsets[o];
@@ -172,19 +182,11 @@ SumTables BuildTables(const PixelEstimate& test, const PixelEstimate& reference,
           const size_t i = size_t(y) * size_t(w) + size_t(x), n = size_t(y + dy) * size_t(w) + size_t(x + dx);
           double q = 0;
           for (const auto& uk : u) q += uk[i] * uk[n];
-          pairs[o][i] += q;
-          row[i] += q;
-          row[n] += q;
+          terms.pairs[o][i] = q;
         }
     }
-    if (side->dof < INFINITY)
-      for (size_t i = 0; i < cells; ++i) dofTerms[i] += row[i] * row[i] / side->dof;
+    t.sides.push_back(std::move(terms));
   }
-  t.signal = Integral(signal, w, h);
-  t.count = Integral(count, w, h);
-  t.variance = Integral(own, w, h);
-  t.dofTerms = Integral(dofTerms, w, h);
-  for (const auto& p : pairs) t.pairs.emplace_back(p, w, h);
   return t;
 }
 
@@ -220,20 +222,20 @@ ImageWideResult ImageWideTest(const PixelEstimate& test, const PixelEstimate& re
   CheckComparable(test, reference);
   ImageWideResult r;
   r.unavailable = Unavailable(test, reference);
-  // The tables hold a double per cell for each neighbour offset (pixel cells: 40 of them).
-  const double bytes = 16.0 * double(ForwardOffsets(options.reach).size() + 4) * double(test.mean.PixelCount());
+  // The terms hold a double per cell, side and neighbour offset (pixel cells: 40 of them).
+  const double bytes = 16.0 * double(ForwardOffsets(options.reach).size() + 2) * double(test.mean.PixelCount());
   if (r.unavailable.empty() && bytes > 2e9)
     r.unavailable = "too many cells for their covariances; blocks of 4 pixels or more need far fewer";
   if (!r.unavailable.empty()) return r;
   r.available = true;
   const int w = test.mean.Width(), h = test.mean.Height();
-  const SumTables tables = BuildTables(test, reference, zeroVariance, options);
-  r.whole = tables.Evaluate({0, 0, w, h});
+  const CellTerms terms = BuildTerms(test, reference, zeroVariance, options);
+  r.whole = terms.Evaluate({0, 0, w, h});
   r.wholeCriticalZ = TwoSidedCriticalZ(options.alphaWhole);
   r.wholePass = !(std::fabs(r.whole.z) > r.wholeCriticalZ);
   std::vector<CellSum> sums;
   for (const CellRect& rect : ImageWindows(w, h)) {
-    const CellSum s = tables.Evaluate(rect);
+    const CellSum s = terms.Evaluate(rect);
     if (s.dof > 0) sums.push_back(s);
   }
   r.windows = int(sums.size());

@@ -120,19 +120,28 @@ struct SceneRun {
   std::vector<Group> groups;  // seeds 1..2P, unchanged
 };
 
-void FalseAlarms(const Options& o, const SceneRun& run, Tally* againstRef, Tally* pairs) {
+// Renders the scene's 2P correct groups one at a time (seeds 1..2P), each compared with the
+// reference and each odd one with the one before; keeps the first powerSeeds for the power
+// figures. Returns the scene's two table rows, and adds to the totals.
+std::string FalseAlarms(const Options& o, SceneRun* run, Tally* againstRef, Tally* pairs) {
   Tally ref, two;
-  for (const Group& g : run.groups) ref.Add(wf::CompareWithReference(g, run.reference, o.settings));
-  for (size_t k = 0; k + 1 < run.groups.size(); k += 2)
-    two.Add(wf::CompareGroups(run.groups[k], run.groups[k + 1], o.settings));
-  std::printf("| %s | against the reference | %s |\n| %s | seed against seed | %s |\n", run.c.name.c_str(),
-              ref.Text().c_str(), run.c.name.c_str(), two.Text().c_str());
-  std::fflush(stdout);
+  Group previous;
+  for (int k = 0; k < std::max(2 * o.pairs, o.powerSeeds); ++k) {
+    Group g = wf::RenderPasses(run->scene, run->c, uint64_t(k + 1), o.settings);
+    if (k < 2 * o.pairs) {
+      ref.Add(wf::CompareWithReference(g, run->reference, o.settings));
+      if (k % 2 == 1) two.Add(wf::CompareGroups(previous, g, o.settings));
+    }
+    if (k < o.powerSeeds) run->groups.push_back(g);
+    previous = std::move(g);
+  }
   for (Tally* t : {againstRef, pairs}) {
     const Tally& s = t == againstRef ? ref : two;
     t->n += s.n, t->failed += s.failed, t->perCell += s.perCell, t->whole += s.whole, t->windows += s.windows,
         t->exact += s.exact, t->zSum += s.zSum, t->zSquares += s.zSquares;
   }
+  return fmt::format("| {0} | against the reference | {1} |\n| {0} | seed against seed | {2} |\n", run->c.name,
+                     ref.Text(), two.Text());
 }
 
 // Per-seed thresholds of a change rendered at e1 (renders `seeds` changed groups).
@@ -151,7 +160,7 @@ std::vector<double> Thresholds(const Options& o, const SceneRun& run, const wf::
 }
 
 // One power row: a scene change (or, with no change, a uniform brightening).
-void Power(const Options& o, const SceneRun& run, const wf::SceneChange* ch) {
+std::string Power(const Options& o, const SceneRun& run, const wf::SceneChange* ch) {
   const int seeds = std::min(o.powerSeeds, int(run.groups.size()));
   std::vector<double> t;
   double e95 = 0;
@@ -186,9 +195,8 @@ void Power(const Options& o, const SceneRun& run, const wf::SceneChange* ch) {
     validation = Rate(v.failed, v.n);
     decided = fmt::format("{} / {} / {} / {}", v.perCell, v.whole, v.windows, v.exact);
   }
-  std::printf("| %s | %s | %s | %s | %s | %s |\n", run.c.name.c_str(), what.c_str(),
-              Percent(QuantileOf(t, 0.5)).c_str(), Percent(e95).c_str(), validation.c_str(), decided.c_str());
-  std::fflush(stdout);
+  return fmt::format("| {} | {} | {} | {} | {} | {} |\n", run.c.name, what, Percent(QuantileOf(t, 0.5)),
+                     Percent(e95), validation, decided);
 }
 
 bool Wanted(const std::vector<std::string>& list, const std::string& v) {
@@ -197,35 +205,41 @@ bool Wanted(const std::vector<std::string>& list, const std::string& v) {
 
 int Run(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
+  const auto progress = [&](const std::string& what) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "calibrate_imgdiff: %.0f s: %s\n", t, what.c_str());
+  };
   const wf::RegressionSettings& s = o.settings;
-  std::printf("settings: %d passes of %d spp, %dx%d blocks, pool %d, alpha %g, pass fraction %g, reference %g spp\n\n",
-              s.passes, s.sppPerPass, s.block, s.block, s.pool, s.alpha, s.passFraction, s.referenceSpp);
-  std::vector<SceneRun> runs;
+  const std::vector<wf::SceneChange> changes = wf::ReadSceneChanges(o.data);
+  std::string falseAlarms, power;
+  Tally againstRef, pairs;
+  // One scene at a time: its groups are freed before the next one's are rendered.
   for (const wf::RegressionCase& c : wf::ReadRegressionCases(o.data)) {
     if (!Wanted(o.scenes, c.name)) continue;
     SceneRun run{c, wf::LoadScene(o.data + "/scenes/" + c.scene),
                  wf::ReadImage(o.data + "/references/" + c.name + ".exr"), {}};
-    for (int k = 0; k < std::max(2 * o.pairs, o.powerSeeds); ++k)
-      run.groups.push_back(wf::RenderPasses(run.scene, c, uint64_t(k + 1), s));
-    runs.push_back(std::move(run));
+    falseAlarms += FalseAlarms(o, &run, &againstRef, &pairs);
+    progress(c.name + ": false alarms done");
+    if (Wanted(o.kinds, "brightening")) power += Power(o, run, nullptr);
+    for (const wf::SceneChange& ch : changes)
+      if (ch.scene == c.scene && Wanted(o.kinds, ch.kind)) {
+        power += Power(o, run, &ch);
+        progress(c.name + ": " + ch.kind + " done");
+      }
   }
-  std::printf("False alarms (failures of correct renders; 95%% Clopper-Pearson interval):\n\n");
-  std::printf("| scene | comparison | failed; per check |\n|---|---|---|\n");
-  Tally againstRef, pairs;
-  for (const SceneRun& run : runs) FalseAlarms(o, run, &againstRef, &pairs);
+  std::printf("settings: %d passes of %d spp, %dx%d blocks, pool %d, alpha %g, pass fraction %g, reference %g spp\n\n",
+              s.passes, s.sppPerPass, s.block, s.block, s.pool, s.alpha, s.passFraction, s.referenceSpp);
+  std::printf("False alarms (failures of correct renders; 95%% Clopper-Pearson interval; failures per check; the "
+              "whole-image z's mean and standard deviation):\n\n");
+  std::printf("| scene | comparison | failed; per check; whole-image z |\n|---|---|---|\n%s", falseAlarms.c_str());
   std::printf("| all | against the reference | %s |\n| all | seed against seed | %s |\n\n", againstRef.Text().c_str(),
               pairs.Text().c_str());
   std::printf("Power (relative change caught by half and by 95%% of %d seeds; validation: caught at the 95%% figure "
               "in %d fresh renders, and by which checks: per cell / whole image / windows / zero-variance):\n\n",
               o.powerSeeds, o.validationSeeds);
   std::printf("| scene | change | caught 50%% | caught 95%% | validation | failed checks |\n"
-              "|---|---|---|---|---|---|\n");
-  const std::vector<wf::SceneChange> changes = wf::ReadSceneChanges(o.data);
-  for (const SceneRun& run : runs) {
-    if (Wanted(o.kinds, "brightening")) Power(o, run, nullptr);
-    for (const wf::SceneChange& ch : changes)
-      if (ch.scene == run.c.scene && Wanted(o.kinds, ch.kind)) Power(o, run, &ch);
-  }
+              "|---|---|---|---|---|---|\n%s",
+              power.c_str());
   std::printf("\n%.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return 0;
 }
