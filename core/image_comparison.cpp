@@ -19,7 +19,7 @@ std::string WindowText(const CellSum& s, const char* cell) {
 
 std::string ZeroVarianceFailure(const ZeroVarianceCells& z, const char* cell, bool luminance) {
   return fmt::format("zero-variance {} ({}, {}) {} differs by {:.3g} relative ({:.7g} vs {:.7g}), beyond float "
-                     "rounding ({:g}); {} of {} such cells differ",
+                     "rounding ({:g}); {} of {} such cells differ, counted as failed cells",
                      cell, z.worstX, z.worstY, ChannelName(z.worstChannel, luminance), z.worstRelative, z.worstTest,
                      z.worstReference, kRoundingBound, z.failed, z.count);
 }
@@ -29,6 +29,7 @@ std::string ZeroVarianceFailure(const ZeroVarianceCells& z, const char* cell, bo
 ImageComparison CompareEstimates(const PixelEstimate& test, const PixelEstimate& reference,
                                  const ComparisonOptions& options) {
   ImageComparison c;
+  c.luminance = test.luminance;
   c.zeroVariance = FindZeroVarianceCells(test, reference);
   // Each of the three statistical checks at a third of alpha; the per-cell test alone gets all
   // of it when the sums cannot run.
@@ -44,15 +45,16 @@ ImageComparison CompareEstimates(const PixelEstimate& test, const PixelEstimate&
   const char* cell = options.block > 1 ? "block" : "pixel";
   const PixelTestResult& r = c.cells;
   if (!r.pass)
-    c.failed.push_back(fmt::format("per cell ({} of {} pass, {:.2f}% < {:.2f}%)", r.passed, r.cells,
-                                   100.0 * r.passFraction, 100.0 * options.passFraction));
+    c.failed.push_back(fmt::format("per cell ({} of {} pass, {:.2f}% < {:.2f}%{})", r.passed, r.cells,
+                                   100.0 * r.passFraction, 100.0 * options.passFraction,
+                                   c.zeroVariance.failed ? "; " + ZeroVarianceFailure(c.zeroVariance, cell, test.luminance)
+                                                         : std::string()));
   if (!c.imageWide.wholePass)
     c.failed.push_back(fmt::format("whole image (z = {:+.2f}, beyond {:.2f})", c.imageWide.whole.z,
                                    c.imageWide.wholeCriticalZ));
   if (!c.imageWide.windowsPass)
     c.failed.push_back(fmt::format("windows ({} z = {:+.2f}, beyond {:.2f})", WindowText(c.imageWide.worstWindow, cell),
                                    c.imageWide.worstWindow.z, c.imageWide.windowCriticalZ));
-  if (c.zeroVariance.failed > 0) c.failed.push_back(ZeroVarianceFailure(c.zeroVariance, cell, test.luminance));
   if (r.nonFinite > 0) c.failed.push_back(fmt::format("{} {}s hold NaN or infinite values", r.nonFinite, cell));
   c.pass = c.failed.empty();
   return c;
@@ -83,8 +85,8 @@ std::vector<std::string> DescribeComparison(const ImageComparison& c, int block)
                                   w.worstWindow.dof));
   }
   const ZeroVarianceCells& z = c.zeroVariance;
-  lines.push_back(z.failed ? fmt::format("zero variance: {} cells with noise below float rounding, {} beyond it",
-                                         z.count, z.failed)
+  lines.push_back(z.failed ? fmt::format("zero variance: {} cells with noise below float rounding; {}", z.count,
+                                         ZeroVarianceFailure(z, cell, c.luminance))
                            : fmt::format("zero variance: {} cells with noise below float rounding, all within {:g} "
                                          "relative",
                                          z.count, kRoundingBound));

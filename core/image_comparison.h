@@ -1,15 +1,15 @@
 #pragma once
 // The verdict of a statistical image comparison (imgdiff's statistical mode, regression_test):
-// four checks, and the image passes when all of them pass.
-//   - per cell: Welch's t-test of every cell and channel, Sidak-corrected, a fraction of the
-//     cells must pass (PerPixelTest): a change confined to a few cells;
+// the image passes when all of these checks pass.
+//   - per cell: Welch's t-test of every cell and channel, Sidak-corrected, and for cells whose
+//     noise is below float rounding (a directly seen emitter) the rounding bound
+//     (FindZeroVarianceCells); a fraction of the cells must pass (PerPixelTest): a change
+//     confined to a few cells;
 //   - whole image and windows: the combined z of all cells and of windows of cells
 //     (ImageWideTest): a change spread thinly over many cells;
-//   - zero-variance cells: cells whose noise is below float rounding, judged by the rounding
-//     bound (FindZeroVarianceCells): a changed emitter seen directly;
 //   - non-finite cells: a NaN or infinite value anywhere fails.
 // The three statistical checks share alpha (Sidak: each at 1 - (1 - alpha)^(1/3)), so a correct
-// image fails with probability at most alpha; the other two are exact and take none.
+// image fails with probability at most alpha; the non-finite check is exact and takes none.
 
 #include <string>
 #include <vector>
@@ -33,6 +33,7 @@ struct ComparisonOptions {
 struct ImageComparison {
   ZeroVarianceCells zeroVariance;
   PixelTestResult cells;
+  bool luminance = false;
   ImageWideResult imageWide;
   int statisticalChecks = 1;  ///< checks sharing alpha: 3, or 1 when the image-wide test is unavailable
   double checkAlpha = 0;      ///< the level of each

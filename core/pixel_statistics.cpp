@@ -195,9 +195,13 @@ PixelTestResult PerPixelTest(const PixelEstimate& test, const PixelEstimate& ref
   PixelTestResult r;
   r.width = mt.Width();
   r.height = mt.Height();
-  for (size_t j = 0; j < zeroVariance->size(); ++j) r.zeroVariance += (*zeroVariance)[j] != 0;
-  r.cells = int(mt.PixelCount()) * channels - r.zeroVariance;
-  r.cellSignificance = SidakSignificance(options.alpha, std::max(1, r.cells));
+  // Zero-variance cells count as cells, passed or failed by the rounding check.
+  for (size_t j = 0; j < zeroVariance->size(); ++j) {
+    r.zeroVariance += (*zeroVariance)[j] != 0;
+    r.passed += (*zeroVariance)[j] == 1;
+  }
+  r.cells = int(mt.PixelCount()) * channels;
+  r.cellSignificance = SidakSignificance(options.alpha, std::max(1, r.cells - r.zeroVariance));
   r.criticalZ = TwoSidedCriticalZ(r.cellSignificance);
   r.z.assign(mt.PixelCount(), 0.0f);
   // Per cell: Welch's t, its normal-equivalent z with the sign of test - reference, and the

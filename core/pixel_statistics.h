@@ -108,12 +108,13 @@ struct PixelTestOptions {
 /// Outcome of PerPixelTest.
 struct PixelTestResult {
   int width = 0, height = 0;  ///< cells across and down (pixels, or blocks)
-  int cells = 0;              ///< tested cells and channels (zero-variance ones are not tested)
-  int passed = 0;             ///< cells with p >= cellSignificance
-  int zeroVariance = 0;       ///< cells left to the rounding check (zero_variance_cells.h)
+  int cells = 0;              ///< cells and channels judged: t-tested, or by the rounding check
+  int passed = 0;             ///< t-tested cells with p >= cellSignificance, and zero-variance
+                              ///< cells within the rounding bound
+  int zeroVariance = 0;       ///< cells judged by the rounding check (zero_variance_cells.h)
   int nonFinite = 0;          ///< cells with a NaN or infinite mean or variance (they fail)
-  double cellSignificance = 0;
-  double passFraction = 0;  ///< passed / cells
+  double cellSignificance = 0;  ///< Sidak over the t-tested cells
+  double passFraction = 0;      ///< passed / cells
   bool pass = false;        ///< passFraction >= the required fraction
   /// Per cell (row-major): the signed z of its channel with the largest |z|, z being the normal
   /// quantile of the two-sided p-value with the sign of test - reference (so z reads the same
@@ -128,9 +129,12 @@ struct PixelTestResult {
 /// Tests, per cell and channel, H0 "test and reference have the same expected value" with
 /// Welch's t-test: t = (m_t - m_r) / sqrt(v_t + v_r), Welch-Satterthwaite degrees of freedom
 /// (normal when both variances are known). Cells marked in `zeroVariance` (3 * cell + channel;
-/// FindZeroVarianceCells of the unpooled estimates when null) are left out: their noise is
-/// below float rounding, and only the rounding check can judge them. Throws wf::Error when the
-/// sizes or the luminance flags differ.
+/// FindZeroVarianceCells of the unpooled estimates when null) get no t: their noise is below
+/// float rounding, and they pass (mark 1) or fail (mark 2) by the rounding check, among the
+/// cells the pass fraction counts. They fail only as cells: a rare path (a ray through a crack
+/// of a tessellated light) that none of the test's samples met but a reference's did is a
+/// difference beyond rounding in a cell that looked exact. Throws wf::Error when the sizes or
+/// the luminance flags differ.
 PixelTestResult PerPixelTest(const PixelEstimate& test, const PixelEstimate& reference,
                              const PixelTestOptions& options, const std::vector<uint8_t>* zeroVariance = nullptr);
 

@@ -88,7 +88,14 @@ expect 1 "box against box with spheres" -- "${box1[@]}" --against "${spheres8[@]
 grep -Eq "^FAIL: .*(per cell|whole image|windows)" "$tmp/out" || fail "the FAIL line names no check: $(cat "$tmp/out")"
 is_png "$tmp/z.png" || fail "the statistical --heatmap did not write a PNG"
 grep -q "heatmap: signed z per block" "$tmp/out" || fail "heatmap line: $(cat "$tmp/out")"
-expect 0 "one render against a group" -- "$tmp/box2-1.exr" --against "${box1[@]}" --block 4
+# One render against a group: each of the 8 passes of seed 2 in turn. A correct render fails at
+# most alpha = 1% of the time, so at most one of the 8 may (two or more: probability 0.3%).
+failed=0
+for one in "${box2[@]}"; do
+  "$bin" "$one" --against "${box1[@]}" --block 4 > "$tmp/out" 2> "$tmp/err"
+  case $? in 0) ;; 1) failed=$((failed + 1)) ;; *) fail "one render against a group: $(cat "$tmp/err")" ;; esac
+done
+[ "$failed" -le 1 ] || fail "one render against a group: $failed of 8 correct renders fail"
 expect 1 "the spheres against an exact box reference" -- "${spheres8[@]}" --against "$tmp/a.exr" --block 4
 expect 2 "no variance anywhere" -- "$tmp/a.exr" --against "$tmp/b.exr"
 expect 2 "group size mismatch" -- "${box1[@]}" --against "$tmp/wide.exr"

@@ -120,27 +120,36 @@ TEST(PixelStatistics, SidakLevelAndPassFraction) {
 
 // Exact values on both sides: no cell is t-tested (a z of a rounding difference over a zero
 // variance would be infinite); the rounding check passes float-level differences and fails a
-// real one with its own message.
+// real one with its own message, as a failed cell: many of them fail the image, a lone one
+// among many passing cells (a rare path the test's samples missed) does not.
 TEST(PixelStatistics, ZeroVarianceCellsAreJudgedByTheRoundingBound) {
   Image other = Filled(4, 4, 1);
   other.Set(2, 3, Color3(1.0f, 1.5f, 1.0f));
   other.Set(0, 0, Color3(float(1 + 2e-6), float(1 - 8e-6), 1.0f));  // float rounding of a constant
   const ImageComparison c = CompareEstimates(ExactEstimate(Filled(4, 4, 1)), ExactEstimate(other), {0.01, 0.99, 1, 1});
-  EXPECT_EQ(c.cells.cells, 0);
+  EXPECT_EQ(c.cells.cells, 4 * 4 * 3);
+  EXPECT_EQ(c.cells.passed, 4 * 4 * 3 - 1);
   EXPECT_EQ(c.zeroVariance.count, 4 * 4 * 3);
   EXPECT_EQ(c.zeroVariance.failed, 1);
   EXPECT_EQ(c.zeroVariance.worstX, 2);
   EXPECT_EQ(c.zeroVariance.worstY, 3);
   EXPECT_EQ(c.zeroVariance.worstChannel, 1);
   EXPECT_NEAR(c.zeroVariance.worstRelative, 0.5 / 1.5, 1e-6);
-  EXPECT_FALSE(c.pass);
+  EXPECT_FALSE(c.pass);  // 47 of 48 < 99%
   ASSERT_EQ(c.failed.size(), 1u);
-  EXPECT_NE(c.failed[0].find("zero-variance pixel (2, 3) g differs by"), std::string::npos) << c.failed[0];
+  EXPECT_NE(c.failed[0].find("zero-variance pixel (2, 3) g differs by 0.333 relative"), std::string::npos)
+      << c.failed[0];
   EXPECT_FALSE(c.imageWide.available);
   // Drawn at 8x: the differing cell grey (no z), the others white (0).
   const Image heat = ComparisonHeatmap(c, 1, 4, 4);
   EXPECT_NEAR(heat.At(8 + 2 * 8 + 1, 8 + 3 * 8 + 1).g, SrgbToLinear(0.5f), 1e-6);
   EXPECT_FLOAT_EQ(heat.At(8 + 1 * 8 + 1, 8 + 1 * 8 + 1).g, 1.0f);
+  // One differing cell of 1200.
+  Image big = Filled(20, 20, 1);
+  big.Set(7, 7, Color3(1.0f, 1.001f, 1.0f));
+  const ImageComparison one = CompareEstimates(ExactEstimate(Filled(20, 20, 1)), ExactEstimate(big), {});
+  EXPECT_EQ(one.zeroVariance.failed, 1);
+  EXPECT_TRUE(one.pass);
   // 1e-5 relative is the bound; twice that fails.
   EXPECT_TRUE(CompareEstimates(ExactEstimate(Filled(2, 2, 3)), ExactEstimate(Filled(2, 2, float(3 * (1 + 0.9e-5)))),
                                {})

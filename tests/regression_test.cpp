@@ -249,8 +249,8 @@ TEST(Regression, DetectsATwoPercentLightChange) {
 // Blocks entirely on a directly seen light have no variance: every sample returns its
 // radiance. A crop of veach at full size around its largest light, 8 passes of 1 spp against a
 // 16-spp render of another seed: the light's blocks are judged by the rounding bound, a
-// difference of 2e-6 passes, one of 1e-3 fails as a zero-variance cell (where a z-test would
-// divide by zero).
+// difference of 2e-6 passes, one of 1e-3 fails them as zero-variance cells (where a z-test
+// would divide by zero), a third of the crop's cells: the image fails.
 TEST(Regression, ZeroVarianceCellsOnALight) {
   const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/veach/veach.xml");
   const auto render = [&](uint64_t seed, uint32_t begin, uint32_t end) {
@@ -275,7 +275,7 @@ TEST(Regression, ZeroVarianceCellsOnALight) {
   EXPECT_GE(same.zeroVariance.count, 4 * 3);
   EXPECT_GE(off.zeroVariance.failed, 4 * 3);
   ASSERT_FALSE(off.failed.empty());
-  EXPECT_NE(off.failed.back().find("zero-variance block"), std::string::npos) << off.failed.back();
+  EXPECT_NE(off.failed[0].find("zero-variance block"), std::string::npos) << off.failed[0];
   EXPECT_TRUE(std::isfinite(off.cells.worstZ));
 }
 
