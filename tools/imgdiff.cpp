@@ -331,7 +331,9 @@ int RunStatistical(const Options& o) {
   if (o.referenceSpp > 0 && o.against.empty()) throw wf::Error("--reference-spp goes with --against");
   WarnDependentRenders(o);
   const StatisticalInputs in = ReadStatisticalInputs(o);
-  const wf::ImageComparison c = wf::CompareEstimates(in.test, in.reference, {o.alpha, o.passFraction, o.pool, in.block});
+  // The mean-and-variance form takes its variance images as given: no pooling.
+  const int pool = o.against.empty() ? 0 : o.pool;
+  const wf::ImageComparison c = wf::CompareEstimates(in.test, in.reference, {o.alpha, o.passFraction, pool, in.block});
   std::printf("statistical test: %s\n", in.what.c_str());
   const std::vector<std::string> lines = wf::DescribeComparison(c, in.block);
   for (size_t i = 0; i + 1 < lines.size(); ++i) std::printf("%s\n", lines[i].c_str());
