@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Renders the small references of our own scenes (data/references/*.exr) that the regression
 # test compares against: low resolution, many samples, fixed seed. Rerun after a change that is
-# meant to change the images, and commit the new references with it.
+# meant to change the images, and commit the new references with it. The suite counts them as
+# renders of $SPP samples (RegressionSettings::referenceSpp in tools/regression_suite.h: change
+# both together) and renders its own passes with other seeds (1, 2, ...; 1234 is the references'
+# alone), so that test and reference never share random numbers.
 # Usage: tools/make_regression_refs.sh   (no arguments; needs build/tools/render)
 # Environment: SPP (4096). Exit status: 0 done, 2 bad usage.
 set -euo pipefail
