@@ -62,8 +62,8 @@ void ExpectSameMean(const std::string& scene, int w, int h, double minVarianceGa
   // The stratification at work: the variance across seeds, per block, is lower under sobol.
   const double gain = MeanVariance(EstimateFromRenders(independent, kBlock)) /
                       MeanVariance(EstimateFromRenders(sobol, kBlock));
-  std::printf("%s: %d of %d cells agree, mean z %+.2f; variance independent / sobol %.2f\n", scene.c_str(),
-              same.passed, same.cells, same.meanZ, gain);
+  std::printf("%s: %d of %d cells agree, worst z %+.2f; variance independent / sobol %.2f\n", scene.c_str(),
+              same.passed, same.cells, same.worstZ, gain);
   EXPECT_GT(gain, minVarianceGain);
 }
 

@@ -107,7 +107,7 @@ SceneDesc ApplyChange(const SceneDesc& scene, const SceneChange& change, double 
   }
   if (mesh.bsdf < 0) throw fail("has no BSDF of its own");
   BsdfDesc& b = s.bsdfs[size_t(mesh.bsdf)];
-  if (change.kind == "albedo" && b.type == BsdfType::kDiffuse) b.albedo = b.albedo * f;
+  if (change.kind == "albedo" && b.type == BsdfType::kDiffuse) b.colour = b.colour * f;
   else if (change.kind == "alpha" && (b.type == BsdfType::kMicrofacet || b.type == BsdfType::kRoughDielectric))
     b.alpha *= f;
   else if (change.kind == "ior" && b.type != BsdfType::kDiffuse && b.type != BsdfType::kMirror)
