@@ -4,9 +4,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 
 #include "core/error.h"
@@ -21,71 +18,83 @@ bool IsExr(const std::string& path) {
   return ext == ".exr";
 }
 
-std::string SamplesText(const RenderProvenance& p) {
-  return p.samples ? fmt::format("samples [{}, {})", p.samples->first, p.samples->second)
-                   : std::string("samples not recorded");
+bool RecordsOverlap(const PartialHeader& a, const PartialHeader& b) {
+  for (const SampleBlock& x : a.record)
+    for (const SampleBlock& y : b.record)
+      if (BlocksOverlap(x, y)) return true;
+  return false;
+}
+
+// "samples [s0, s1)" over the record's blocks (their span when there are several).
+std::string SamplesText(const PartialHeader& h) {
+  if (h.record.empty()) return "no samples recorded";
+  uint32_t s0 = h.record[0].s0, s1 = h.record[0].s1;
+  for (const SampleBlock& b : h.record) s0 = std::min(s0, b.s0), s1 = std::max(s1, b.s1);
+  return fmt::format("samples [{}, {})", s0, s1);
 }
 
 }  // namespace
+
+double RenderProvenance::SamplesPerPixel() const {
+  if (!header) return 0;
+  const double pixels = double(header->x1 - header->x0) * double(header->y1 - header->y0);
+  double samples = 0;
+  for (const SampleBlock& b : header->record) samples += double(b.Pixels()) * double(b.WholeSamples());
+  return pixels > 0 ? samples / pixels : 0;
+}
 
 RenderProvenance ReadRenderProvenance(const std::string& path) {
   RenderProvenance p;
   p.path = path;
   if (!IsExr(path)) return p;
-  for (const auto& [name, value] : ReadExrAttributes(path))
-    if (name.rfind("wf.", 0) == 0) p.attributes[name] = value;
-  const auto get = [&](const char* name) -> const std::string* {
-    const auto it = p.attributes.find(name);
-    return it == p.attributes.end() ? nullptr : &it->second;
-  };
-  if (const std::string* s = get("wf.seed")) {
-    char* end = nullptr;
-    const bool digits = !s->empty() && std::all_of(s->begin(), s->end(), [](unsigned char c) { return std::isdigit(c); });
-    errno = 0;
-    const unsigned long long v = std::strtoull(s->c_str(), &end, 10);
-    if (!digits || *end != '\0' || errno == ERANGE) throw Error(fmt::format("{}: unreadable wf.seed '{}'", path, *s));
-    p.seed = uint64_t(v);
-  }
-  if (const std::string* s = get("wf.samples")) {
-    unsigned begin = 0, end = 0;
-    char tail = 0;
-    if (std::sscanf(s->c_str(), "%u %u%c", &begin, &end, &tail) != 2 || end < begin)
-      throw Error(fmt::format("{}: unreadable wf.samples '{}' (expected 'begin end')", path, *s));
-    p.samples = std::make_pair(uint32_t(begin), uint32_t(end));
-  }
-  if (const std::string* s = get("wf.integrator")) p.integrator = *s;
-  if (const std::string* s = get("wf.scene")) p.scene = *s;
-  if (const std::string* s = get("wf.sampler")) p.sampler = *s;
+  const std::map<std::string, std::string> attributes = ReadExrAttributes(path);
+  if (!attributes.count("wf.record")) return p;  // not one of render's EXRs
+  p.header = ParsePartialHeader(attributes, path);
   return p;
 }
 
 bool SamplerGivesIndependentPasses(const std::string& sampler) { return sampler.empty() || sampler == "independent"; }
 
+std::string SameRender(const RenderProvenance& a, const RenderProvenance& b) {
+  if (!a.header || !b.header || CompareIdentities(a.header->identity, b.header->identity)) return "";
+  const RenderIdentity& id = a.header->identity;
+  if (RecordsOverlap(*a.header, *b.header))
+    return fmt::format("{} and {} hold the same samples (one render, seed {}, overlapping sample ranges): they are "
+                       "not independent renders",
+                       a.path, b.path, id.seed);
+  if (!SamplerGivesIndependentPasses(id.sampler))
+    return fmt::format("{} and {} are passes of one {} render (seed {}): parts of one scrambled sequence are not "
+                       "independent samples of the pixel mean; give each render its own --seed",
+                       a.path, b.path, id.sampler, id.seed);
+  return "";
+}
+
 std::string SharedRandomNumbers(const RenderProvenance& a, const RenderProvenance& b) {
-  if (!a.seed || !b.seed || *a.seed != *b.seed) return "";
-  if (a.samples && b.samples) {
-    const bool overlap = a.samples->first < b.samples->second && b.samples->first < a.samples->second;
-    if (!overlap) return "";
-  }
-  const std::string integrators =
-      a.integrator.empty() || b.integrator.empty() ? ""
-      : a.integrator == b.integrator              ? fmt::format(", both {}", a.integrator)
-                                                  : fmt::format(", {} and {}", a.integrator, b.integrator);
+  if (!a.header || !b.header) return "";
+  const RenderIdentity &x = a.header->identity, &y = b.header->identity;
+  if (x.seed != y.seed || x.sampler != y.sampler) return "";
+  if (SamplerGivesIndependentPasses(x.sampler) && !RecordsOverlap(*a.header, *b.header)) return "";
+  const std::string integrators = x.integrator == y.integrator ? fmt::format(", both {}", x.integrator)
+                                                               : fmt::format(", {} and {}", x.integrator, y.integrator);
   return fmt::format("{} and {} share seed {} ({}, {}{}): their random numbers are the same, not independent",
-                     a.path, b.path, *a.seed, SamplesText(a), SamplesText(b), integrators);
+                     a.path, b.path, x.seed, SamplesText(*a.header), SamplesText(*b.header), integrators);
+}
+
+void CheckNoRenderTwice(const std::vector<RenderProvenance>& renders) {
+  for (size_t i = 0; i < renders.size(); ++i)
+    for (size_t j = 0; j < i; ++j) {
+      const std::string why = SameRender(renders[j], renders[i]);
+      if (!why.empty()) throw Error(why);
+    }
 }
 
 std::vector<std::string> DependentWithinGroup(const std::vector<RenderProvenance>& group) {
   std::vector<std::string> problems;
-  for (size_t i = 0; i < group.size(); ++i) {
-    if (group.size() > 1 && !SamplerGivesIndependentPasses(group[i].sampler))
-      problems.push_back(fmt::format("{}: sampler '{}' does not give independent passes", group[i].path,
-                                     group[i].sampler));
+  for (size_t i = 0; i < group.size(); ++i)
     for (size_t j = i + 1; j < group.size(); ++j) {
       std::string s = SharedRandomNumbers(group[i], group[j]);
       if (!s.empty()) problems.push_back(std::move(s));
     }
-  }
   return problems;
 }
 

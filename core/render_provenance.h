@@ -1,53 +1,61 @@
 #pragma once
-// Where a render's random numbers came from, as its EXR header records it (render and merge
-// write wf.* attributes), and whether two renders' random numbers overlap.
+// Where a render's random numbers came from, as its EXR header records it (the partial header
+// of core/partial_header.h: identity with seed and sampler, and the sample record), and whether
+// two renders' random numbers overlap.
 //
-// Statistical comparisons treat renders as independent draws. Two renders of the same seed whose
-// sample ranges overlap reuse the same random numbers for those samples (the sampler is keyed by
-// seed, pixel and sample index), whatever their scene or integrator: their noise is correlated,
-// a test between them is invalid, and an error against such a reference shrinks towards zero.
+// Statistical comparisons treat renders as independent draws. Two images of one render (equal
+// identities) whose records overlap hold the same samples, and two passes of one sobol render
+// are parts of one scrambled sequence: either pair is refused. Two renders of the same seed and
+// sampler whose records overlap reuse the same random numbers for those samples (the sampler is
+// keyed by seed, pixel and sample index), whatever their scene or integrator: their noise is
+// correlated, a test between them means little, and an error against such a reference shrinks
+// towards zero: that pair is warned about.
 
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/partial_header.h"
+
 namespace wf {
 
-/// What one image file says about how it was sampled. Fields are empty when the file does not
-/// record them (a PNG, an EXR of another program, an imgdiff moments file).
+/// What one image file says about how it was sampled.
 struct RenderProvenance {
   std::string path;
-  std::optional<uint64_t> seed;                             ///< wf.seed
-  std::optional<std::pair<uint32_t, uint32_t>> samples;  ///< wf.samples: [begin, end) per pixel
-  std::string integrator;                                   ///< wf.integrator
-  std::string scene;                                        ///< wf.scene
-  std::string sampler;                                      ///< wf.sampler (absent: independent)
-  std::map<std::string, std::string> attributes;            ///< every wf.* attribute, as written
+  /// Absent when the file is not one of render's EXRs (a PNG, another program's EXR, an imgdiff
+  /// moments file, a render from before the sample record).
+  std::optional<PartialHeader> header;
 
-  /// Samples per pixel (end - begin), 0 when not recorded.
-  uint32_t SamplesPerPixel() const { return samples ? samples->second - samples->first : 0; }
+  /// Samples per pixel, averaged over the image's window (its record's whole samples), 0 when
+  /// not recorded.
+  double SamplesPerPixel() const;
 };
 
-/// Reads the wf.* attributes of `path`: an EXR's header, nothing for other formats. Throws
-/// wf::Error when an EXR cannot be read or a recorded wf.seed / wf.samples is malformed.
+/// Reads the partial header of `path` when it has one. Throws wf::Error "FILE: ..." when an EXR
+/// cannot be read or its header is malformed.
 RenderProvenance ReadRenderProvenance(const std::string& path);
 
-/// Whether passes of a render made with `sampler` (a wf.sampler value; empty for renders that do
-/// not record one) are independent draws. Pseudo-random samplers give independent passes;
-/// a quasi-Monte Carlo sequence split into passes does not.
+/// Whether passes of a render made with `sampler` (a wf.sampler value) are independent draws.
+/// Pseudo-random samplers give independent passes; a quasi-Monte Carlo sequence split into
+/// passes does not.
 bool SamplerGivesIndependentPasses(const std::string& sampler);
 
-/// Why `a` and `b` cannot be treated as independent renders, or empty when nothing recorded says
-/// so: the same seed with overlapping sample ranges, or with a range unrecorded (merge's output
-/// records the seed but not the range, which most likely starts at 0). Renders that record no
-/// seed are assumed independent.
+/// Why `a` and `b` are not two renders at all, or empty: parts of one render (equal identities)
+/// whose records overlap (the same samples twice), or passes of one render whose sampler does
+/// not give independent passes. Such a pair must be refused.
+std::string SameRender(const RenderProvenance& a, const RenderProvenance& b);
+
+/// Why `a` and `b` share random numbers, or empty: the same seed and sampler with overlapping
+/// records (or, for a sampler without independent passes, any records). Renders that record
+/// nothing are assumed independent.
 std::string SharedRandomNumbers(const RenderProvenance& a, const RenderProvenance& b);
 
+/// Throws wf::Error with SameRender's reason for the first such pair among `renders`.
+void CheckNoRenderTwice(const std::vector<RenderProvenance>& renders);
+
 /// One line per pair of renders within `group` that share random numbers (a group's renders
-/// must be independent for its variance to mean anything), and per render of `group` whose
-/// sampler does not give independent passes (when the group holds several).
+/// must be independent for its variance to mean anything).
 std::vector<std::string> DependentWithinGroup(const std::vector<RenderProvenance>& group);
 
 /// One line per pair (a from `tests`, b from `references`) that shares random numbers.

@@ -108,14 +108,15 @@ expect 2 "--reference-spp with tests that record no samples" -- "$tmp"/box1-[12]
   --reference-spp 32
 grep -q "box1-1.png.*records none" "$tmp/err" || fail "missing sample count message: $(cat "$tmp/err")"
 
-# --- Renders sharing random numbers: a group against itself is warned about (stderr), a render
-# of the same seed and samples as a pass too.
-expect 0 "a group against itself" -- "${box1[@]}" --against "${box1[@]}" --block 4
-grep -q "warning: .*box1-1.exr and .*box1-1.exr share seed 1" "$tmp/err" || fail "no warning: $(cat "$tmp/err")"
-grep -q "assumes independent renders" "$tmp/err" || fail "no advice: $(cat "$tmp/err")"
-"$bin" "${box1[@]}" --against "$tmp/a.exr" --block 4 > "$tmp/out" 2> "$tmp/err"  # verdict aside
-grep -q "box1-1.exr and .*a.exr share seed 1 (samples \[0, 32), samples \[0, 16)" "$tmp/err" ||
+# --- Renders sharing random numbers: a group against itself is one render twice (refused), a
+# render of another scene with the same seed and samples as the passes is warned about (stderr).
+expect 2 "a group against itself" -- "${box1[@]}" --against "${box1[@]}" --block 4
+grep -q "box1-1.exr and .*box1-1.exr hold the same samples" "$tmp/err" || fail "same samples: $(cat "$tmp/err")"
+run_render "$spheres" --resolution 24x24 --spp 16 --seed 1 --output "$tmp/spheres-seed1.exr"
+"$bin" "${box1[@]}" --against "$tmp/spheres-seed1.exr" --block 4 > "$tmp/out" 2> "$tmp/err"  # verdict aside
+grep -q "warning: .*box1-1.exr and .*spheres-seed1.exr share seed 1 (samples \[0, 32), samples \[0, 16)" "$tmp/err" ||
   fail "no warning for a shared reference: $(cat "$tmp/err")"
+grep -q "assumes independent renders" "$tmp/err" || fail "no advice: $(cat "$tmp/err")"
 
 # --- Moments, then the mean-and-variance form (per pixel).
 expect 0 "write mean and variance" -- "${box1[@]}" --write-mean "$tmp/mean.exr" --write-variance "$tmp/var.exr"

@@ -1,5 +1,5 @@
-// Render provenance (core/render_provenance.h): the wf.* attributes read back from EXR headers,
-// and which pairs of renders share random numbers.
+// Render provenance (core/render_provenance.h): partial headers read back from EXRs, which pairs
+// of images are one render twice (refused), and which share random numbers (warned about).
 #include "core/render_provenance.h"
 
 #include <gtest/gtest.h>
@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <map>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -35,65 +34,80 @@ class RenderProvenanceTest : public ::testing::Test {
   fs::path dir_;
 };
 
-RenderProvenance Render(const std::string& path, uint64_t seed, uint32_t begin, uint32_t end) {
-  RenderProvenance p;
-  p.path = path;
-  p.seed = seed;
-  p.samples = std::make_pair(begin, end);
-  return p;
+// A 4x4 render's header: seed, sampler, scene hash, samples [s0, s1) of every pixel.
+PartialHeader Header(const std::string& seed, uint32_t s0, uint32_t s1, const std::string& sampler = "independent",
+                     const std::string& sceneHash = "h1") {
+  PartialHeader h;
+  h.identity = {sceneHash, "nori", sampler, "path_mis", seed, "4 4", "error bound"};
+  h.x1 = h.y1 = 4;
+  const uint64_t n = 16ull * (s1 - s0);
+  h.record = {SampleBlock{0, 0, 4, 4, s0, s1, n, n}};
+  return h;
 }
+
+RenderProvenance Render(const std::string& path, const PartialHeader& h) { return {path, h}; }
 
 TEST_F(RenderProvenanceTest, ReadsWhatRenderWrites) {
-  const std::string path = Write("a.exr", {{"wf.seed", "18446744073709551615"},
-                                           {"wf.samples", "12 20"},
-                                           {"wf.integrator", "path_mis"},
-                                           {"wf.scene", "/x/cbox.xml"},
-                                           {"wf.sampler", "sobol"},
-                                           {"other", "kept out"}});
-  const RenderProvenance p = ReadRenderProvenance(path);
-  ASSERT_TRUE(p.seed.has_value());
-  EXPECT_EQ(*p.seed, 18446744073709551615ull);
-  EXPECT_EQ(p.SamplesPerPixel(), 8u);
-  EXPECT_EQ(p.samples->first, 12u);
-  EXPECT_EQ(p.integrator, "path_mis");
-  EXPECT_EQ(p.scene, "/x/cbox.xml");
-  EXPECT_EQ(p.sampler, "sobol");
-  EXPECT_EQ(p.attributes.count("other"), 0u);
-  EXPECT_EQ(p.attributes.at("wf.samples"), "12 20");
-  // Nothing recorded: a PNG, or an EXR of another program.
-  const RenderProvenance none = ReadRenderProvenance(Write("b.exr", {}));
-  EXPECT_FALSE(none.seed.has_value());
-  EXPECT_EQ(none.SamplesPerPixel(), 0u);
-  EXPECT_FALSE(ReadRenderProvenance((dir_ / "c.png").string()).seed.has_value());
+  const RenderProvenance p = ReadRenderProvenance(Write("a.exr", PartialHeaderAttributes(Header("7", 12, 20))));
+  ASSERT_TRUE(p.header.has_value());
+  EXPECT_EQ(p.header->identity.seed, "7");
+  EXPECT_DOUBLE_EQ(p.SamplesPerPixel(), 8.0);
+  // Nothing recorded: an EXR of another program, a PNG.
+  const RenderProvenance none = ReadRenderProvenance(Write("b.exr", {{"wf.meanRenders", "8"}}));
+  EXPECT_FALSE(none.header.has_value());
+  EXPECT_EQ(none.SamplesPerPixel(), 0.0);
+  EXPECT_FALSE(ReadRenderProvenance((dir_ / "c.png").string()).header.has_value());
 }
 
-TEST_F(RenderProvenanceTest, MalformedAttributesNameTheFile) {
-  const std::vector<std::pair<std::string, std::string>> bad = {
-      {"wf.seed", "12x"}, {"wf.seed", ""}, {"wf.seed", "-3"}, {"wf.seed", "18446744073709551616"}, {"wf.samples", "5"}, {"wf.samples", "9 3"}};
-  for (const auto& [name, value] : bad) {
-    const std::string path = Write("bad.exr", {{name, value}});
-    try {
-      ReadRenderProvenance(path);
-      ADD_FAILURE() << name << "='" << value << "' accepted";
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find("bad.exr"), std::string::npos) << e.what();
-    }
+// Half of a 4x4 window done: the samples per pixel are the average over the window.
+TEST(RenderProvenance, SamplesPerPixelAveragesTheRecord) {
+  PartialHeader h = Header("1", 0, 8);
+  h.record = {SampleBlock{0, 0, 4, 2, 0, 8, 64, 64}, SampleBlock{0, 2, 4, 4, 0, 8, 0, 64}};
+  EXPECT_DOUBLE_EQ(Render("a", h).SamplesPerPixel(), 4.0);
+}
+
+TEST_F(RenderProvenanceTest, MalformedHeadersNameTheFile) {
+  std::map<std::string, std::string> bad = PartialHeaderAttributes(Header("1", 0, 4));
+  bad["wf.record"] = "0 0 4 4 9 3 1 1";
+  try {
+    ReadRenderProvenance(Write("bad.exr", bad));
+    ADD_FAILURE() << "a malformed record accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.exr"), std::string::npos) << e.what();
   }
 }
 
-TEST(RenderProvenance, SharedRandomNumbersNeedTheSameSeedAndOverlappingSamples) {
-  const RenderProvenance a = Render("a", 0, 0, 64), b = Render("b", 0, 32, 96), c = Render("c", 0, 64, 128),
-                         d = Render("d", 1, 0, 64);
-  EXPECT_NE(SharedRandomNumbers(a, b).find("share seed 0"), std::string::npos);
-  EXPECT_EQ(SharedRandomNumbers(a, c), "");  // disjoint passes of one render
+TEST(RenderProvenance, OneRenderTwiceIsRefused) {
+  const RenderProvenance a = Render("a", Header("0", 0, 64)), b = Render("b", Header("0", 32, 96)),
+                         c = Render("c", Header("0", 64, 128)), d = Render("d", Header("1", 0, 64));
+  EXPECT_NE(SameRender(a, b).find("a and b hold the same samples"), std::string::npos);
+  EXPECT_EQ(SameRender(a, c), "");  // disjoint passes of one render
+  EXPECT_EQ(SameRender(a, d), "");  // another seed
+  EXPECT_THROW(CheckNoRenderTwice({a, c, d, b}), Error);
+  EXPECT_NO_THROW(CheckNoRenderTwice({a, c, d}));
+  // Under sobol, disjoint passes of one render are parts of one sequence.
+  const RenderProvenance q1 = Render("q1", Header("5", 0, 4, "sobol")), q2 = Render("q2", Header("5", 4, 8, "sobol")),
+                         q3 = Render("q3", Header("6", 4, 8, "sobol"));
+  EXPECT_NE(SameRender(q1, q2).find("passes of one sobol render"), std::string::npos);
+  EXPECT_EQ(SameRender(q1, q3), "");  // renders of their own seeds
+  EXPECT_EQ(SameRender(RenderProvenance{"x", {}}, a), "");  // nothing recorded: assumed independent
+}
+
+TEST(RenderProvenance, SharedRandomNumbersNeedTheSameSeedSamplerAndSamples) {
+  // Other scenes (their content hashes differ), so these are not one render.
+  const RenderProvenance a = Render("a", Header("0", 0, 64, "independent", "s1")),
+                         b = Render("b", Header("0", 32, 96, "independent", "s2")),
+                         c = Render("c", Header("0", 64, 128, "independent", "s3")),
+                         d = Render("d", Header("1", 0, 64, "independent", "s4")),
+                         e = Render("e", Header("0", 0, 64, "sobol", "s5"));
+  EXPECT_NE(SharedRandomNumbers(a, b).find("share seed 0 (samples [0, 64), samples [32, 96), both path_mis)"),
+            std::string::npos)
+      << SharedRandomNumbers(a, b);
+  EXPECT_EQ(SharedRandomNumbers(a, c), "");  // disjoint samples
   EXPECT_EQ(SharedRandomNumbers(a, d), "");  // another seed
-  RenderProvenance merged = a;               // merge records the seed, not the range
-  merged.samples.reset();
-  EXPECT_NE(SharedRandomNumbers(merged, c), "");
-  RenderProvenance unknown;  // no seed recorded: assumed independent
-  EXPECT_EQ(SharedRandomNumbers(unknown, a), "");
-  const std::vector<std::string> within = DependentWithinGroup({a, b, c, d});
-  EXPECT_EQ(within.size(), 2u);  // a-b and b-c
+  EXPECT_EQ(SharedRandomNumbers(a, e), "");  // another sampler's numbers
+  EXPECT_EQ(SharedRandomNumbers(RenderProvenance{"x", {}}, a), "");
+  EXPECT_EQ(DependentWithinGroup({a, b, c, d}).size(), 2u);  // a-b and b-c
   EXPECT_EQ(DependentAcrossGroups({a, c}, {d}).size(), 0u);
   EXPECT_EQ(DependentAcrossGroups({a, c}, {b}).size(), 2u);
 }
@@ -103,10 +117,10 @@ TEST(RenderProvenance, OnlyIndependentSamplersGiveIndependentPasses) {
   EXPECT_TRUE(SamplerGivesIndependentPasses(""));
   EXPECT_TRUE(SamplerGivesIndependentPasses("independent"));
   EXPECT_FALSE(SamplerGivesIndependentPasses("sobol"));
-  RenderProvenance a = Render("a", 0, 0, 4), b = Render("b", 0, 4, 8);
-  a.sampler = b.sampler = "sobol";
-  EXPECT_EQ(DependentWithinGroup({a, b}).size(), 2u);
-  EXPECT_TRUE(DependentWithinGroup({a}).empty());
+  // Two scenes' sobol renders of one seed draw from one scrambled sequence, even disjoint.
+  const RenderProvenance q1 = Render("q1", Header("5", 0, 4, "sobol", "s1")),
+                         q2 = Render("q2", Header("5", 4, 8, "sobol", "s2"));
+  EXPECT_NE(SharedRandomNumbers(q1, q2), "");
 }
 
 }  // namespace

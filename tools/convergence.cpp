@@ -233,18 +233,20 @@ wf::ImageMetrics::Values HalvesFloor(const Options& o, const wf::Image& referenc
 // samples [0, n) with o.seed, and a render of the same seed over any of them would make the
 // error fall towards the reference's rounding instead of measuring convergence.
 void CheckIndependentReference(const Options& o) {
-  wf::RenderProvenance run;
-  run.path = "this run";
-  run.seed = o.seed;
   std::vector<std::string> files = {o.reference};
   files.insert(files.end(), o.halves.begin(), o.halves.end());
   for (const std::string& file : files) {
     const wf::RenderProvenance ref = wf::ReadRenderProvenance(file);
-    if (wf::SharedRandomNumbers(ref, run).empty()) continue;
+    if (!ref.header || ref.header->identity.seed != std::to_string(o.seed)) continue;
+    const std::string& sampler = ref.header->identity.sampler;
+    if (!o.samplers.empty() && std::find(o.samplers.begin(), o.samplers.end(), sampler) == o.samplers.end())
+      continue;  // another sampler's random numbers
+    uint32_t s0 = UINT32_MAX, s1 = 0;  // the span of its record
+    for (const wf::SampleBlock& b : ref.header->record) s0 = std::min(s0, b.s0), s1 = std::max(s1, b.s1);
     const std::string what = fmt::format(
-        "{} was rendered with seed {}{}, this run's: the run (samples from 0 up) would reuse its random numbers",
-        file, o.seed,
-        ref.samples ? fmt::format(" (samples [{}, {}))", ref.samples->first, ref.samples->second) : std::string());
+        "{} was rendered with seed {} (samples [{}, {})), this run's: the run (samples from 0 up) would reuse its "
+        "random numbers",
+        file, o.seed, s0, s1);
     if (!o.allowCorrelated) throw wf::Error(what + "; pass another --seed (or --allow-correlated-reference)");
     std::fprintf(stderr, "convergence: warning: %s\n", what.c_str());
   }

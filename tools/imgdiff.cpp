@@ -79,33 +79,11 @@ std::vector<wf::Image> ReadAll(const std::vector<std::string>& paths, const std:
 // render's EXRs of one render (equal identities, core/partial_header.h; other files cannot be
 // checked) hold the same samples where their sample records overlap, and under the sobol
 // sampler are parts of one scrambled sequence even where they do not: such a pair is refused,
-// naming both files.
+// naming both files (core/render_provenance.h).
 void CheckIndependentRenders(const std::vector<std::string>& paths) {
-  std::vector<std::pair<std::string, wf::PartialHeader>> renders;
-  for (const std::string& p : paths) {
-    if (p.size() < 4 || p.compare(p.size() - 4, 4, ".exr") != 0) continue;
-    wf::PartialHeader h;
-    try {
-      h = wf::ReadPartialHeader(p);
-    } catch (const wf::Error&) {
-      continue;  // not a render of ours
-    }
-    for (const auto& [other, o] : renders) {
-      if (wf::CompareIdentities(h.identity, o.identity)) continue;
-      for (const wf::SampleBlock& a : h.record)
-        for (const wf::SampleBlock& b : o.record)
-          if (wf::BlocksOverlap(a, b))
-            throw wf::Error(fmt::format("{} and {} hold the same samples (one render, seed {}, overlapping sample "
-                                        "ranges): they are not independent renders",
-                                        other, p, h.identity.seed));
-      if (h.identity.sampler == "sobol")
-        throw wf::Error(fmt::format("{} and {} are passes of one sobol render (seed {}): parts of one scrambled "
-                                    "sequence are not independent samples of the pixel mean; give each render its "
-                                    "own --seed",
-                                    other, p, h.identity.seed));
-    }
-    renders.push_back({p, std::move(h)});
-  }
+  std::vector<wf::RenderProvenance> renders;
+  for (const std::string& p : paths) renders.push_back(wf::ReadRenderProvenance(p));
+  wf::CheckNoRenderTwice(renders);
 }
 
 void PrintMetrics(const wf::ImageMetrics& m) {
@@ -209,10 +187,10 @@ struct StatisticalInputs {
 double TestSamples(const std::vector<std::string>& paths) {
   double total = 0;
   for (const std::string& p : paths) {
-    const uint32_t spp = wf::ReadRenderProvenance(p).SamplesPerPixel();
-    if (spp == 0)
+    const double spp = wf::ReadRenderProvenance(p).SamplesPerPixel();
+    if (spp <= 0)
       throw wf::Error(fmt::format("--reference-spp needs the test renders' sample counts, and {} records none "
-                                  "(render's EXRs carry wf.samples)",
+                                  "(render's EXRs carry wf.record)",
                                   p));
     total += spp;
   }
@@ -224,9 +202,6 @@ double TestSamples(const std::vector<std::string>& paths) {
 // render like the references, so its variance is theirs per render: s^2 (1 + 1/n) in all.
 void ReadGroups(const Options& o, const std::vector<wf::Image>& tests, StatisticalInputs* in) {
   in->block = o.block;
-  std::vector<std::string> all = o.images;
-  all.insert(all.end(), o.against.begin(), o.against.end());
-  CheckIndependentRenders(all);
   const std::vector<wf::Image> refs = ReadAll(o.against, o.images[0], &tests[0]);
   if (tests.size() < 2 && refs.size() < 2)
     throw wf::Error(
@@ -300,16 +275,19 @@ StatisticalInputs ReadStatisticalInputs(const Options& o) {
   return in;
 }
 
-// Warns (stderr) when the renders' headers say that two of them share random numbers: within
-// a group its variance shrinks, across the groups the difference does; either way the test
-// means nothing.
-void WarnDependentRenders(const Options& o) {
+// Refuses two images of one render (CheckIndependentRenders), and warns (stderr) when the
+// renders' headers say that two of them share random numbers: within a group its variance
+// shrinks, across the groups the difference does; either way the test means little.
+void CheckRenderProvenance(const Options& o) {
   const auto read = [](const std::vector<std::string>& paths) {
     std::vector<wf::RenderProvenance> p;
     for (const std::string& path : paths) p.push_back(wf::ReadRenderProvenance(path));
     return p;
   };
   const auto tests = read(o.images), refs = read(o.against);
+  std::vector<wf::RenderProvenance> all = tests;
+  all.insert(all.end(), refs.begin(), refs.end());
+  wf::CheckNoRenderTwice(all);
   std::vector<std::string> problems = wf::DependentWithinGroup(tests);
   for (std::string& s : wf::DependentWithinGroup(refs)) problems.push_back(std::move(s));
   for (std::string& s : wf::DependentAcrossGroups(tests, refs)) problems.push_back(std::move(s));
@@ -329,7 +307,7 @@ int RunStatistical(const Options& o) {
   if (o.referenceMean.empty() != o.referenceVariance.empty())
     throw wf::Error("--reference-mean and --reference-variance go together");
   if (o.referenceSpp > 0 && o.against.empty()) throw wf::Error("--reference-spp goes with --against");
-  WarnDependentRenders(o);
+  CheckRenderProvenance(o);
   const StatisticalInputs in = ReadStatisticalInputs(o);
   // The mean-and-variance form takes its variance images as given: no pooling.
   const int pool = o.against.empty() ? 0 : o.pool;
