@@ -1,13 +1,14 @@
 // The sobol sampler is unbiased and better stratified, on whole renders: the mean of many seeds'
-// sobol renders equals the mean of many seeds' independent renders within their noise (Welch's
-// t-test per block, as imgdiff's statistical mode), a few percent brighter image fails the same test,
-// and across seeds the sobol renders vary less.
+// sobol renders equals the mean of many seeds' independent renders within their noise (imgdiff's
+// statistical comparison of two groups: Welch's t-test per block, the whole image and windows),
+// a few percent brighter image fails the same test, and across seeds the sobol renders vary less.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "core/image_comparison.h"
 #include "core/pixel_statistics.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
@@ -17,7 +18,7 @@ namespace wf {
 namespace {
 
 constexpr int kSeeds = 16, kSpp = 16, kBlock = 4;
-constexpr PixelTestOptions kTest{0.01, 0.99};
+constexpr ComparisonOptions kTest{0.01, 0.99, 1, kBlock};
 
 // kSeeds renders with seeds 1.. (independent randomisations under either sampler).
 std::vector<Image> Renders(const std::string& scene, int w, int h, SamplerType sampler) {
@@ -48,22 +49,19 @@ void ExpectSameMean(const std::string& scene, int w, int h, double minVarianceGa
   SCOPED_TRACE(scene);
   const std::vector<Image> sobol = Renders(scene, w, h, SamplerType::kSobol);
   const std::vector<Image> independent = Renders(scene, w, h, SamplerType::kIndependent);
-  // Pooled as the regression suite does: heavy tails (caustics) otherwise reject correct cells.
-  const PixelEstimate a = PoolVariance(EstimateFromRenders(sobol, kBlock), 1);
-  const PixelEstimate b = PoolVariance(EstimateFromRenders(independent, kBlock), 1);
-  const PixelTestResult same = PerPixelTest(a, b, kTest);
-  EXPECT_TRUE(same.pass) << same.passed << " of " << same.cells << " cells, worst z " << same.worstZ;
+  const PixelEstimate a = EstimateFromRenders(sobol, kBlock), b = EstimateFromRenders(independent, kBlock);
+  const ImageComparison same = CompareEstimates(a, b, kTest);
+  EXPECT_TRUE(same.pass) << ComparisonSummary(same);
   // The test has the power to see a small bias: slightly brighter sobol renders fail it.
   std::vector<Image> brighter = sobol;
   for (Image& im : brighter)
     for (size_t i = 0; i < im.PixelCount() * 3; ++i) im.Data()[i] *= 1 + brighten;
-  const PixelTestResult bright = PerPixelTest(PoolVariance(EstimateFromRenders(brighter, kBlock), 1), b, kTest);
-  EXPECT_FALSE(bright.pass) << brighten * 100 << "% brighter passed: " << bright.passed << " of " << bright.cells;
+  const ImageComparison bright = CompareEstimates(EstimateFromRenders(brighter, kBlock), b, kTest);
+  EXPECT_FALSE(bright.pass) << brighten * 100 << "% brighter passed: " << ComparisonSummary(bright);
   // The stratification at work: the variance across seeds, per block, is lower under sobol.
   const double gain = MeanVariance(EstimateFromRenders(independent, kBlock)) /
                       MeanVariance(EstimateFromRenders(sobol, kBlock));
-  std::printf("%s: %d of %d cells agree, worst z %+.2f; variance independent / sobol %.2f\n", scene.c_str(),
-              same.passed, same.cells, same.worstZ, gain);
+  std::printf("%s: %s; variance independent / sobol %.2f\n", scene.c_str(), ComparisonSummary(same).c_str(), gain);
   EXPECT_GT(gain, minVarianceGain);
 }
 
