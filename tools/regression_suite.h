@@ -19,8 +19,9 @@ namespace wf {
 /// How the suite renders and compares.
 struct RegressionSettings {
   /// Independent renders per comparison (disjoint sample ranges of one render) and the samples
-  /// of each: 512 spp in all, the fewest at which a 2% albedo change over a tenth of the image
-  /// fails 95% of the time (docs/accuracy.md, calibrate_imgdiff).
+  /// of each: 512 spp in all, where a 2% albedo change over a tenth of the image fails for most
+  /// seeds (half from 1.5%, 95% from 2.2%) and a light's 2% for all (docs/accuracy.md,
+  /// calibrate_imgdiff).
   int passes = 32;
   int sppPerPass = 16;
   int block = 8;              ///< cells are block x block pixels
