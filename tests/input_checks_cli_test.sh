@@ -94,6 +94,9 @@ expect 2 "--threshold: must be a finite number, got 'nan'" imgdiff "$tmp/o.exr" 
 expect 2 "--threshold: must be >= 0 for rmse" imgdiff "$tmp/o.exr" "$tmp/o.exr" --threshold -1
 expect 2 "--alpha: must be a finite number in [1e-12, 0.5], got 'nan'" imgdiff "$tmp/o.exr" --against "$tmp/o.exr" --alpha nan
 expect 2 "--heatmap: must name a .png file" imgdiff "$tmp/o.exr" "$tmp/o.exr" --heatmap "$tmp/h.exr"
+expect 2 "--reference-spp: must be a finite number > 0, got '0'" imgdiff "$tmp/o.exr" --against "$tmp/o.exr" --reference-spp 0
+expect 2 "--pairs: must be an integer from 1 to 100000, got '0'" calibrate_imgdiff --pairs 0
+expect 2 "calibrate_imgdiff: The following argument was not expected: --bogus" calibrate_imgdiff --bogus
 expect 2 "cannot read image '/dev/zero': not a regular file (a character device)" imgdiff /dev/zero "$tmp/o.exr"
 expect 2 "cannot read image '$data/fuzz/exr/huge-data-window.exr': the header declares 65536 pixel chunks" \
     imgdiff "$data/fuzz/exr/huge-data-window.exr" "$tmp/o.exr"

@@ -27,6 +27,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "scene/scene_loader.h"
+#include "tools/cli_checks.h"
 #include "tools/regression_suite.h"
 
 namespace {
@@ -251,25 +252,21 @@ int main(int argc, char** argv) {
                "scenes. Prints Markdown tables."};
   Options o;
   app.add_option("--pairs", o.pairs, "pairs of correct render groups per scene (2 x pairs groups)")
-      ->check(CLI::Range(1, 100000))->capture_default_str();
-  app.add_option("--power-seeds", o.powerSeeds, "seeds per power figure")->check(CLI::Range(2, 100000))
+      ->check(wf::cli::IntegerIn(1, 100000))->capture_default_str();
+  app.add_option("--power-seeds", o.powerSeeds, "seeds per power figure")->check(wf::cli::IntegerIn(2, 100000))
       ->capture_default_str();
   app.add_option("--validation-seeds", o.validationSeeds, "fresh seeds that check each power figure")
-      ->check(CLI::Range(1, 100000))->capture_default_str();
+      ->check(wf::cli::IntegerIn(1, 100000))->capture_default_str();
   app.add_flag("!--no-validate", o.validate, "skip the validation renders");
   app.add_option("--scenes", o.scenes, "reference names to run (default all), e.g. cbox,veach")->delimiter(',');
   app.add_option("--changes", o.kinds, "kinds to measure: brightening, albedo, alpha, ior, radiance (default all)")
       ->delimiter(',');
   app.add_option("--passes", o.settings.passes, "passes per group (the suite's by default)")
-      ->check(CLI::Range(2, 4096))->capture_default_str();
-  app.add_option("--spp", o.settings.sppPerPass, "samples per pixel per pass")->check(CLI::Range(1, 1 << 20))
+      ->check(wf::cli::IntegerIn(2, 4096))->capture_default_str();
+  app.add_option("--spp", o.settings.sppPerPass, "samples per pixel per pass")->check(wf::cli::IntegerIn(1, 1 << 20))
       ->capture_default_str();
   app.add_option("--data", o.data, "the project's data directory")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const std::optional<int> status = wf::cli::Parse(app, argc, argv, "calibrate_imgdiff")) return *status;
   try {
     return Run(o);
   } catch (const wf::Error& e) {
