@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "core/bsdf.h"
-#include "core/chi2_test.h"
+#include "tools/analysis/chi2_test.h"
 #include "core/rng.h"
-#include "core/t_test.h"
+#include "tools/analysis/t_test.h"
 #include "tests/bsdf_cases.h"
 #include "tools/stat_runner.h"
 

@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "core/chi2_test.h"
-#include "core/t_test.h"
+#include "tools/analysis/chi2_test.h"
+#include "tools/analysis/t_test.h"
 #include "core/warp.h"
 
 namespace wf {

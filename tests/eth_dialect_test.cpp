@@ -9,12 +9,12 @@
 #include <tuple>
 #include <vector>
 
-#include "core/pixel_statistics.h"
-#include "core/t_test.h"
+#include "tools/analysis/pixel_statistics.h"
+#include "tools/analysis/t_test.h"
 #include "kernels/camera_rays.h"
 #include "kernels/plan.h"
 #include "kernels/renderer.h"
-#include "kernels/sample_statistics.h"
+#include "tools/analysis/sample_statistics.h"
 #include "scene/camera.h"
 #include "scene/dialect.h"
 #include "scene/scene_features.h"

@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "core/image_metrics.h"
+#include "tools/analysis/image_metrics.h"
 
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"

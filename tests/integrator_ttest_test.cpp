@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "core/t_test.h"
-#include "kernels/sample_statistics.h"
+#include "tools/analysis/t_test.h"
+#include "tools/analysis/sample_statistics.h"
 #include "scene/scene_loader.h"
 #include "tests/test_paths.h"
 

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <vector>
 
-#include "core/t_test.h"
+#include "tools/analysis/t_test.h"
 #include "kernels/plan.h"
 #include "kernels/renderer.h"
 #include "kernels/sample_dims.h"
-#include "kernels/sample_statistics.h"
+#include "tools/analysis/sample_statistics.h"
 #include "scene/camera.h"
 #include "scene/scene_loader.h"
 #include "tests/reference_path_tracer.h"

@@ -1,6 +1,6 @@
-// Per-pixel statistics (core/pixel_statistics.h) on hand-made and synthetic images, and the
-// heatmap pieces imgdiff draws with (core/heatmap.h).
-#include "core/pixel_statistics.h"
+// Per-pixel statistics (tools/analysis/pixel_statistics.h) on hand-made and synthetic images, and the
+// heatmap pieces imgdiff draws with (tools/analysis/heatmap.h).
+#include "tools/analysis/pixel_statistics.h"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <random>
 
 #include "core/error.h"
-#include "core/heatmap.h"
-#include "core/image_comparison.h"
-#include "core/image_wide_test.h"
-#include "core/zero_variance_cells.h"
+#include "tools/analysis/heatmap.h"
+#include "tools/analysis/image_comparison.h"
+#include "tools/analysis/image_wide_test.h"
+#include "tools/analysis/zero_variance_cells.h"
 
 namespace wf {
 namespace {

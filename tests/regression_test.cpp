@@ -1,6 +1,6 @@
 // Regression image diffs: our scenes (data/scenes) rendered at the suite's budget against their
 // stored 4096-spp references (data/references, tools/make_regression_refs.sh), judged by the
-// statistical comparison of core/image_comparison.h at tools/regression_suite.h's settings.
+// statistical comparison of tools/analysis/image_comparison.h at tools/regression_suite.h's settings.
 //
 // Each scene is rendered as 32 passes of 16 samples: disjoint sample ranges of one 512-spp
 // render, so the cost of that render, and 32 independent images whose spread measures the noise.
@@ -28,8 +28,8 @@
 
 #include "core/error.h"
 #include "core/image.h"
-#include "core/image_comparison.h"
-#include "core/pixel_statistics.h"
+#include "tools/analysis/image_comparison.h"
+#include "tools/analysis/pixel_statistics.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
 #include "tests/test_paths.h"

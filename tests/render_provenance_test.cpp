@@ -1,6 +1,6 @@
-// Render provenance (core/render_provenance.h): partial headers read back from EXRs, which pairs
+// Render provenance (tools/analysis/render_provenance.h): partial headers read back from EXRs, which pairs
 // of images are one render twice (refused), and which share random numbers (warned about).
-#include "core/render_provenance.h"
+#include "tools/analysis/render_provenance.h"
 
 #include <gtest/gtest.h>
 

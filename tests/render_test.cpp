@@ -11,7 +11,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
-#include "core/image_metrics.h"
+#include "tools/analysis/image_metrics.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
 #include "tests/test_paths.h"

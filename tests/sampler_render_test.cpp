@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/image_comparison.h"
-#include "core/pixel_statistics.h"
+#include "tools/analysis/image_comparison.h"
+#include "tools/analysis/pixel_statistics.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
 #include "tests/test_paths.h"

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/image_metrics.h"
+#include "tools/analysis/image_metrics.h"
 #include "core/simd_math.h"
 #include "core/simd_math_batch.h"
 #include "kernels/renderer.h"

@@ -12,18 +12,18 @@
 #include <tuple>
 #include <vector>
 
-#include "core/chi2_test.h"
+#include "tools/analysis/chi2_test.h"
 #include "core/error.h"
 #include "core/frame.h"
 #include "core/rng.h"
-#include "core/t_test.h"
+#include "tools/analysis/t_test.h"
 #include "core/warp.h"
 #include "kernels/intersect.h"
 #include "kernels/sample_lights.h"
 #include "kernels/plan.h"
 #include "kernels/ray_offset.h"
 #include "kernels/renderer.h"
-#include "kernels/sample_statistics.h"
+#include "tools/analysis/sample_statistics.h"
 #include "kernels/scene_tables.h"
 #include "kernels/sphere_lanes.h"
 #include "kernels/sphere_quadratic.h"

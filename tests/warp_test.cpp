@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/chi2_test.h"
+#include "tools/analysis/chi2_test.h"
 #include "core/discrete_pdf.h"
 #include "core/warp.h"
 #include "core/warp_simd.h"

@@ -1,4 +1,4 @@
-// calibrate_imgdiff: measures the regression suite's statistical comparison (core/image_comparison.h
+// calibrate_imgdiff: measures the regression suite's statistical comparison (tools/analysis/image_comparison.h
 // at tools/regression_suite.h's settings) on its own scenes.
 //   (a) False alarms: P pairs of correct render groups per scene (seeds 1..2P): each group
 //       against the stored reference, and the pairs against each other. Reported with the

@@ -21,7 +21,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image.h"
-#include "core/render_provenance.h"
+#include "tools/analysis/render_provenance.h"
 #include "kernels/renderer.h"
 #include "scene/scene_loader.h"
 #include "tools/dialect_option.h"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/image.h"
-#include "core/image_metrics.h"
+#include "tools/analysis/image_metrics.h"
 #include "kernels/renderer.h"
 #include "scene/scene_desc.h"
 

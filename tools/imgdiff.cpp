@@ -1,7 +1,7 @@
 // imgdiff: compares images (EXR or PNG). Three modes, chosen by the options given:
 //   metrics      imgdiff TEST REF            MSE, RMSE, relMSE, MAPE, max, PSNR; --heatmap
 //   statistical  imgdiff T1 T2.. --against R1 [R2..]        per-block Welch t-tests and combined
-//                                                           z of renders (core/image_comparison.h)
+//                                                           z of renders (tools/analysis/image_comparison.h)
 //                imgdiff T --reference-mean M --reference-variance V   per-pixel z-test
 //   moments      imgdiff R1 R2.. --write-mean M --write-variance V
 // Exit status: 0 pass, 1 the check failed (threshold, statistical test), 2 bad usage or input.
@@ -19,13 +19,13 @@
 #include <vector>
 
 #include "core/error.h"
-#include "core/heatmap.h"
+#include "tools/analysis/heatmap.h"
 #include "core/image.h"
-#include "core/image_comparison.h"
-#include "core/image_metrics.h"
+#include "tools/analysis/image_comparison.h"
+#include "tools/analysis/image_metrics.h"
 #include "core/partial_header.h"
-#include "core/pixel_statistics.h"
-#include "core/render_provenance.h"
+#include "tools/analysis/pixel_statistics.h"
+#include "tools/analysis/render_provenance.h"
 #include "tools/cli_checks.h"
 
 namespace {
@@ -79,7 +79,7 @@ std::vector<wf::Image> ReadAll(const std::vector<std::string>& paths, const std:
 // render's EXRs of one render (equal identities, core/partial_header.h; other files cannot be
 // checked) hold the same samples where their sample records overlap, and under the sobol
 // sampler are parts of one scrambled sequence even where they do not: such a pair is refused,
-// naming both files (core/render_provenance.h).
+// naming both files (tools/analysis/render_provenance.h).
 void CheckIndependentRenders(const std::vector<std::string>& paths) {
   std::vector<wf::RenderProvenance> renders;
   for (const std::string& p : paths) renders.push_back(wf::ReadRenderProvenance(p));

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/pixel_statistics.h"
+#include "tools/analysis/pixel_statistics.h"
 #include "kernels/renderer.h"
 
 namespace wf {

@@ -2,7 +2,7 @@
 // The regression suite's inputs and settings, in one place for regression_test and for
 // calibrate_imgdiff, which measures the suite's false-alarm rate and power: our scenes
 // (data/references/scenes.txt) rendered as independent passes, compared with their stored
-// references (data/references/*.exr) by core/image_comparison.h, and the scene changes the
+// references (data/references/*.exr) by tools/analysis/image_comparison.h, and the scene changes the
 // suite must see (data/references/changes.txt).
 
 #include <cstdint>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/image.h"
-#include "core/image_comparison.h"
+#include "tools/analysis/image_comparison.h"
 #include "core/sampler.h"
 #include "scene/scene_desc.h"
 

@@ -4,7 +4,7 @@
 // Eval |cos|). Composite Gauss-Legendre in (u = cos theta_o, phi), d omega = du dphi, on panels
 // that end on, and are graded geometrically towards, the places where the integrand is not
 // smooth: lobe peaks, the horizon, and the circles where a kink runs. Adaptive Simpson on a
-// coarse start grid (core/chi2_test.h) can miss a lobe that is narrow at a cell border: the
+// coarse start grid (tools/analysis/chi2_test.h) can miss a lobe that is narrow at a cell border: the
 // grazing-reflection peak of a rough dielectric at alpha 0.1 lost 3% of a cell's mass.
 
 #include <functional>

@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "core/bsdf.h"
-#include "core/chi2_test.h"
+#include "tools/analysis/chi2_test.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/sampler.h"

@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
-#include "core/chi2_test.h"
-#include "core/t_test.h"
+#include "tools/analysis/chi2_test.h"
+#include "tools/analysis/t_test.h"
 #include "core/vec.h"
 #include "scene/scene_desc.h"
 
@@ -47,7 +47,7 @@ using SceneCaseEstimator =
 
 struct StatRunOptions {
   /// The hook for scene-mode cases. Empty: they are SKIP. The stattest tool plugs in the
-  /// wavefront renderer (kernels/sample_statistics.h); this library does not depend on it.
+  /// wavefront renderer (tools/analysis/sample_statistics.h); this library does not depend on it.
   SceneCaseEstimator estimateSceneCase;
   std::ostream* log = nullptr;  ///< one line per case as it finishes (nullptr: quiet)
   uint64_t seed = 1;            ///< base seed; every case derives its own from it
@@ -82,7 +82,7 @@ StatFileResult RunStatTestFile(const std::string& path, const StatRunOptions& op
 /// Nori's chi-square test of one BSDF at the unit vector wi: options.sampleCount samples of
 /// SampleBsdf (points from Philox, or one Sobol pair keyed by options.seed; zero-weight samples
 /// dropped) binned on the cosThetaResolution x phiResolution grid over the whole sphere,
-/// expected counts from PdfBsdf integrated over every cell by graded Gauss-Legendre (tools/stat_quadrature.h), then Chi2Evaluate of core/chi2_test.h (pooling,
+/// expected counts from PdfBsdf integrated over every cell by graded Gauss-Legendre (tools/stat_quadrature.h), then Chi2Evaluate of tools/analysis/chi2_test.h (pooling,
 /// statistic, Sidak-corrected verdict over options.testCount).
 Chi2Result Chi2TestBsdf(const BsdfDesc& bsdf, Vec3 wi, const Chi2Options& options,
                         SamplerType sampler = SamplerType::kIndependent);

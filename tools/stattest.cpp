@@ -5,7 +5,7 @@
 //
 // Exit status: 0 when every case passed (SKIP does not fail), 1 when any case failed, 2 for a
 // malformed file or bad arguments (one line "file:line:col: problem" on stderr). Scene-mode
-// ttest cases run on the wavefront renderer (kernels/sample_statistics.h).
+// ttest cases run on the wavefront renderer (tools/analysis/sample_statistics.h).
 // --compute-references prints the exact references of a BSDF-mode ttest by quadrature, in the
 // form of the file's references property, so that new cases need no guessed values.
 
@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "kernels/sample_statistics.h"
+#include "tools/analysis/sample_statistics.h"
 #include "scene/scene_loader.h"
 #include "tools/cli_checks.h"
 #include "tools/dialect_option.h"

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/chi2_test.h"
+#include "tools/analysis/chi2_test.h"
 #include "core/discrete_pdf.h"
 #include "core/error.h"
 #include "core/image.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/chi2_test.h"
+#include "tools/analysis/chi2_test.h"
 #include "core/image.h"
 #include "core/vec.h"
 

@@ -1,4 +1,4 @@
-#include "core/pixel_statistics.h"
+#include "tools/analysis/pixel_statistics.h"
 
 #include <fmt/format.h>
 
@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "core/t_test.h"
-#include "core/zero_variance_cells.h"
+#include "tools/analysis/t_test.h"
+#include "tools/analysis/zero_variance_cells.h"
 
 namespace wf {
 namespace {

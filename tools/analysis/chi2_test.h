@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "core/t_test.h"
+#include "tools/analysis/t_test.h"
 #include "core/vec.h"
 
 namespace wf {

@@ -1,4 +1,4 @@
-#include "core/t_test.h"
+#include "tools/analysis/t_test.h"
 
 #include <algorithm>
 #include <cmath>

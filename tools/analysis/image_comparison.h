@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "core/image.h"
-#include "core/image_wide_test.h"
-#include "core/pixel_statistics.h"
-#include "core/zero_variance_cells.h"
+#include "tools/analysis/image_wide_test.h"
+#include "tools/analysis/pixel_statistics.h"
+#include "tools/analysis/zero_variance_cells.h"
 
 namespace wf {
 

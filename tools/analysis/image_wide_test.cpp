@@ -1,11 +1,11 @@
-#include "core/image_wide_test.h"
+#include "tools/analysis/image_wide_test.h"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <tuple>
 
-#include "core/t_test.h"
+#include "tools/analysis/t_test.h"
 
 namespace wf {
 namespace {

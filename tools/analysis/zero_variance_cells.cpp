@@ -1,4 +1,4 @@
-#include "core/zero_variance_cells.h"
+#include "tools/analysis/zero_variance_cells.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "core/image_comparison.h"
+#include "tools/analysis/image_comparison.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/heatmap.h"
-#include "core/t_test.h"
+#include "tools/analysis/heatmap.h"
+#include "tools/analysis/t_test.h"
 
 namespace wf {
 namespace {

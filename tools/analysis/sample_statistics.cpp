@@ -1,4 +1,4 @@
-#include "kernels/sample_statistics.h"
+#include "tools/analysis/sample_statistics.h"
 
 #include <algorithm>
 

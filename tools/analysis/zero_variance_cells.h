@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/pixel_statistics.h"
+#include "tools/analysis/pixel_statistics.h"
 
 namespace wf {
 

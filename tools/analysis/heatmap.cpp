@@ -1,4 +1,4 @@
-#include "core/heatmap.h"
+#include "tools/analysis/heatmap.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "core/render_provenance.h"
+#include "tools/analysis/render_provenance.h"
 
 #include <fmt/format.h>
 

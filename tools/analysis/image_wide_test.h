@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "core/pixel_statistics.h"
+#include "tools/analysis/pixel_statistics.h"
 
 namespace wf {
 

@@ -1,4 +1,4 @@
-#include "core/chi2_test.h"
+#include "tools/analysis/chi2_test.h"
 
 #include <algorithm>
 #include <cmath>

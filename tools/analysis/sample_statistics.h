@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "core/t_test.h"
+#include "tools/analysis/t_test.h"
 #include "scene/scene_desc.h"
 
 namespace wf {
