@@ -106,6 +106,8 @@ struct BsdfDesc {
   float alpha = 0.1f;     ///< kAlpha: Beckmann roughness
   float intIOR = 1.5046f; ///< kIor
   float extIOR = 1.000277f;
+  /// kColour from a texture (index into SceneDesc::textures, scene/texture_desc.h), or -1.
+  int texture = -1;
   SourceLocation where;
 };
 

@@ -137,7 +137,11 @@ void VectorsOfType(const uint32_t* entries, size_t n, const SceneTables& t, cons
       const int32_t bsdf0 = int32_t(meshBsdf[uint32_t(hn::GetLane(geom))]);
       const auto bsdf = oneMesh ? hn::Set(di, bsdf0) : hn::BitCast(di, meshBsdf.At(geom));
       auto param = [&](const Params& column) { return oneMesh ? hn::Set(d, column[size_t(bsdf0)]) : column.At(bsdf); };
-      if (kColour) {
+      if (kColour && mode.textures) {  // texture-lookup's colours (kernels/texture_lookup.h)
+        p.r = Fetch(d, a, q->colourR.data());
+        p.g = Fetch(d, a, q->colourG.data());
+        p.b = Fetch(d, a, q->colourB.data());
+      } else if (kColour) {
         p.r = param(colR);
         p.g = param(colG);
         p.b = param(colB);

@@ -30,6 +30,9 @@ struct PathMode {
   /// Whether the scene has analytic spheres, whose hits resolve-sphere-hits computes from the
   /// ray's origin (so compact-hits moves it). Set from the scene.
   bool spheres = false;
+  /// Whether the BSDFs' colours come from texture-lookup (RayQueue::colourR..B) rather than
+  /// from the BSDF table.
+  bool textures = false;
 };
 
 /// The optional path columns the mode reads after the camera's first bounce. The ones it does

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <utility>
 
 #include "core/error.h"
@@ -16,6 +17,7 @@ const char* StageName(Stage s) {
     case Stage::kCompactHits: return "compact-hits";
     case Stage::kResolveHits: return "resolve-hits";
     case Stage::kResolveSphereHits: return "resolve-sphere-hits";
+    case Stage::kTextureLookup: return "texture-lookup";
     case Stage::kShadeNormals: return "shade-normals";
     case Stage::kSampleAmbientOcclusion: return "sample-ambient-occlusion";
     case Stage::kSampleSimpleLight: return "sample-simple-light";
@@ -109,6 +111,23 @@ void AddSphereStages(Plan& p, const SceneFeatures& f) {
   p.bounce = std::move(bounce);
 }
 
+// Texture lookups, only for scenes with a textured BSDF and plans whose stages read a BSDF's
+// colour (BSDF kernels, the direct integrator's point lights): right after resolve-hits.
+void AddTextureStages(Plan& p, const SceneFeatures& f) {
+  if (f.texturedMeshes == 0) return;
+  const bool reads = std::any_of(p.bounce.begin(), p.bounce.end(), [](const PlanStep& s) {
+    return s.stage == Stage::kBsdf || s.stage == Stage::kSamplePointLight;
+  });
+  if (!reads) {
+    p.skipped.push_back(fmt::format("texture-lookup: the '{}' integrator reads no BSDF colour", p.integrator));
+    return;
+  }
+  p.mode.textures = true;
+  const auto resolve = std::find_if(p.bounce.begin(), p.bounce.end(),
+                                    [](const PlanStep& s) { return s.stage == Stage::kResolveHits; });
+  p.bounce.insert(resolve + 1, PlanStep{Stage::kTextureLookup});
+}
+
 Plan MakeStagePlan(const IntegratorDesc& integrator, const SceneFeatures& features);
 
 }  // namespace
@@ -116,6 +135,7 @@ Plan MakeStagePlan(const IntegratorDesc& integrator, const SceneFeatures& featur
 Plan MakePlan(const IntegratorDesc& integrator, const SceneFeatures& features) {
   Plan p = MakeStagePlan(integrator, features);
   AddSphereStages(p, features);
+  AddTextureStages(p, features);
   return p;
 }
 

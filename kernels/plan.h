@@ -20,6 +20,7 @@ enum class Stage : uint8_t {
   kCompactHits,             ///< drop misses (and ended paths) before the bounce's other stages
   kResolveHits,             ///< hit point, normals, error bounds
   kResolveSphereHits,       ///< the same for hits on analytic spheres (before resolve-hits)
+  kTextureLookup,           ///< the BSDFs' textured colours at the hits (after resolve-hits)
   kShadeNormals,            ///< normals integrator
   kSampleAmbientOcclusion,  ///< ao integrator: cosine-weighted visibility ray
   kSampleSimpleLight,       ///< simple integrator: its point light

@@ -12,7 +12,9 @@
 namespace wf {
 
 /// One shadow ray per hit entry of q that the point emitter `emitter` (an index into
-/// tables.emitters) lights through a non-zero BSDF value, carrying that contribution.
-void SamplePointLight(const SceneTables& tables, const RayQueue& q, uint32_t emitter, ShadowQueue* shadows);
+/// tables.emitters) lights through a non-zero BSDF value, carrying that contribution. With
+/// `textures` (PathMode::textures) the BSDF's colour is texture-lookup's (q.colourR..B).
+void SamplePointLight(const SceneTables& tables, const RayQueue& q, uint32_t emitter, ShadowQueue* shadows,
+                      bool textures = false);
 
 }  // namespace wf

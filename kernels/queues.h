@@ -94,6 +94,10 @@ struct RayQueue {
   WF_HIT_COLUMNS(WF_DECLARE_COLUMN)
   WF_SURFACE_COLUMNS(WF_DECLARE_COLUMN)
   WF_PATH_COLUMNS(WF_DECLARE_COLUMN)
+  /// The colour the hit's BSDF reads (diffuse albedo, microfacet kd), from texture-lookup to
+  /// the end of the bounce; reserved and written only in plans with textures
+  /// (kernels/texture_lookup.h), never compacted or copied.
+  Column<float> colourR, colourG, colourB;
   size_t size = 0;  ///< entries [0, size)
   /// Entries whose ray the next trace follows. After continue-paths the other size - live
   /// entries are paths that ended, with an empty ray extent (tnear > tfar): Embree skips them

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/error.h"
+#include "kernels/texture_table.h"
 
 namespace wf {
 
@@ -151,6 +152,7 @@ SceneTables MakeSceneTables(const SceneDesc& scene) {
   }
   t.emitterPickPdf = t.emitters.empty() ? 0.0f : 1.0f / float(t.emitters.size());
   t.lights = MakeLightTable(t);
+  if (!scene.textures.empty()) t.textures = MakeTextureTable(scene);
   return t;
 }
 

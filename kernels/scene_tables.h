@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/texture.h"
 #include "kernels/sphere_table.h"
 #include "scene/scene_desc.h"
 
@@ -79,6 +80,7 @@ struct SceneTables {
   std::vector<MeshView> meshes;
   TriangleRecords triangles;  ///< by geomID, as meshes (a sphere's record: 9 zeros)
   SphereTable spheres;        ///< by geomID (kernels/sphere_table.h)
+  TextureTable textures;      ///< empty unless the scene has textures (kernels/texture_table.h)
   std::vector<BsdfDesc> bsdfs;
   std::vector<EmitterView> emitters;
   /// BsdfType of each mesh's BSDF (by geomID), 32-bit: classify-hits gathers it on lanes.

@@ -22,6 +22,7 @@
 #include "kernels/shade_normals.h"
 #include "kernels/simple_light.h"
 #include "kernels/sphere_lanes.h"
+#include "kernels/texture_lookup.h"
 #include "kernels/trace_rays.h"
 
 namespace wf {
@@ -55,6 +56,9 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
     case Stage::kResolveSphereHits:
       ResolveSphereHits(in.tables->spheres, &w.rays);
       break;
+    case Stage::kTextureLookup:
+      LookupTextures(in.tables->textures, &w.rays);
+      break;
     case Stage::kShadeNormals:
       ShadeNormals(w.rays, &slots);
       break;
@@ -68,7 +72,7 @@ void RunStage(const PlanStep& step, const Plan& plan, int bounce, const StageInp
       SampleAverageVisibility(w.rays, in.integrator->length, in.sampler, &w.shadows, &slots);
       break;
     case Stage::kSamplePointLight:
-      SamplePointLight(*in.tables, w.rays, step.light, &w.shadows);
+      SamplePointLight(*in.tables, w.rays, step.light, &w.shadows, plan.mode.textures);
       break;
     case Stage::kTraceShadowRays:
       counters.shadowRays += TraceShadowRays(*in.tracer, coherence, &w.shadows, &slots);

@@ -5,6 +5,7 @@
 #include "core/bsdf.h"
 #include "core/error.h"
 #include "scene/compiled_bsdfs.h"
+#include "scene/texture_plugins.h"
 #include "scene/xml_values.h"
 
 namespace wf {
@@ -246,6 +247,7 @@ std::vector<std::string> PluginNames(ObjectTag tag) {
     case ObjectTag::kSampler: return Names(kSamplers);
     case ObjectTag::kRFilter: return Names(kFilters);
     case ObjectTag::kTest: return Names(kTests);
+    case ObjectTag::kTexture: return TexturePluginNames();
     case ObjectTag::kScene: return {};
   }
   return {};

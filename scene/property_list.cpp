@@ -79,14 +79,32 @@ std::string PropertyList::GetString(const std::string& name, const std::string& 
   return p ? p->string : def;
 }
 
+namespace {
+const Property* WithComponents(const Property* p, const std::string& name, const std::string& owner, int count) {
+  if (p && p->components != count)
+    throw Error(p->where.ToString() + ": property '" + name + "' of " + owner + " needs " + std::to_string(count) +
+                " numbers, got " + std::to_string(p->components));
+  return p;
+}
+}  // namespace
+
 Vec3 PropertyList::GetPoint(const std::string& name, Vec3 def) {
-  const Property* p = Lookup(name, PropertyType::kPoint);
+  const Property* p = WithComponents(Lookup(name, PropertyType::kPoint), name, owner_, 3);
   return p ? p->vec : def;
 }
 
 Vec3 PropertyList::GetVector(const std::string& name, Vec3 def) {
-  const Property* p = Lookup(name, PropertyType::kVector);
+  const Property* p = WithComponents(Lookup(name, PropertyType::kVector), name, owner_, 3);
   return p ? p->vec : def;
+}
+
+Vec2 PropertyList::GetVec2(const std::string& name, Vec2 def) {
+  // Either tag: the ETH edition writes <point name="delta"> and <vector name="scale">.
+  const int i = Find(name);
+  if (i < 0) return def;
+  const PropertyType t = values_[size_t(i)].type == PropertyType::kVector ? PropertyType::kVector : PropertyType::kPoint;
+  const Property* p = WithComponents(Lookup(name, t), name, owner_, 2);
+  return {p->vec.x, p->vec.y};
 }
 
 Color3 PropertyList::GetColor(const std::string& name, Color3 def) {
@@ -103,7 +121,9 @@ std::string PropertyList::GetString(const std::string& name) {
   return Require(name, PropertyType::kString).string;
 }
 
-Vec3 PropertyList::GetPoint(const std::string& name) { return Require(name, PropertyType::kPoint).vec; }
+Vec3 PropertyList::GetPoint(const std::string& name) {
+  return WithComponents(&Require(name, PropertyType::kPoint), name, owner_, 3)->vec;
+}
 
 Color3 PropertyList::GetColor(const std::string& name) {
   const Vec3 v = Require(name, PropertyType::kColor).vec;

@@ -27,6 +27,7 @@ struct Property {
   float real = 0;
   std::string string;
   Vec3 vec;  ///< point, vector and colour (r, g, b in x, y, z)
+  int components = 3;  ///< point, vector: 2 for a 2D value (z = 0)
   Transform transform;
   SourceLocation where;  ///< the property element
 };
@@ -51,6 +52,8 @@ class PropertyList {
   Vec3 GetPoint(const std::string& name, Vec3 def);
   Vec3 GetVector(const std::string& name, Vec3 def);
   Color3 GetColor(const std::string& name, Color3 def);
+  /// A 2D <point> or <vector> (texture parameters); 3D points and vectors refuse 2 numbers.
+  Vec2 GetVec2(const std::string& name, Vec2 def);
   Transform GetTransform(const std::string& name, const Transform& def);
 
   // Required getters: a missing property is an error at the owning object.

@@ -14,6 +14,7 @@
 #include "core/source_location.h"
 #include "core/transform.h"
 #include "core/vec.h"
+#include "scene/texture_desc.h"
 
 namespace wf {
 
@@ -95,6 +96,7 @@ struct SceneDesc {
   std::vector<MeshDesc> meshes;
   std::vector<BsdfDesc> bsdfs;
   std::vector<EmitterDesc> emitters;
+  std::vector<TextureDesc> textures;  ///< by BsdfDesc::texture
   bool hasCamera = false;
   /// Non-fatal problems met while loading (e.g. OBJ reader warnings), each one line starting
   /// with "file:line:col: ". The loader never prints; a tool may show these.

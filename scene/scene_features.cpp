@@ -12,6 +12,7 @@ SceneFeatures ComputeSceneFeatures(const SceneDesc& scene) {
     f.sphereCount += m.sphere ? 1 : 0;
     if (m.sphere && m.emitter >= 0) f.hasSphereEmitters = true;
     if (m.bsdf >= 0) f.hasBsdf[size_t(scene.bsdfs[size_t(m.bsdf)].type)] = true;
+    if (m.bsdf >= 0 && scene.bsdfs[size_t(m.bsdf)].texture >= 0) ++f.texturedMeshes;
   }
   f.meshCount = scene.meshes.size();
   for (size_t i = 0; i < scene.emitters.size(); ++i) {
@@ -33,7 +34,8 @@ std::string SceneFeatures::ToString() const {
                      bsdfs.empty() ? "none" : bsdfs, emitterCount,
                      hasAreaEmitters ? " area" : "", hasPointEmitters ? " point" : "", meshCount,
                      triangleCount, sphereCount ? fmt::format("; spheres: {}", sphereCount) : "",
-                     hasThinLens ? "; thin lens" : "");
+                     hasThinLens ? "; thin lens" : "") +
+         (texturedMeshes ? fmt::format("; textured meshes: {}", texturedMeshes) : "");
 }
 
 }  // namespace wf

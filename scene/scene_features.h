@@ -23,6 +23,7 @@ struct SceneFeatures {
   size_t triangleCount = 0;
   size_t sphereCount = 0;         ///< analytic spheres (sphere intersection and resolution)
   bool hasSphereEmitters = false; ///< an area emitter on a sphere (sphere light sampling)
+  size_t texturedMeshes = 0;      ///< meshes whose BSDF's colour is a texture (texture lookups)
 
   bool Has(BsdfType t) const { return hasBsdf[size_t(t)]; }
   /// Whether a type present refracts (the paths' eta can change).

@@ -12,6 +12,8 @@ std::string SceneContentHash(const SceneDesc& scene) {
   for (const MeshDesc& mesh : scene.meshes)
     if (mesh.sphere) hash.AddField("sphere");
     else hash.AddFile(mesh.filename);
+  for (const TextureDesc& texture : scene.textures)  // bitmaps' images, after the meshes
+    if (texture.type == TextureType::kBitmap) hash.AddFile(texture.filename);
   return hash.Hex();
 }
 

@@ -5,11 +5,13 @@
 #include <filesystem>
 
 #include "core/bounded_file.h"
+#include "core/bsdf.h"
 #include "core/error.h"
 #include "scene/obj_loader.h"
 #include "scene/plugin_registry.h"
 #include "scene/scene_loader.h"
 #include "scene/sphere_mesh.h"
+#include "scene/texture_plugins.h"
 #include "scene/xml_tree.h"
 
 namespace wf {
@@ -38,6 +40,7 @@ class SceneBuilder {
 
  private:
   void AddMesh(XmlObject& obj, SceneDesc& scene);
+  void AddTextures(XmlObject& bsdfObj, BsdfDesc& bsdf, SceneDesc& scene);
   void LoadMeshFile(const MeshProperties& props, MeshDesc& mesh, std::vector<std::string>& warnings);
   CameraDesc BuildCamera(XmlObject& obj);
 
@@ -105,6 +108,7 @@ void SceneBuilder::AddMesh(XmlObject& obj, SceneDesc& scene) {
     if (child.tag == ObjectTag::kBsdf) {
       CheckSingle(bsdfObj, child, "a mesh");
       bsdf = MakeBsdf(child);
+      AddTextures(child, bsdf, scene);
     } else {  // xml_tree admits only <bsdf> and <emitter> here
       CheckSingle(emitterObj, child, "a mesh");
       emitter = MakeEmitter(child);
@@ -115,6 +119,10 @@ void SceneBuilder::AddMesh(XmlObject& obj, SceneDesc& scene) {
 
   if (props.sphere) MakeSphereMesh(props.center, props.radius, mesh);
   else LoadMeshFile(props, mesh, scene.warnings);
+  if (bsdf.texture >= 0 && !mesh.sphere && mesh.uvs.empty())
+    Fail(scene.textures[size_t(bsdf.texture)].where,
+         "the texture needs texture coordinates, but mesh '" + props.filename + "' has none (no 'vt' in " +
+             mesh.filename + ")");
   mesh.bsdf = int(scene.bsdfs.size());
   scene.bsdfs.push_back(bsdf);
   if (emitterObj) {
@@ -125,6 +133,25 @@ void SceneBuilder::AddMesh(XmlObject& obj, SceneDesc& scene) {
     scene.emitters.push_back(emitter);
   }
   scene.meshes.push_back(std::move(mesh));
+}
+
+// A <texture> fills the BSDF's colour slot (diffuse albedo, microfacet kd) in place of a constant.
+void SceneBuilder::AddTextures(XmlObject& bsdfObj, BsdfDesc& bsdf, SceneDesc& scene) {
+  const XmlObject* first = nullptr;
+  for (XmlObject& child : bsdfObj.children) {  // xml_tree admits only <texture> here
+    CheckSingle(first, child, "a bsdf");
+    const char* slot = nullptr;
+    for (const BsdfParam& param : BsdfParamsOf(bsdf.type))
+      if (param.slot == BsdfSlot::kColour) slot = param.name;
+    if (!slot) Fail(child.where, "bsdf '" + bsdfObj.type + "' has no colour to texture");
+    if (child.name != slot)
+      Fail(child.where, "bsdf '" + bsdfObj.type + "' can texture '" + slot + "', not '" + child.name + "'");
+    if (bsdfObj.props.Has(slot))
+      Fail(child.where, std::string("'") + slot + "' is given both as a value (at " +
+                            bsdfObj.props.Where(slot).ToString() + ") and as a texture");
+    bsdf.texture = int(scene.textures.size());
+    scene.textures.push_back(MakeTexture(child, baseDir_));
+  }
 }
 
 void SceneBuilder::LoadMeshFile(const MeshProperties& props, MeshDesc& mesh, std::vector<std::string>& warnings) {
@@ -149,6 +176,7 @@ TestDesc SceneBuilder::BuildTest(XmlObject& obj) {
   test.file = file_;
   for (XmlObject& child : obj.children) {
     if (child.tag == ObjectTag::kBsdf) {
+      if (!child.children.empty()) Fail(child.children[0].where, "a test's bsdf cannot be textured");
       test.bsdfs.push_back(MakeBsdf(child));
     } else {  // xml_tree admits only <bsdf> and <scene> here
       if (test.type != "ttest") Fail(child.where, "a " + test.type + " cannot contain <scene> (only <bsdf>)");

@@ -17,7 +17,8 @@ namespace {
 
 constexpr ObjectTag kObjectTags[] = {ObjectTag::kScene,   ObjectTag::kMesh,       ObjectTag::kBsdf,
                                      ObjectTag::kEmitter, ObjectTag::kCamera,     ObjectTag::kIntegrator,
-                                     ObjectTag::kSampler, ObjectTag::kRFilter,    ObjectTag::kTest};
+                                     ObjectTag::kSampler, ObjectTag::kRFilter,    ObjectTag::kTest,
+                                     ObjectTag::kTexture};
 constexpr PropertyType kPropertyTypes[] = {
     PropertyType::kBoolean, PropertyType::kInteger, PropertyType::kFloat,  PropertyType::kString,
     PropertyType::kPoint,   PropertyType::kVector,  PropertyType::kColor, PropertyType::kTransform};
@@ -49,6 +50,7 @@ bool MayContain(ObjectTag parent, ObjectTag child) {
     case ObjectTag::kMesh: return child == ObjectTag::kBsdf || child == ObjectTag::kEmitter;
     case ObjectTag::kCamera: return child == ObjectTag::kRFilter;
     case ObjectTag::kTest: return child == ObjectTag::kBsdf || child == ObjectTag::kScene;
+    case ObjectTag::kBsdf: return child == ObjectTag::kTexture;  // scene/texture_desc.h
     default: return false;
   }
 }
@@ -157,6 +159,11 @@ XmlObject TreeParser::ParseObject(pugi::xml_node n, ObjectTag tag) {
   if (tag == ObjectTag::kScene) {
     CheckAttributes(n, {});
     obj.props.SetOwner("scene", obj.where);
+  } else if (tag == ObjectTag::kTexture) {  // <texture type="..." name="albedo">
+    CheckAttributes(n, {"type", "name"});
+    obj.type = n.attribute("type").value();
+    obj.name = n.attribute("name").value();
+    obj.props.SetOwner("texture '" + obj.type + "'", obj.where);
   } else {
     CheckAttributes(n, {"type"});
     obj.type = n.attribute("type").value();
@@ -198,7 +205,8 @@ Property TreeParser::ParseProperty(pugi::xml_node n, PropertyType type) {
       case PropertyType::kInteger: p.integer = ParseInteger(value.value(), at); break;
       case PropertyType::kFloat: p.real = ParseFloat(value.value(), at); break;
       case PropertyType::kString: p.string = value.value(); break;
-      default: p.vec = ParseVec3(value.value(), at); break;  // point, vector, color
+      case PropertyType::kColor: p.vec = ParseVec3(value.value(), at); break;
+      default: p.vec = ParseVec2Or3(value.value(), at, &p.components); break;  // point, vector
     }
   }
   if (*n.attribute("name").value() == '\0') Fail(At(n.attribute("name")), "empty property name");
@@ -265,6 +273,7 @@ const char* ObjectTagName(ObjectTag t) {
     case ObjectTag::kSampler: return "sampler";
     case ObjectTag::kRFilter: return "rfilter";
     case ObjectTag::kTest: return "test";
+    case ObjectTag::kTexture: return "texture";
   }
   return "unknown";
 }

@@ -14,7 +14,7 @@
 namespace wf {
 
 /// The object tags of the format.
-enum class ObjectTag : uint8_t { kScene, kMesh, kBsdf, kEmitter, kCamera, kIntegrator, kSampler, kRFilter, kTest };
+enum class ObjectTag : uint8_t { kScene, kMesh, kBsdf, kEmitter, kCamera, kIntegrator, kSampler, kRFilter, kTest, kTexture };
 /// The tag name ("scene", "mesh", ..., "rfilter", "test").
 const char* ObjectTagName(ObjectTag t);
 
@@ -22,6 +22,7 @@ const char* ObjectTagName(ObjectTag t);
 struct XmlObject {
   ObjectTag tag = ObjectTag::kScene;
   std::string type;  ///< the `type` attribute; empty for <scene>
+  std::string name;  ///< <texture>: the `name` attribute, the BSDF parameter it fills
   SourceLocation where;
   PropertyList props;
   std::vector<XmlObject> children;

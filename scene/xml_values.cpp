@@ -107,4 +107,13 @@ Vec3 ParseVec3(std::string_view text, const SourceLocation& where) {
   return {ParseFloat(tokens[0], where), ParseFloat(tokens[1], where), ParseFloat(tokens[2], where)};
 }
 
+Vec3 ParseVec2Or3(std::string_view text, const SourceLocation& where, int* components) {
+  const std::vector<std::string_view> tokens = SplitList(text);
+  if (tokens.size() != 2 && tokens.size() != 3)
+    Fail(where, fmt::format("expected 3 numbers (or 2), got {} in '{}'", tokens.size(), text));
+  *components = int(tokens.size());
+  return {ParseFloat(tokens[0], where), ParseFloat(tokens[1], where),
+          tokens.size() == 3 ? ParseFloat(tokens[2], where) : 0.0f};
+}
+
 }  // namespace wf

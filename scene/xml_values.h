@@ -29,5 +29,8 @@ std::vector<float> ParseFloatList(std::string_view text, const SourceLocation& w
 std::vector<double> ParseDoubles(std::string_view text, size_t count, const SourceLocation& where);
 /// Exactly three finite floats: a point, vector or colour.
 Vec3 ParseVec3(std::string_view text, const SourceLocation& where);
+/// A point or vector of 3 numbers, or of 2 (the ETH edition's texture parameters; z = 0):
+/// their count goes to *components.
+Vec3 ParseVec2Or3(std::string_view text, const SourceLocation& where, int* components);
 
 }  // namespace wf
