@@ -7,6 +7,7 @@
 #include "core/bsdf.h"
 #include "core/frame.h"
 #include "core/sampler.h"
+#include "core/texture.h"
 #include "core/warp.h"
 #include "kernels/camera_rays.h"
 #include "kernels/ray_offset.h"
@@ -20,6 +21,7 @@ struct Surface {
   Vec3 p, ng, ns;
   float err = 0;
   const MeshView* mesh = nullptr;
+  float u = 0, v = 0;  ///< what the hit's u, v columns hold: barycentrics, or a sphere's uv
 };
 
 // A hit on an analytic sphere: the one-lane version of resolve-sphere-hits' maths.
@@ -32,6 +34,8 @@ Surface ResolveSphere(const SceneTables& t, const RayTracer::Hit& h, Vec3 o, Vec
   s.p = ss.p;
   s.ng = s.ns = ss.n;
   s.err = ss.err;
+  s.u = ss.u;
+  s.v = ss.v;
   return s;
 }
 
@@ -39,6 +43,8 @@ Surface Resolve(const SceneTables& t, const RayTracer::Hit& h, Vec3 o, Vec3 dir)
   if (!t.spheres.isSphere.empty() && t.spheres.isSphere[h.geomId]) return ResolveSphere(t, h, o, dir);
   Surface s;
   s.mesh = &t.meshes[h.geomId];
+  s.u = h.u;
+  s.v = h.v;
   const uint32_t* tri = s.mesh->indices + 3 * size_t(h.primId);
   const Vec3 p0 = s.mesh->positions[tri[0]], p1 = s.mesh->positions[tri[1]], p2 = s.mesh->positions[tri[2]];
   const float b1 = h.u, b2 = h.v, b0 = 1 - b1 - b2;
@@ -137,7 +143,9 @@ Color3 ReferenceSample(const SceneTables& t, const RayTracer& tracer, const Came
       }
     }
     if (!BouncesLeft(mode, depth)) break;
-    const BsdfDesc& bsdf = t.bsdfs[size_t(s.mesh->bsdf)];
+    BsdfDesc bsdf = t.bsdfs[size_t(s.mesh->bsdf)];
+    // A textured colour, as texture-lookup finds it (core/texture.h, one lane).
+    if (mode.textures) bsdf.colour = SurfaceColour(t.textures, h.geomId, h.primId, s.u, s.v);
     const Frame f = Frame::FromNormal(s.ns);
     const Vec3 wi = f.ToLocal(-d);
     // Next-event estimation.
