@@ -104,3 +104,5 @@ wf_add_test(NAME bounded_inputs_test SOURCES bounded_inputs_test.cpp LIBS kernel
 add_test(NAME input_checks_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/input_checks_cli_test.sh
          $<TARGET_FILE_DIR:render> ${PROJECT_DATA_DIR})
 set_tests_properties(input_checks_cli_test PROPERTIES LABELS fast TIMEOUT 120)
+wf_add_test(NAME texture_test SOURCES texture_test.cpp LIBS kernels LABEL fast)
+wf_add_test(NAME texture_render_test SOURCES texture_render_test.cpp LIBS analysis kernels LABEL stat)

@@ -173,7 +173,9 @@ TEST(EthScenes, RenderUnderTheEthDialect) {
                           // analytic spheres
                           "pa1/sphere-analytic.xml", "pa3/sphere/sphere_ems.xml", "pa3/sphere/sphere_mats.xml",
                           "pa3/sphere/sphere2_ems.xml", "pa3/sphere/sphere2_mats.xml",
-                          "pa3/sphere/sphere_pointlights_ems.xml"};
+                          "pa3/sphere/sphere_pointlights_ems.xml",
+                          // checkerboard textures (on a sphere's uv and on an OBJ's)
+                          "pa1/sphere-texture.xml", "pa1/mesh-texture.xml"};
   for (const char* name : scenes) {
     SCOPED_TRACE(name);
     SceneDesc scene = LoadScene(dir + "/" + name);

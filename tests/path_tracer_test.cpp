@@ -89,6 +89,15 @@ TEST(PathTracer, WavefrontMatchesScalarLoopWithAnalyticSpheres) {
   }
 }
 
+// Textures (bitmap and checkerboard, on diffuse albedo and microfacet kd, on planes and spheres):
+// texture-lookup's colours as the scalar loop finds them (core/texture.h on one lane).
+TEST(PathTracer, WavefrontMatchesScalarLoopWithTextures) {
+  for (const char* integrator : {"whitted", "direct_ems", "direct_mis", "path_mis"}) {
+    SCOPED_TRACE(integrator);
+    for (SamplerType type : kSamplers) ExpectMatchesReference(Load("textured/textured.xml", integrator, 20), 4, type);
+  }
+}
+
 TEST(PathTracer, WavefrontMatchesScalarLoopForMicrofacetAndRoughDielectric) {
   for (SamplerType type : kSamplers)
     ExpectMatchesReference(Load("microfacet/microfacet-tori.xml", "path_mis", 24), 4, type);
