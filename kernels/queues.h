@@ -96,7 +96,7 @@ struct RayQueue {
   WF_PATH_COLUMNS(WF_DECLARE_COLUMN)
   /// The colour the hit's BSDF reads (diffuse albedo, microfacet kd), from texture-lookup to
   /// the end of the bounce; reserved and written only in plans with textures
-  /// (kernels/texture_lookup.h), never compacted or copied.
+  /// (kernels/texture_lookup.h), never compacted (CopyQueue copies them for the bench).
   Column<float> colourR, colourG, colourB;
   size_t size = 0;  ///< entries [0, size)
   /// Entries whose ray the next trace follows. After continue-paths the other size - live
@@ -185,6 +185,12 @@ inline void CopyQueue(const RayQueue& src, RayQueue* dst) {
   WF_HIT_COLUMNS(WF_COPY_COLUMN)
   WF_SURFACE_COLUMNS(WF_COPY_COLUMN)
   WF_PATH_COLUMNS(WF_COPY_COLUMN)
+  if (src.colourR.Capacity() > 0) {  // texture-lookup's colours, for stages that read them
+    for (Column<float>* c : {&dst->colourR, &dst->colourG, &dst->colourB}) c->Reserve(src.Capacity());
+    WF_COPY_COLUMN(float, colourR)
+    WF_COPY_COLUMN(float, colourG)
+    WF_COPY_COLUMN(float, colourB)
+  }
   dst->size = src.size;
   dst->live = src.live;
 }

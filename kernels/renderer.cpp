@@ -74,6 +74,7 @@ RenderResult RenderScene(const SceneDesc& scene, const RenderSettings& settings)
   }
   r.renderSeconds = SecondsSince(t1);
   r.queueBytes = pool.Sets() * streamSize * WavefrontQueues::BytesPerPath() + capacity * SampleSlots::BytesPerEntry();
+  if (plan.mode.textures) r.queueBytes += pool.Sets() * streamSize * 3 * sizeof(float);  // RayQueue::colourR..B
   r.image = film.Develop();
   r.weights = film.WeightSum();
   r.samples = done - start;
