@@ -82,8 +82,8 @@ std::string PropertyList::GetString(const std::string& name, const std::string& 
 namespace {
 const Property* WithComponents(const Property* p, const std::string& name, const std::string& owner, int count) {
   if (p && p->components != count)
-    throw Error(p->where.ToString() + ": property '" + name + "' of " + owner + " needs " + std::to_string(count) +
-                " numbers, got " + std::to_string(p->components));
+    throw Error(p->valueWhere.ToString() + ": property '" + name + "' of " + owner + ": expected " +
+                std::to_string(count) + " numbers, got " + std::to_string(p->components) + " in '" + p->string + "'");
   return p;
 }
 }  // namespace

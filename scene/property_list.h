@@ -27,7 +27,8 @@ struct Property {
   float real = 0;
   std::string string;
   Vec3 vec;  ///< point, vector and colour (r, g, b in x, y, z)
-  int components = 3;  ///< point, vector: 2 for a 2D value (z = 0)
+  int components = 3;  ///< point, vector: 2 for a 2D value (z = 0); `string` keeps the text
+  SourceLocation valueWhere;  ///< the value attribute, for errors found by the getters
   Transform transform;
   SourceLocation where;  ///< the property element
 };

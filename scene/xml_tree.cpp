@@ -200,13 +200,17 @@ Property TreeParser::ParseProperty(pugi::xml_node n, PropertyType type) {
     CheckNoChildren(n);
     const pugi::xml_attribute value = n.attribute("value");
     const SourceLocation at = At(value);
+    p.valueWhere = at;
     switch (type) {
       case PropertyType::kBoolean: p.boolean = ParseBoolean(value.value(), at); break;
       case PropertyType::kInteger: p.integer = ParseInteger(value.value(), at); break;
       case PropertyType::kFloat: p.real = ParseFloat(value.value(), at); break;
       case PropertyType::kString: p.string = value.value(); break;
       case PropertyType::kColor: p.vec = ParseVec3(value.value(), at); break;
-      default: p.vec = ParseVec2Or3(value.value(), at, &p.components); break;  // point, vector
+      default:  // point, vector: 3 numbers, or 2 where a getter asks for a 2D value
+        p.vec = ParseVec2Or3(value.value(), at, &p.components);
+        p.string = value.value();
+        break;
     }
   }
   if (*n.attribute("name").value() == '\0') Fail(At(n.attribute("name")), "empty property name");

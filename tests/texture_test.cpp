@@ -272,7 +272,7 @@ TEST(TextureLoading, ErrorsNameTheFileTheLineAndTheProblem) {
   EXPECT_NE(missing.find("cannot read texture 'nothere.png'"), std::string::npos) << missing;
   // 2D points are texture parameters only; a 3D one still needs 3 numbers.
   EXPECT_NE(ErrorOf(head + "<mesh type=\"sphere\"><point name=\"center\" value=\"1, 2\"/></mesh></scene>")
-                .find("property 'center' of mesh 'sphere' needs 3 numbers, got 2"),
+                .find("property 'center' of mesh 'sphere': expected 3 numbers, got 2 in '1, 2'"),
             std::string::npos);
 }
 
