@@ -302,7 +302,9 @@ TEST(SphereLightSampling, ChiSquareAgainstTheMisPdf) {
         // Away from the silhouette, where a rounding of the direction moves the pdf by more (or
         // makes it miss the sphere).
         const float silhouette = 5 * t.emitterPickPdf * float(D * D) / area;
-        if (p > 0 && p < silhouette) EXPECT_NEAR(s.lightPdf[i], p, 2e-3f * p) << i;
+        if (p > 0 && p < silhouette) {
+          EXPECT_NEAR(s.lightPdf[i], p, 2e-3f * p) << i;
+        }
         if (p == 0) {
           ++grazing;
           EXPECT_GT(s.lightPdf[i], silhouette) << i;
