@@ -8,15 +8,6 @@
 #include "core/image.h"
 #include "tests/fuzz/fuzz_checks.h"
 
-namespace {
-
-// A decoded image is never empty.
-void CheckImage(const wf::Image& image) {
-  wf::fuzz::Expect(image.Width() > 0 && image.Height() > 0, "an empty image was returned");
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   wf::SetMemoryLimit(wf::fuzz::kFuzzMemoryLimit);
   return 0;
@@ -25,7 +16,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   using wf::fuzz::RunLoader;
-  RunLoader([&] { CheckImage(wf::ReadImageBytes(bytes, wf::ImageFormat::kExr, "fuzz.exr")); });
+  RunLoader([&] { wf::fuzz::ExpectImage(wf::ReadImageBytes(bytes, wf::ImageFormat::kExr, "fuzz.exr")); });
   RunLoader([&] { wf::ReadExrAttributesBytes(bytes, "fuzz.exr"); });
   RunLoader([&] {
     const std::vector<float> w = wf::ReadExrWeightsBytes(bytes, "fuzz.exr");

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/image.h"
 
 namespace wf::fuzz {
 
@@ -28,6 +29,11 @@ inline constexpr uint64_t kFuzzMemoryLimit = uint64_t(64) << 20;
 /// Aborts with `what` unless `ok`.
 inline void Expect(bool ok, const char* what) {
   if (!ok) Finding(what);
+}
+
+/// A decoded image is never empty.
+inline void ExpectImage(const Image& image) {
+  Expect(image.Width() > 0 && image.Height() > 0, "an empty image was returned");
 }
 
 /// Runs `body`; a wf::Error it throws must carry a non-empty message on one line. Other

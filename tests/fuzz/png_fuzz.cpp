@@ -7,15 +7,6 @@
 #include "core/image.h"
 #include "tests/fuzz/fuzz_checks.h"
 
-namespace {
-
-// A decoded image is never empty.
-void CheckImage(const wf::Image& image) {
-  wf::fuzz::Expect(image.Width() > 0 && image.Height() > 0, "an empty image was returned");
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   wf::SetMemoryLimit(wf::fuzz::kFuzzMemoryLimit);
   return 0;
@@ -23,6 +14,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  wf::fuzz::RunLoader([&] { CheckImage(wf::ReadImageBytes(bytes, wf::ImageFormat::kPng, "fuzz.png")); });
+  wf::fuzz::RunLoader([&] { wf::fuzz::ExpectImage(wf::ReadImageBytes(bytes, wf::ImageFormat::kPng, "fuzz.png")); });
   return 0;
 }
