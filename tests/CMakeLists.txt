@@ -49,6 +49,9 @@ target_compile_definitions(regression_test PRIVATE
   NORI_SHARED_DIR="${NORI_SHARED_DIR}" PROJECT_DATA_DIR="${PROJECT_DATA_DIR}")
 add_test(NAME regression_test COMMAND regression_test)
 set_tests_properties(regression_test PROPERTIES LABELS image TIMEOUT 300)
+if(WF_SANITIZE)  # as wf_add_test leaves the sanitizer build's unrun tests unbuilt
+  set_target_properties(regression_test PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 wf_add_test(NAME pixel_statistics_test SOURCES pixel_statistics_test.cpp LIBS analysis core LABEL fast)
 wf_add_test(NAME render_provenance_test SOURCES render_provenance_test.cpp LIBS analysis core LABEL fast)
 add_test(NAME imgdiff_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff_cli_test.sh
