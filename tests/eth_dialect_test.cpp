@@ -1,12 +1,10 @@
 // The ETH Zurich edition of Nori (scene/dialect.h): its camera convention (no x flip), its
 // scenes loading and rendering under --dialect eth, and its integrators `av` and `direct`.
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <cstring>
 #include <filesystem>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "tools/analysis/pixel_statistics.h"
@@ -19,6 +17,7 @@
 #include "scene/dialect.h"
 #include "scene/scene_features.h"
 #include "scene/scene_loader.h"
+#include "tests/render_determinism.h"
 #include "tests/test_paths.h"
 
 namespace wf {
@@ -144,20 +143,7 @@ TEST(EthIntegrators, BitwiseIdenticalForAnyThreadCountAndStreamSize) {
   for (size_t k : {size_t(1), size_t(3)}) {
     SceneDesc scene = f.test->scenes[k];
     scene.camera.toWorld = Transform::LookAt({0.3f, 0.6f, 0.2f}, {0, 0, 0}, {0, 0, 1});
-    std::vector<Image> images;
-    for (auto [threads, stream, wavefront] : {std::tuple{1, size_t(4096), size_t(1) << 18},
-                                              std::tuple{2, size_t(37), size_t(1000)}}) {
-      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-      RenderSettings s;
-      s.width = s.height = 24;
-      s.spp = 4;
-      s.seed = 5;
-      s.streamSize = stream;
-      s.wavefrontSize = wavefront;
-      images.push_back(RenderScene(scene, s).image);
-    }
-    EXPECT_EQ(std::memcmp(images[0].Data(), images[1].Data(), images[0].PixelCount() * 3 * sizeof(float)), 0)
-        << scene.integrator.type;
+    test::ExpectSameImageForAnyThreadsAndStreams(scene, 24, 24);
   }
 }
 

@@ -3,13 +3,11 @@
 // sampling's chi-square test against the pdf the MIS weights use, analytic t-tests of an
 // emitting sphere, plans, and determinism.
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "tools/analysis/chi2_test.h"
@@ -31,6 +29,7 @@
 #include "scene/scene_hash.h"
 #include "scene/scene_loader.h"
 #include "scene/sphere_mesh.h"
+#include "tests/render_determinism.h"
 #include "tests/test_paths.h"
 
 namespace wf {
@@ -428,19 +427,7 @@ TEST(SpherePlans, SphereStagesOnlyInScenesWithSpheres) {
 // Same image bit for bit whatever the threads, stream and wavefront sizes.
 TEST(SphereRenders, BitwiseIdenticalForAnyThreadCountAndStreamSize) {
   const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/cbox/cbox-analytic-spheres.xml");
-  std::vector<Image> images;
-  for (auto [threads, stream, wavefront] :
-       {std::tuple{1, size_t(4096), size_t(1) << 18}, std::tuple{2, size_t(37), size_t(1000)}}) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-    RenderSettings s;
-    s.width = s.height = 24;
-    s.spp = 4;
-    s.seed = 5;
-    s.streamSize = stream;
-    s.wavefrontSize = wavefront;
-    images.push_back(RenderScene(scene, s).image);
-  }
-  EXPECT_EQ(std::memcmp(images[0].Data(), images[1].Data(), images[0].PixelCount() * 3 * sizeof(float)), 0);
+  test::ExpectSameImageForAnyThreadsAndStreams(scene, 24, 24);
 }
 
 }  // namespace

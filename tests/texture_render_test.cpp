@@ -3,20 +3,19 @@
 // bilinear pieces; derivation in data/tests/make_texture_tests.py), and bitwise determinism of
 // a textured scene over thread counts, stream and wavefront sizes.
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "kernels/camera_rays.h"
 #include "kernels/renderer.h"
 #include "scene/camera.h"
 #include "scene/scene_loader.h"
+#include "tests/render_determinism.h"
 #include "tests/test_paths.h"
 #include "tools/analysis/sample_statistics.h"
 #include "tools/analysis/t_test.h"
@@ -173,20 +172,7 @@ TEST(TexturedPlane, ReferencesRecomputedAndTTestsPass) {
 
 TEST(TexturedRenders, BitwiseIdenticalForAnyThreadCountAndStreamSize) {
   const SceneDesc scene = LoadScene(test::DataDir() + "/scenes/textured/textured.xml");
-  std::vector<Image> images;
-  for (auto [threads, stream, wavefront] :
-       {std::tuple{1, size_t(4096), size_t(1) << 18}, std::tuple{2, size_t(37), size_t(1000)}}) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-    RenderSettings s;
-    s.width = 24;
-    s.height = 18;
-    s.spp = 4;
-    s.seed = 5;
-    s.streamSize = stream;
-    s.wavefrontSize = wavefront;
-    images.push_back(RenderScene(scene, s).image);
-  }
-  EXPECT_EQ(std::memcmp(images[0].Data(), images[1].Data(), images[0].PixelCount() * 3 * sizeof(float)), 0);
+  test::ExpectSameImageForAnyThreadsAndStreams(scene, 24, 18);
 }
 
 }  // namespace
